@@ -17,6 +17,8 @@
 #include <olsa/io/svg.h>
 #include <olsa/topology/height_field_check.h>
 #include <olsa/surface/height_field_reconstruction.h>
+#include <olsa/surface/scan_pipeline.h>
+#include <olsa/topology/half_space_cuts.h>
 
 #include "command_line.h"
 #include "load_points.h"
@@ -38,6 +40,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -90,6 +94,10 @@ struct Settings {
   olsa::annealing::ErrorNorm max_error_norm = olsa::annealing::ErrorNorm::Rms;
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();
   olsa::annealing::Options annealing;
+  std::string cuts;  // "": one height field; "auto": automatic cutting; else a cut file
+  olsa::annealing::BudgetRule budget = olsa::annealing::BudgetRule::Points;
+  bool have_budget = false;
+  unsigned threads = 0;
 };
 
 /// Parses and range-checks every option value; false with a message naming the option.
@@ -201,6 +209,28 @@ bool readSettings(const Options& options, Settings& s, std::string& error) {
     error = "-plane and -viewpoint exclude each other";
     return false;
   }
+  if (options.has("-cuts")) {
+    s.cuts = options.valueOf("-cuts");
+    if (s.cuts.empty() || s.cuts.front() == '-') return bad("-cuts", "needs auto or a cut file");
+    for (const char* other : {"-levels", "-max_error", "-plane", "-viewpoint", "-svg", "-plot"})
+      if (options.has(other)) {
+        error = std::string("-cuts cannot be combined with ") + other + " (yet)";
+        return false;
+      }
+  }
+  if (options.has("-budget")) {
+    const std::string& v = options.valueOf("-budget");
+    if (v == "points") s.budget = olsa::annealing::BudgetRule::Points;
+    else if (v == "area") s.budget = olsa::annealing::BudgetRule::Area;
+    else return bad("-budget", "needs points or area");
+    if (!options.has("-cuts")) {
+      error = "-budget splits the vertices over the sub-domains of -cuts: give -cuts too";
+      return false;
+    }
+  }
+  if (options.has("-threads")) {
+    if (!Options::parseInteger(options.valueOf("-threads"), s.threads)) return bad("-threads", "needs an integer >= 0");
+  }
   s.quiet = options.has("-quiet");
   s.binary = !options.has("-ascii");
   if (options.has("-report")) {
@@ -220,6 +250,178 @@ bool readSettings(const Options& options, Settings& s, std::string& error) {
     }
   }
   return true;
+}
+
+/// The whole pipeline with -cuts (auto or a cut file): cut, optimize the sub-domains in parallel,
+/// stitch; one mesh, a report with every shell and the stitching counts.
+int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, const olsa::io::LoadReport& load_report,
+                   double load_ms, pcl::console::TicToc& total) {
+  olsa::surface::ScanOptions options;
+  options.annealing = s.annealing;
+  options.budget_rule = s.budget;
+  options.force = s.force;
+  options.threads = s.threads;
+  std::string cut_source = "auto";
+  if (s.cuts == "auto") {
+    options.cut_mode = olsa::surface::CutMode::Automatic;
+  } else {
+    std::ifstream in(s.cuts, std::ios::binary);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    if (!in || olsa::tools::isDirectory(s.cuts)) {
+      print_error("%s: cannot read the cut file\n", s.cuts.c_str());
+      return 1;
+    }
+    const std::string text = buffer.str();
+    try {
+      options.cuts = olsa::topology::parseCuts(text);
+    } catch (const std::invalid_argument& e) {
+      print_error("%s: %s\n", s.cuts.c_str(), e.what());
+      return 1;
+    }
+    options.cut_mode = olsa::surface::CutMode::Given;
+    cut_source = s.cuts;
+  }
+  if (!s.quiet) {
+    print_highlight("Reconstructing ");
+    print_info("%d vertices over the sub-domains of %s cuts, seed %llu\n", s.annealing.vertices,
+               options.cut_mode == olsa::surface::CutMode::Automatic ? "automatic" : "the given",
+               static_cast<unsigned long long>(s.annealing.seed));
+  }
+  pcl::console::TicToc tt;
+  tt.tic();
+  olsa::surface::ScanResult result;
+  try {
+    result = olsa::surface::reconstructScan(points, options);
+  } catch (const std::invalid_argument& e) {
+    print_error("%s: %s\n", s.input.c_str(), e.what());
+    return 1;
+  }
+  const double reconstruct_ms = tt.toc();
+  if (!s.quiet) {
+    print_highlight("Cutting ");
+    print_info("%zu cuts -> %zu sub-domains [done, ", result.cuts.size(), result.shells.size());
+    print_value("%g", result.seconds_cutting * 1000.0);
+    print_info(" ms]\n");
+    for (std::size_t i = 0; i < result.shells.size(); ++i) {
+      const auto& sh = result.shells[i];
+      std::printf("  sub-domain %zu: %zu points, %d vertices, cut %d, n = (%.3f, %.3f, %.3f), folded %.1f%%, E %.4g -> %.4g\n", i,
+                  sh.points, sh.vertices, sh.cut, sh.normal.x() + 0.0, sh.normal.y() + 0.0, sh.normal.z() + 0.0,
+                  100.0 * sh.folded_share, sh.stats.initial_error, sh.stats.final_error);
+    }
+    print_highlight("Optimizing ");
+    print_info("[done, ");
+    print_value("%g", result.seconds_optimizing * 1000.0);
+    print_info(" ms : E ");
+    print_value("%.6g", result.initialError());
+    print_info(" -> ");
+    print_value("%.6g", result.finalError());
+    print_info("]\n");
+    print_highlight("Stitching ");
+    print_info("[done, ");
+    print_value("%g", result.seconds_stitching * 1000.0);
+    print_info(" ms : %zu strip + %zu gap triangles, %zu boundary edges, %zu non-manifold edges, %zu components]\n",
+               result.stitch.strip_triangles, result.stitch.hole_triangles, result.stitch.boundary_edges,
+               result.stitch.non_manifold_edges, result.stitch.components);
+  }
+  tt.tic();
+  std::string error;
+  const bool float64 = olsa::surface::needsFloat64(result.vertices);
+  const pcl::PolygonMesh mesh = olsa::io::makeMesh(result.vertices, result.triangles, float64);
+  if (!olsa::io::saveMesh(s.output, mesh, s.binary, &error)) {
+    print_error("Error saving %s\n", error.c_str());
+    return 1;
+  }
+  const double save_ms = tt.toc();
+  std::size_t n_points = 0;
+  double final_max = 0.0, anneal_seconds = 0.0;
+  for (const auto& sh : result.shells) {
+    n_points += sh.points;
+    final_max = std::max(final_max, sh.stats.final_max);
+    anneal_seconds += sh.stats.anneal_seconds;
+  }
+  const double steps_per_second = anneal_seconds > 0.0 ? static_cast<double>(result.iterations()) / anneal_seconds : 0.0;
+  const double np = static_cast<double>(std::max<std::size_t>(n_points, 1));
+  if (!s.report.empty()) {
+    olsa::tools::JsonObject json;
+    std::string shells = "[";
+    for (std::size_t i = 0; i < result.shells.size(); ++i) {
+      const auto& sh = result.shells[i];
+      olsa::tools::JsonObject o;
+      o.add("points", static_cast<std::uint64_t>(sh.points))
+          .add("vertices", sh.vertices)
+          .add("triangles", static_cast<std::uint64_t>(sh.triangles))
+          .add("cut", sh.cut)
+          .add("normal", std::vector<double>{sh.normal.x(), sh.normal.y(), sh.normal.z()})
+          .add("folded_share", sh.folded_share)
+          .add("initial_error", sh.stats.initial_error)
+          .add("final_error", sh.stats.final_error)
+          .add("iterations", sh.stats.iterations);
+      shells += (i ? ", " : "") + o.str();
+    }
+    shells += "]";
+    std::string cuts = "[";
+    for (std::size_t i = 0; i < result.cuts.size(); ++i) {
+      const auto& c = result.cuts[i];
+      char text[160];
+      std::snprintf(text, sizeof text, "%s[%.17g, %.17g, %.17g, %.17g]", i ? ", " : "", c.normal.x(), c.normal.y(),
+                    c.normal.z(), c.offset);
+      cuts += text;
+    }
+    cuts += "]";
+    json.add("input", s.input)
+        .add("output", s.output)
+        .add("input_points", static_cast<std::uint64_t>(points.size() + load_report.nonfinite_skipped))
+        .add("skipped_points", static_cast<std::uint64_t>(load_report.nonfinite_skipped + result.skipped_points))
+        .add("points", static_cast<std::uint64_t>(n_points))
+        .add("vertices", static_cast<std::uint64_t>(result.vertices.size()))
+        .add("triangles", static_cast<std::uint64_t>(result.triangles.size()))
+        .add("initial_error", result.initialError())
+        .add("final_error", result.finalError())
+        .add("initial_rms", std::sqrt(result.initialError() / np))
+        .add("final_rms", std::sqrt(result.finalError() / np))
+        .add("final_max", final_max)
+        .add("iterations", result.iterations())
+        .add("accepted", result.accepted())
+        .add("seconds", reconstruct_ms / 1000.0)
+        .add("iterations_per_second", steps_per_second)
+        .add("seed", static_cast<std::uint64_t>(s.annealing.seed))
+        .add("cuts_source", cut_source)
+        .add("budget", s.budget == olsa::annealing::BudgetRule::Points ? "points" : "area")
+        .add("forced", s.force)
+        .add("float64", float64)
+        .add("cutting_seconds", result.seconds_cutting)
+        .add("optimizing_seconds", result.seconds_optimizing)
+        .add("stitching_seconds", result.seconds_stitching)
+        .add("strip_triangles", static_cast<std::uint64_t>(result.stitch.strip_triangles))
+        .add("gap_triangles", static_cast<std::uint64_t>(result.stitch.hole_triangles))
+        .add("skipped_fill_triangles", static_cast<std::uint64_t>(result.stitch.skipped_triangles))
+        .add("boundary_edges", static_cast<std::uint64_t>(result.stitch.boundary_edges))
+        .add("non_manifold_edges", static_cast<std::uint64_t>(result.stitch.non_manifold_edges))
+        .add("orientation_conflicts", static_cast<std::uint64_t>(result.stitch.orientation_conflicts))
+        .add("components", static_cast<std::uint64_t>(result.stitch.components))
+        .add("load_ms", load_ms)
+        .add("save_ms", save_ms)
+        .raw("cuts", cuts)
+        .raw("shells", shells);
+    if (!olsa::io::writeFileAtomically(s.report, json.str(), &error)) {
+      print_error("Error writing the report %s\n", error.c_str());
+      std::remove(s.output.c_str());  // no mesh without its report
+      return 1;
+    }
+  }
+  if (!s.quiet) {
+    std::printf("olsa_reconstruct: %zu points in %zu sub-domains -> %zu vertices, %zu triangles -> %s\n", n_points,
+                result.shells.size(), result.vertices.size(), result.triangles.size(), s.output.c_str());
+    std::printf("  vertical error E %.6g -> %.6g, %lld steps, %.0f steps/s; %zu boundary edges, %zu non-manifold edges\n",
+                result.initialError(), result.finalError(), static_cast<long long>(result.iterations()), steps_per_second,
+                result.stitch.boundary_edges, result.stitch.non_manifold_edges);
+    std::printf("  time: load %.2f s, cut %.2f s, optimize %.2f s, stitch %.2f s, save %.2f s, total %.2f s\n",
+                load_ms / 1000.0, result.seconds_cutting, result.seconds_optimizing, result.seconds_stitching,
+                save_ms / 1000.0, total.toc() / 1000.0);
+    if (!s.report.empty()) std::printf("  report: %s\n", s.report.c_str());
+  }
+  return 0;
 }
 
 }  // namespace
@@ -274,6 +476,13 @@ int main(int argc, char** argv) {
                 "project onto the plane a*x+b*y+c*z+d=0, the mesh faces (a,b,c) (default: least-squares plane)");
   options.flag("-viewpoint",
                "project along the .pcd VIEWPOINT orientation*(0,0,1), mesh facing the sensor (default: off)");
+  options.value("-cuts", "auto|file",
+                "cut the cloud into height-field sub-domains with half-spaces, optimize each, stitch the shells into one "
+                "mesh: 'auto' chooses the cuts, a file gives one per line as 'a b c d' (a*x+b*y+c*z+d >= 0) or "
+                "'px py pz nx ny nz' (default: none, one height field)");
+  options.value("-budget", "points|area",
+                "with -cuts: split -vertices over the sub-domains by point count or hull area (default points)");
+  options.value("-threads", "N", "with -cuts: sub-domains optimized in parallel, 0 = all cores (default 0)");
   options.flag("-ascii", "write ASCII PLY (default: binary little-endian PLY; ignored for .obj/.vtk)");
   options.value("-report", "file.json", "write the statistics as JSON, atomically (default: no report)");
   options.value("-svg", "file.svg",
@@ -377,6 +586,7 @@ int main(int argc, char** argv) {
     olsa::io::LoadReport load_report;
     double load_ms = 0.0;
     if (!olsa::tools::loadPointsVerbosely(s.input, points, load_report, s.quiet, load_ms)) return 1;
+    if (!s.cuts.empty()) return runCutPipeline(s, points, load_report, load_ms, total);
 
     // --- Project ---
     tt.tic();

@@ -7,5 +7,6 @@
 olsa_add_module(surface
   SOURCES
     src/height_field_reconstruction.cpp
+    src/scan_pipeline.cpp
     src/linear_spline_approximation.cpp
   PUBLIC_DEPS olsa::annealing olsa::topology olsa::io Eigen3::Eigen pcl_common pcl_surface pcl_search pcl_kdtree)

@@ -58,13 +58,14 @@ class JsonObject {
     return out + "\"";
   }
 
- private:
+ /// A value already in JSON (a nested object or array).
   JsonObject& raw(const std::string& key, const std::string& value) {
     if (!body_.empty()) body_ += ",\n";
     body_ += "  " + quote(key) + ": " + value;
     return *this;
   }
 
+ private:
   std::string body_;
 };
 

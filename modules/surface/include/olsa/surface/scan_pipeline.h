@@ -1,0 +1,78 @@
+#pragma once
+// The whole pipeline of the paper on a general cloud: cut (section 2), optimize every sub-domain
+// in parallel (section 3), stitch the shells (section 4). PCL-free interface (Eigen points in
+// double precision); olsa::ScanReconstruction is the PCL face.
+//
+//   cuts: none (one sub-domain, the given plane choice), given half-spaces, or automatic
+//         (topology::chooseCuts);
+//   each sub-domain: its points, projected along its cut's normal (the remainder: its
+//         least-squares plane, normal pointing away from the cloud's centroid), checked for
+//         fold-over unless `force`;
+//   budget: the vertex budget split over the sub-domains (annealing::splitBudget), each share
+//         capped at its distinct sites;
+//   optimize: annealing::approximateAll, sub-domain i with seed + i (thread count free);
+//   stitch: topology::stitchShells, nearest boundary vertices by a FLANN kd-tree.
+//
+// Precision: points are re-centred on the first finite point before anything else.
+
+#include <olsa/annealing/options.h>
+#include <olsa/annealing/parallel.h>
+#include <olsa/surface/height_field_reconstruction.h>
+#include <olsa/topology/automatic_cuts.h>
+#include <olsa/topology/half_space_cuts.h>
+#include <olsa/topology/stitching.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace olsa::surface {
+
+enum class CutMode : std::uint8_t { None, Given, Automatic };
+
+struct ScanOptions {
+  annealing::Options annealing;                 ///< annealing.vertices is the whole model's budget
+  CutMode cut_mode = CutMode::None;
+  std::vector<topology::HalfSpace> cuts;        ///< CutMode::Given, world coordinates
+  topology::AutoCutOptions auto_cuts;           ///< CutMode::Automatic
+  PlaneChoice plane = PlaneChoice::leastSquares();  ///< CutMode::None
+  annealing::BudgetRule budget_rule = annealing::BudgetRule::Points;
+  topology::StitchOptions stitch;
+  bool force = false;       ///< optimize sub-domains that fail the height-field check
+  unsigned threads = 0;     ///< 0: hardware concurrency
+};
+
+/// One optimized sub-domain.
+struct ShellSummary {
+  std::size_t points = 0;
+  std::int32_t vertices = 0;
+  std::size_t triangles = 0;
+  int cut = -1;                        ///< the cut that selected it, -1 for the remainder
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< projection normal (world)
+  double folded_share = 0.0;           ///< height-field check of its projection
+  annealing::Statistics stats;
+};
+
+struct ScanResult {
+  std::vector<Eigen::Vector3d> vertices;       ///< world coordinates, double precision
+  std::vector<topology::Triangle> triangles;   ///< oriented consistently
+  std::vector<topology::HalfSpace> cuts;       ///< the cuts used (world coordinates)
+  std::vector<ShellSummary> shells;
+  topology::StitchResult stitch;               ///< statistics (its triangle list is moved into `triangles`)
+  std::size_t skipped_points = 0;              ///< non-finite input points
+  double seconds_cutting = 0.0, seconds_optimizing = 0.0, seconds_stitching = 0.0;
+  /// Sum over the shells (vertical error, each in its own frame).
+  double initialError() const;
+  double finalError() const;
+  std::int64_t iterations() const;
+  std::int64_t accepted() const;
+};
+
+/// Runs the pipeline. Throws std::invalid_argument ("olsa: ...") on bad input, a sub-domain that
+/// is not a height field (unless force), automatic cutting that gives up, or a budget below the
+/// sub-domains' hull corners.
+ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options);
+
+}  // namespace olsa::surface

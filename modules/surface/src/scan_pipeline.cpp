@@ -1,0 +1,267 @@
+#include <olsa/surface/scan_pipeline.h>
+#include <olsa/topology/height_field_check.h>
+#include <olsa/triangulation/triangulation.h>
+
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace olsa::surface {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// Caps every share at its sub-domain's distinct sites and gives the excess to the others, in
+/// order of their original share (deterministic). Throws if the whole budget cannot be placed.
+void capBudgets(std::vector<std::int32_t>& budgets, const std::vector<std::int32_t>& caps) {
+  std::int64_t excess = 0;
+  for (std::size_t i = 0; i < budgets.size(); ++i)
+    if (budgets[i] > caps[i]) {
+      excess += budgets[i] - caps[i];
+      budgets[i] = caps[i];
+    }
+  std::vector<std::size_t> order(budgets.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return caps[a] - budgets[a] > caps[b] - budgets[b]; });
+  while (excess > 0) {
+    bool placed = false;
+    for (const std::size_t i : order) {
+      if (excess == 0) break;
+      if (budgets[i] < caps[i]) {
+        ++budgets[i];
+        --excess;
+        placed = true;
+      }
+    }
+    if (!placed) throw std::invalid_argument("olsa: vertex budget above the distinct sites of all sub-domains");
+  }
+}
+
+/// Nearest boundary vertex of another shell: FLANN kd-tree over the boundary vertices (float,
+/// pivot-relative), candidates confirmed in double precision.
+class BoundaryIndex {
+ public:
+  BoundaryIndex(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::int32_t>& owner,
+                const std::vector<std::vector<topology::Triangle>>& shells)
+      : vertices_(vertices), owner_(owner) {
+    for (const auto& shell : shells)
+      for (const auto& loop : topology::boundaryLoops(shell))
+        for (const std::int32_t v : loop) boundary_.push_back(v);
+    if (boundary_.empty()) return;
+    pivot_ = vertices[boundary_[0]];
+    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    for (const std::int32_t v : boundary_) {
+      const Eigen::Vector3d p = vertices[v] - pivot_;
+      cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+    }
+    tree_.setSortedResults(true);
+    tree_.setInputCloud(cloud);
+  }
+
+  std::int32_t nearest(std::int32_t vertex, std::int32_t shell) const {
+    if (boundary_.empty()) return -1;
+    const Eigen::Vector3d q = vertices_[vertex] - pivot_;
+    const pcl::PointXYZ query(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()));
+    std::vector<int> found;
+    std::vector<float> distances;
+    for (int k = 16; k / 4 < static_cast<int>(boundary_.size()); k *= 4) {
+      const int want = std::min<int>(k, static_cast<int>(boundary_.size()));
+      tree_.nearestKSearch(query, want, found, distances);
+      std::int32_t best = -1;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (const int f : found) {
+        const std::int32_t v = boundary_[static_cast<std::size_t>(f)];
+        if (owner_[v] == shell) continue;
+        const double d = (vertices_[v] - vertices_[vertex]).squaredNorm();
+        if (d < best_d || (d == best_d && v < best)) {
+          best_d = d;
+          best = v;
+        }
+      }
+      if (best >= 0 || want == static_cast<int>(boundary_.size())) return best;
+    }
+    return -1;
+  }
+
+ private:
+  const std::vector<Eigen::Vector3d>& vertices_;
+  const std::vector<std::int32_t>& owner_;
+  std::vector<std::int32_t> boundary_;
+  Eigen::Vector3d pivot_ = Eigen::Vector3d::Zero();
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
+};
+
+}  // namespace
+
+double ScanResult::initialError() const {
+  double e = 0.0;
+  for (const auto& s : shells) e += s.stats.initial_error;
+  return e;
+}
+double ScanResult::finalError() const {
+  double e = 0.0;
+  for (const auto& s : shells) e += s.stats.final_error;
+  return e;
+}
+std::int64_t ScanResult::iterations() const {
+  std::int64_t n = 0;
+  for (const auto& s : shells) n += s.stats.iterations;
+  return n;
+}
+std::int64_t ScanResult::accepted() const {
+  std::int64_t n = 0;
+  for (const auto& s : shells) n += s.stats.accepted;
+  return n;
+}
+
+ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
+  ScanResult out;
+  auto start = std::chrono::steady_clock::now();
+
+  // Re-centre on the first finite point, in double precision.
+  std::vector<Eigen::Vector3d> local;
+  local.reserve(points.size());
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
+  for (const auto& p : points) {
+    if (!p.allFinite()) {
+      ++out.skipped_points;
+      continue;
+    }
+    if (local.empty()) pivot = p;
+    local.push_back(p - pivot);
+  }
+  if (local.size() < 3)
+    throw std::invalid_argument("olsa: need at least 3 usable points, got " + std::to_string(local.size()));
+
+  // 1. Cuts (pivot-relative: n . (q + pivot) + d = n . q + (d + n . pivot)).
+  std::vector<topology::HalfSpace> cuts;
+  if (options.cut_mode == CutMode::Given) {
+    for (topology::HalfSpace c : options.cuts) {
+      c.offset += c.normal.dot(pivot);
+      cuts.push_back(c);
+    }
+  } else if (options.cut_mode == CutMode::Automatic) {
+    const topology::AutoCutResult chosen = topology::chooseCuts(local, options.auto_cuts);
+    if (!chosen.complete && !options.force)
+      throw std::invalid_argument("olsa: automatic cutting gave up: " + chosen.message + " (-force optimizes anyway)");
+    cuts = chosen.cuts;
+  }
+  for (topology::HalfSpace c : cuts) {
+    c.offset -= c.normal.dot(pivot);
+    out.cuts.push_back(c);
+  }
+  std::vector<topology::SubDomainSelection> selections;
+  if (options.cut_mode == CutMode::None) {
+    topology::SubDomainSelection all;
+    all.indices.resize(local.size());
+    std::iota(all.indices.begin(), all.indices.end(), std::size_t{0});
+    selections.push_back(std::move(all));
+  } else {
+    selections = topology::applyCuts(local, cuts);
+  }
+  const Eigen::Vector3d centre = io::centroid(local);
+
+  // 2. Project every sub-domain; refuse folds unless forced.
+  std::vector<HeightFieldProblem> problems;
+  std::vector<annealing::SubDomain> domains;
+  for (std::size_t s = 0; s < selections.size(); ++s) {
+    const auto& sel = selections[s];
+    std::vector<Eigen::Vector3d> subset;
+    subset.reserve(sel.indices.size());
+    for (const std::size_t i : sel.indices) subset.push_back(local[i]);
+    if (subset.size() < 3) {
+      if (options.force) continue;
+      throw std::invalid_argument("olsa: sub-domain " + std::to_string(s) + " has only " + std::to_string(subset.size()) +
+                                  " points");
+    }
+    PlaneChoice plane = options.plane;
+    if (options.cut_mode != CutMode::None) {
+      if (sel.has_plane) {
+        plane = PlaneChoice::fromNormal(sel.normal);
+      } else {
+        // The remainder: its least-squares normal, pointing away from the cloud's centre.
+        const io::ProjectionFrame f = io::fitLeastSquaresPlane(subset);
+        const Eigen::Vector3d n = f.n.dot(f.origin - centre) >= 0.0 ? f.n : Eigen::Vector3d(-f.n);
+        plane = PlaneChoice::fromNormal(n);
+      }
+    }
+    HeightFieldProblem problem = projectHeightField(subset, plane);
+    problem.pivot += pivot;
+    ShellSummary summary;
+    summary.points = subset.size();
+    summary.cut = sel.cut;
+    summary.normal = problem.local_frame.n;
+    summary.folded_share = topology::checkHeightField(problem.domain).foldedShare();
+    if (!options.force) {
+      try {
+        requireHeightField(problem, topology::kMaxFoldedShare);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string(e.what()) + " [sub-domain " + std::to_string(s) + " of " +
+                                    std::to_string(selections.size()) + "]");
+      }
+    }
+    domains.push_back(problem.domain);
+    problems.push_back(std::move(problem));
+    out.shells.push_back(summary);
+  }
+  out.seconds_cutting = secondsSince(start);
+
+  // 3. Budgets, capped at the distinct sites; optimize in parallel.
+  start = std::chrono::steady_clock::now();
+  std::vector<std::int32_t> budgets = annealing::splitBudget(domains, options.annealing.vertices, options.budget_rule);
+  std::vector<std::int32_t> caps;
+  for (const auto& d : domains) {
+    std::size_t distinct = 0;
+    (void)triangulation::strictConvexHull(d.sites, &distinct);
+    caps.push_back(static_cast<std::int32_t>(std::min<std::size_t>(distinct, std::numeric_limits<std::int32_t>::max())));
+  }
+  capBudgets(budgets, caps);
+  std::vector<annealing::Result> results = annealing::approximateAll(domains, options.annealing, budgets, options.threads);
+  out.seconds_optimizing = secondsSince(start);
+
+  // 4. Shells in world coordinates, then stitched.
+  start = std::chrono::steady_clock::now();
+  std::vector<std::vector<topology::Triangle>> shells;
+  std::vector<std::int32_t> owner;
+  for (std::size_t s = 0; s < results.size(); ++s) {
+    HeightFieldResult shell = toHeightFieldResult(problems[s], std::move(results[s]));
+    const auto base = static_cast<std::int32_t>(out.vertices.size());
+    out.shells[s].vertices = static_cast<std::int32_t>(shell.vertices.size());
+    out.shells[s].triangles = shell.triangles.size();
+    out.shells[s].stats = shell.result.stats;
+    out.vertices.insert(out.vertices.end(), shell.vertices.begin(), shell.vertices.end());
+    owner.insert(owner.end(), shell.vertices.size(), static_cast<std::int32_t>(s));
+    std::vector<topology::Triangle> tris;
+    tris.reserve(shell.triangles.size());
+    for (const auto& t : shell.triangles) tris.push_back({t[0] + base, t[1] + base, t[2] + base});
+    shells.push_back(std::move(tris));
+  }
+  if (shells.size() == 1) {
+    out.triangles = shells[0];
+    out.stitch.shell_triangles = out.triangles.size();
+    out.stitch.components = 1;
+    out.stitch.boundary_edges = topology::countEdges(out.triangles).boundary;
+  } else {
+    const BoundaryIndex index(out.vertices, owner, shells);
+    out.stitch = topology::stitchShells(
+        out.vertices, shells, [&index](std::int32_t v, std::int32_t s) { return index.nearest(v, s); }, options.stitch);
+    out.triangles = std::move(out.stitch.triangles);
+    out.stitch.triangles.clear();
+  }
+  out.seconds_stitching = secondsSince(start);
+  return out;
+}
+
+}  // namespace olsa::surface

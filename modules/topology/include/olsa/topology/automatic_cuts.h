@@ -1,0 +1,45 @@
+#pragma once
+// Automatic cutting (`-cuts auto`): the half-spaces of paper section 2 chosen without a person.
+//
+// Greedy, in the paper's own model (cuts applied in order, each splitting what is left):
+//   while what is left is not a height field over its least-squares plane,
+//     for each candidate direction n (the 26 directions of a cube in the principal frame of what
+//     is left), find by bisection the largest cap {x : n . x >= c} whose points pass the
+//     height-field check projected along n;
+//     cut off the largest of these caps (ties: the first direction).
+// Every cap passes the check over its own cut plane by construction, so every sub-domain of
+// applyCuts(points, cuts) is a height field under the same check. The result is deterministic.
+
+#include <olsa/topology/half_space_cuts.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace olsa::topology {
+
+struct AutoCutOptions {
+  double max_folded_share = 0.05;  ///< stricter than a single scan's limit: caps of closed objects are steep at the rim
+  double spread_cells = 5.0;       ///< checkHeightField's fold threshold
+  std::size_t min_points = 20;     ///< a cap must have at least this many points to count as progress
+  int max_cuts = 64;
+  int bisection_steps = 10;
+};
+
+struct AutoCutResult {
+  std::vector<HalfSpace> cuts;
+  bool complete = false;        ///< every sub-domain passes the check (false: gave up, see message)
+  std::string message;          ///< why it gave up
+};
+
+/// Chooses cuts for `points` (finite; re-centre UTM-sized coordinates before calling).
+AutoCutResult chooseCuts(const std::vector<Eigen::Vector3d>& points, const AutoCutOptions& options = {});
+
+/// Whether the points with these indices are a height field projected along `normal`
+/// (least-squares plane if `normal` is zero), by checkHeightField.
+bool isHeightFieldAlong(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices,
+                        const Eigen::Vector3d& normal, const AutoCutOptions& options);
+
+}  // namespace olsa::topology

@@ -1,0 +1,93 @@
+#pragma once
+// Stitching the shells of the sub-domains into one model (paper, section 4).
+//
+// Each shell is the triangulated height field of one sub-domain: a disk whose boundary is the
+// convex hull of its projection, mapped back to 3D. The paper joins two shells with fill-the-gap
+// triangles: every boundary vertex is matched to the closest boundary vertex of the other shell,
+// duplicate matches are merged, and the strip between the two boundaries is triangulated along
+// the matches. We keep that construction and make it safe for any number of shells:
+//
+//  1. rungs: each boundary vertex is joined to its nearest boundary vertex on another shell
+//     (the caller supplies the query: a FLANN kd-tree in the PCL layer, brute force in tests);
+//  2. per pair of boundary loops the rungs are made non-crossing (the longest sequence that is
+//     monotone along both loops), and the strip between consecutive rungs is triangulated by
+//     advancing along the loop whose new diagonal is shorter (one triangle per boundary edge);
+//  3. no edge may get a third triangle: a fill triangle that would create one is skipped;
+//  4. the whole model is oriented consistently (breadth-first over manifold edges), each closed
+//     component outward (positive signed volume), each open one as most of its shell area was;
+//  5. the gaps left where three shells meet, or where a strip was cut short, are boundary loops
+//     that run through two or more shells; loops of at most `max_hole_edges` edges are closed by
+//     ear clipping (shortest diagonal first, never creating an edge that already exists). A loop
+//     that stays inside one shell's boundary, or is longer, is a hole of the data and stays open.
+//
+// The vertex positions are only read (distances, orientation); nothing moves: the optimized
+// shells stay exactly as annealed.
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace olsa::topology {
+
+using Triangle = std::array<std::int32_t, 3>;
+
+/// The boundary loops of a triangle set: each loop follows the boundary edges in the direction
+/// they have in their triangle (so a counter-clockwise disk gives a counter-clockwise loop).
+/// Edges in more than two triangles are not boundary edges. At a vertex where several loops
+/// touch, the loops are separated deterministically.
+std::vector<std::vector<std::int32_t>> boundaryLoops(const std::vector<Triangle>& triangles);
+
+/// For a boundary vertex `vertex` of shell `shell`, the nearest boundary vertex of any other
+/// shell (-1 if there is none).
+using NearestBoundaryVertex = std::function<std::int32_t(std::int32_t vertex, std::int32_t shell)>;
+
+/// The brute-force NearestBoundaryVertex over the shells' boundary vertices (tests, tiny inputs).
+NearestBoundaryVertex bruteForceNearest(const std::vector<Eigen::Vector3d>& vertices,
+                                        const std::vector<std::vector<Triangle>>& shells);
+
+struct StitchOptions {
+  std::int32_t max_hole_edges = 48;  ///< gaps between shells up to this many edges are closed
+  std::int32_t max_rung_gap = 12;    ///< boundary edges between two consecutive rungs of one strip
+};
+
+struct StitchResult {
+  std::vector<Triangle> triangles;   ///< the shells' triangles, then the fill-the-gap triangles, oriented
+  std::size_t shell_triangles = 0;
+  std::size_t strip_triangles = 0;   ///< fill-the-gap triangles along matched boundaries
+  std::size_t hole_triangles = 0;    ///< triangles closing gaps between three or more shells
+  std::size_t skipped_triangles = 0; ///< fill triangles refused because an edge would get a third triangle
+  std::size_t boundary_edges = 0;    ///< left open (holes of the data)
+  std::size_t non_manifold_edges = 0;
+  std::size_t flipped_triangles = 0; ///< triangles whose orientation was reversed
+  std::size_t orientation_conflicts = 0;  ///< manifold edges used twice in one direction after orienting
+  std::size_t components = 0;        ///< connected components (over manifold edges)
+};
+
+/// Stitches the shells (triangles over indices into `vertices`; the shells share no vertex).
+/// Throws std::invalid_argument for an index out of range or a vertex used by two shells.
+StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::vector<Triangle>>& shells,
+                          const NearestBoundaryVertex& nearest, const StitchOptions& options = {});
+
+/// Orients every connected component (over edges in exactly two triangles) consistently and
+/// returns the number of flipped triangles; `conflicts` gets the edges that stay inconsistent
+/// (non-orientable input). Closed components are made outward (positive signed volume); open
+/// ones keep the orientation of the larger part of their area (weights: `keep_weight`, per
+/// triangle, 0 for triangles that should not vote; empty = all vote with their area).
+std::size_t orientConsistently(const std::vector<Eigen::Vector3d>& vertices, std::vector<Triangle>& triangles,
+                               const std::vector<double>& keep_weight, std::size_t* conflicts = nullptr,
+                               std::size_t* components = nullptr);
+
+/// Edges in one triangle (boundary) and in more than two (non-manifold) of a triangle set.
+struct EdgeCounts {
+  std::size_t edges = 0;
+  std::size_t boundary = 0;
+  std::size_t non_manifold = 0;
+  std::size_t inconsistent = 0;  ///< edges used twice in the same direction
+};
+EdgeCounts countEdges(const std::vector<Triangle>& triangles);
+
+}  // namespace olsa::topology

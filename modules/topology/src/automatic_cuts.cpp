@@ -1,0 +1,145 @@
+#include <olsa/topology/automatic_cuts.h>
+#include <olsa/topology/height_field_check.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace olsa::topology {
+
+namespace {
+
+/// Any unit vector orthogonal to n, deterministic.
+Eigen::Vector3d orthogonal(const Eigen::Vector3d& n) {
+  const Eigen::Vector3d a = std::abs(n.x()) <= std::abs(n.y()) && std::abs(n.x()) <= std::abs(n.z()) ? Eigen::Vector3d::UnitX()
+                            : std::abs(n.y()) <= std::abs(n.z())                                   ? Eigen::Vector3d::UnitY()
+                                                                                                    : Eigen::Vector3d::UnitZ();
+  return n.cross(a).normalized();
+}
+
+Eigen::Vector3d centroidOf(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const std::size_t i : indices) c += points[i];
+  return indices.empty() ? c : c / static_cast<double>(indices.size());
+}
+
+/// Principal axes (columns, largest variance first).
+Eigen::Matrix3d principalAxes(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices) {
+  const Eigen::Vector3d c = centroidOf(points, indices);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const std::size_t i : indices) {
+    const Eigen::Vector3d d = points[i] - c;
+    cov += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  Eigen::Matrix3d axes;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Vector3d a = eig.eigenvectors().col(2 - k);
+    // Deterministic sign: largest component positive.
+    int big = 0;
+    for (int j = 1; j < 3; ++j)
+      if (std::abs(a[j]) > std::abs(a[big])) big = j;
+    if (a[big] < 0) a = -a;
+    axes.col(k) = a;
+  }
+  return axes;
+}
+
+annealing::SubDomain project(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices,
+                             std::size_t count, const Eigen::Vector3d& n, const Eigen::Vector3d& origin) {
+  const Eigen::Vector3d u = orthogonal(n), v = n.cross(u);
+  annealing::SubDomain d;
+  d.sites.reserve(count);
+  d.heights.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const Eigen::Vector3d p = points[indices[k]] - origin;
+    d.sites.push_back({p.dot(u), p.dot(v)});
+    d.heights.push_back(p.dot(n));
+  }
+  return d;
+}
+
+bool passes(const annealing::SubDomain& d, const AutoCutOptions& options) {
+  return checkHeightField(d, options.spread_cells).isHeightField(options.max_folded_share);
+}
+
+}  // namespace
+
+bool isHeightFieldAlong(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices,
+                        const Eigen::Vector3d& normal, const AutoCutOptions& options) {
+  if (indices.size() < 3) return false;
+  const Eigen::Vector3d n = normal.squaredNorm() > 0 ? normal.normalized() : Eigen::Vector3d(principalAxes(points, indices).col(2));
+  return passes(project(points, indices, indices.size(), n, centroidOf(points, indices)), options);
+}
+
+AutoCutResult chooseCuts(const std::vector<Eigen::Vector3d>& points, const AutoCutOptions& options) {
+  AutoCutResult result;
+  std::vector<std::size_t> rest(points.size());
+  std::iota(rest.begin(), rest.end(), std::size_t{0});
+  std::vector<std::size_t> order;
+  std::vector<double> level;
+  while (true) {
+    if (rest.size() < 3 || isHeightFieldAlong(points, rest, Eigen::Vector3d::Zero(), options)) {
+      result.complete = true;
+      return result;
+    }
+    if (static_cast<int>(result.cuts.size()) >= options.max_cuts) {
+      result.message = "no height-field decomposition within " + std::to_string(options.max_cuts) + " cuts (" +
+                       std::to_string(rest.size()) + " points left)";
+      return result;
+    }
+    const Eigen::Matrix3d axes = principalAxes(points, rest);
+    const Eigen::Vector3d origin = centroidOf(points, rest);
+    std::size_t best_count = 0;
+    Eigen::Vector3d best_n = Eigen::Vector3d::UnitZ();
+    double best_offset = 0.0;
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j)
+        for (int k = -1; k <= 1; ++k) {
+          if (i == 0 && j == 0 && k == 0) continue;
+          const Eigen::Vector3d n = (axes * Eigen::Vector3d(i, j, k)).normalized();
+          // Points by decreasing height along n.
+          order = rest;
+          level.resize(points.size());
+          for (const std::size_t p : rest) level[p] = (points[p] - origin).dot(n);
+          std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            return level[a] > level[b] || (level[a] == level[b] && a < b);
+          });
+          // Largest cap that passes: bisection on the number of points (a cap is a prefix).
+          std::size_t lo = 0, hi = order.size();
+          if (passes(project(points, order, hi, n, origin), options)) {
+            lo = hi;
+          } else {
+            for (int step = 0; step < options.bisection_steps && hi - lo > 1; ++step) {
+              const std::size_t mid = lo + (hi - lo) / 2;
+              (mid >= 3 && passes(project(points, order, mid, n, origin), options) ? lo : hi) = mid;
+            }
+          }
+          // Never split points of equal height: move the cap's end to a gap in the levels.
+          while (lo > 0 && lo < order.size() && level[order[lo - 1]] == level[order[lo]]) --lo;
+          if (lo <= best_count) continue;
+          best_count = lo;
+          best_n = n;
+          const double below = lo < order.size() ? level[order[lo]] : level[order[lo - 1]] - 1.0;
+          best_offset = -(0.5 * (level[order[lo - 1]] + below) + n.dot(origin));
+        }
+    if (best_count < options.min_points) {
+      result.message = "no cap of at least " + std::to_string(options.min_points) +
+                       " points is a height field (" + std::to_string(rest.size()) + " points left)";
+      return result;
+    }
+    HalfSpace cut;
+    cut.normal = best_n;
+    cut.offset = best_offset;
+    result.cuts.push_back(cut);
+    std::vector<std::size_t> remaining;
+    for (const std::size_t p : rest)
+      if (!cut.contains(points[p])) remaining.push_back(p);
+    rest.swap(remaining);
+  }
+}
+
+}  // namespace olsa::topology

@@ -1,0 +1,446 @@
+#include <olsa/topology/stitching.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+namespace olsa::topology {
+
+namespace {
+
+std::uint64_t edgeKey(std::int32_t a, std::int32_t b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+std::uint64_t directedKey(std::int32_t a, std::int32_t b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+
+/// Undirected edge -> number of triangles.
+class EdgeTable {
+ public:
+  explicit EdgeTable(const std::vector<Triangle>& triangles) {
+    counts_.reserve(triangles.size() * 2);
+    for (const auto& t : triangles) add(t);
+  }
+  void add(const Triangle& t) {
+    for (int k = 0; k < 3; ++k) ++counts_[edgeKey(t[k], t[(k + 1) % 3])];
+  }
+  int count(std::int32_t a, std::int32_t b) const {
+    const auto it = counts_.find(edgeKey(a, b));
+    return it == counts_.end() ? 0 : it->second;
+  }
+  /// Whether adding t keeps every edge in at most two triangles.
+  bool fits(const Triangle& t) const {
+    for (int k = 0; k < 3; ++k)
+      if (count(t[k], t[(k + 1) % 3]) >= 2) return false;
+    return true;
+  }
+
+ private:
+  std::unordered_map<std::uint64_t, int> counts_;
+};
+
+double length(const std::vector<Eigen::Vector3d>& v, std::int32_t a, std::int32_t b) { return (v[a] - v[b]).norm(); }
+
+/// A boundary loop of one shell and where its vertices are.
+struct Loop {
+  std::vector<std::int32_t> vertices;
+  std::int32_t shell = -1;
+};
+
+/// The strip between loops A and B along their rungs (positions pa in A, pb in B).
+class StripTiler {
+ public:
+  StripTiler(const std::vector<Eigen::Vector3d>& vertices, EdgeTable& edges, std::vector<Triangle>& out,
+             std::size_t& skipped, std::int32_t max_gap)
+      : vertices_(vertices), edges_(edges), out_(out), skipped_(skipped), max_gap_(max_gap) {}
+
+  std::size_t tile(const Loop& a, const Loop& b, std::vector<std::pair<std::int32_t, std::int32_t>> rungs) {
+    const auto na = static_cast<std::int32_t>(a.vertices.size());
+    const auto nb = static_cast<std::int32_t>(b.vertices.size());
+    std::sort(rungs.begin(), rungs.end());
+    rungs.erase(std::unique(rungs.begin(), rungs.end()), rungs.end());
+    if (rungs.empty()) return 0;
+    // Which way B runs while A advances: the majority of consecutive rungs decides.
+    std::int64_t forward = 0, backward = 0;
+    for (std::size_t i = 0; i < rungs.size(); ++i) {
+      const auto& r1 = rungs[i];
+      const auto& r2 = rungs[(i + 1) % rungs.size()];
+      const std::int32_t db = ((r2.second - r1.second) % nb + nb) % nb;
+      if (db == 0) continue;
+      (2 * db <= nb ? forward : backward) += 1;
+    }
+    const bool reversed = backward > forward;
+    if (reversed)
+      for (auto& r : rungs) r.second = (nb - r.second) % nb;
+    auto vertexA = [&](std::int64_t k) { return a.vertices[static_cast<std::size_t>(k % na)]; };
+    auto vertexB = [&](std::int64_t k) {
+      const std::int64_t m = k % nb;
+      return b.vertices[static_cast<std::size_t>(reversed ? (nb - m) % nb : m)];
+    };
+    // The longest chain of rungs monotone along both loops, over a few starting rungs.
+    const std::size_t r = rungs.size();
+    const std::size_t tries = std::min<std::size_t>(r, 16);
+    std::vector<std::pair<std::int64_t, std::int64_t>> best;
+    for (std::size_t t = 0; t < tries; ++t) {
+      const std::size_t s = t * r / tries;
+      std::vector<std::pair<std::int64_t, std::int64_t>> seq;  // unwrapped (ua, ub) from rung s
+      seq.reserve(r);
+      for (std::size_t k = 0; k < r; ++k) {
+        const auto& q = rungs[(s + k) % r];
+        seq.push_back({((q.first - rungs[s].first) % na + na) % na, ((q.second - rungs[s].second) % nb + nb) % nb});
+      }
+      // Longest non-decreasing subsequence in ub (ua is already non-decreasing).
+      std::vector<std::int64_t> tails;
+      std::vector<std::size_t> tail_index, parent(r, r);
+      for (std::size_t k = 0; k < r; ++k) {
+        const auto it = std::upper_bound(tails.begin(), tails.end(), seq[k].second);
+        const auto pos = static_cast<std::size_t>(it - tails.begin());
+        if (it == tails.end()) {
+          tails.push_back(seq[k].second);
+          tail_index.push_back(k);
+        } else {
+          *it = seq[k].second;
+          tail_index[pos] = k;
+        }
+        parent[k] = pos > 0 ? tail_index[pos - 1] : r;
+      }
+      if (tails.size() <= best.size()) continue;
+      std::vector<std::pair<std::int64_t, std::int64_t>> chain;
+      for (std::size_t k = tail_index.back(); k != r; k = parent[k]) chain.push_back(seq[k]);
+      std::reverse(chain.begin(), chain.end());
+      // Back to absolute (unwrapped from position 0 of the start rung).
+      for (auto& c : chain) {
+        c.first += rungs[s].first;
+        c.second += rungs[s].second;
+      }
+      best = std::move(chain);
+    }
+    // Tile between consecutive rungs, and across the wrap when the chain goes all the way round.
+    std::size_t added = 0;
+    const std::size_t m = best.size();
+    for (std::size_t k = 0; k + 1 < m + (m >= 2 ? 1 : 0); ++k) {
+      auto from = best[k];
+      auto to = best[(k + 1) % m];
+      if (k + 1 == m) {
+        to.first += na;
+        to.second += nb;
+      }
+      const std::int64_t da = to.first - from.first, db = to.second - from.second;
+      if (da < 0 || db < 0 || da + db == 0 || da > max_gap_ || db > max_gap_) continue;
+      if (da >= na || db >= nb) continue;  // a whole loop between two rungs: not a strip
+      added += tileSegment(from, to, vertexA, vertexB);
+    }
+    return added;
+  }
+
+ private:
+  template <class VA, class VB>
+  std::size_t tileSegment(std::pair<std::int64_t, std::int64_t> from, std::pair<std::int64_t, std::int64_t> to,
+                          const VA& vertexA, const VB& vertexB) {
+    std::size_t added = 0;
+    std::int64_t i = from.first, j = from.second;
+    while (i < to.first || j < to.second) {
+      bool advance_a = i < to.first;
+      if (advance_a && j < to.second) {
+        // Advance along the loop whose new diagonal is shorter.
+        advance_a = length(vertices_, vertexA(i + 1), vertexB(j)) <= length(vertices_, vertexA(i), vertexB(j + 1));
+      }
+      // A's boundary edge runs A(i) -> A(i+1) in its shell, so the fill triangle uses it backwards.
+      const Triangle t = advance_a ? Triangle{vertexA(i + 1), vertexA(i), vertexB(j)}
+                                   : Triangle{vertexB(j), vertexA(i), vertexB(j + 1)};
+      const std::int32_t e0 = advance_a ? vertexA(i) : vertexB(j);
+      const std::int32_t e1 = advance_a ? vertexA(i + 1) : vertexB(j + 1);
+      if (edges_.count(e0, e1) != 1 || !edges_.fits(t)) {
+        ++skipped_;
+        break;
+      }
+      edges_.add(t);
+      out_.push_back(t);
+      ++added;
+      (advance_a ? i : j) += 1;
+    }
+    return added;
+  }
+
+  const std::vector<Eigen::Vector3d>& vertices_;
+  EdgeTable& edges_;
+  std::vector<Triangle>& out_;
+  std::size_t& skipped_;
+  std::int32_t max_gap_;
+};
+
+/// Closes one boundary loop by ear clipping: the shortest new diagonal first, never an edge that
+/// exists already. Returns the triangles added (none if the loop cannot be closed that way).
+std::vector<Triangle> clipEars(const std::vector<Eigen::Vector3d>& vertices, std::vector<std::int32_t> loop,
+                               EdgeTable& edges) {
+  std::vector<Triangle> added;
+  EdgeTable local = edges;  // committed only when the whole loop closes
+  while (loop.size() > 3) {
+    const std::size_t n = loop.size();
+    std::size_t best = n;
+    double best_length = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int32_t prev = loop[(i + n - 1) % n], next = loop[(i + 1) % n];
+      if (prev == next || local.count(prev, next) != 0) continue;
+      const double l = length(vertices, prev, next);
+      if (l < best_length) {
+        best_length = l;
+        best = i;
+      }
+    }
+    if (best == n) return {};
+    const std::int32_t prev = loop[(best + n - 1) % n], next = loop[(best + 1) % n];
+    const Triangle t{next, loop[best], prev};
+    local.add(t);
+    added.push_back(t);
+    loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  if (loop.size() == 3) {
+    const Triangle t{loop[2], loop[1], loop[0]};
+    if (loop[0] == loop[1] || loop[1] == loop[2] || loop[0] == loop[2]) return {};
+    for (int k = 0; k < 3; ++k)
+      if (local.count(t[k], t[(k + 1) % 3]) != 1) return {};
+    local.add(t);
+    added.push_back(t);
+  }
+  edges = std::move(local);
+  return added;
+}
+
+}  // namespace
+
+EdgeCounts countEdges(const std::vector<Triangle>& triangles) {
+  std::unordered_map<std::uint64_t, int> undirected, directed;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      ++undirected[edgeKey(t[k], t[(k + 1) % 3])];
+      ++directed[directedKey(t[k], t[(k + 1) % 3])];
+    }
+  EdgeCounts c;
+  c.edges = undirected.size();
+  for (const auto& [key, n] : undirected) {
+    if (n == 1) ++c.boundary;
+    if (n > 2) ++c.non_manifold;
+  }
+  for (const auto& [key, n] : directed)
+    if (n > 1) ++c.inconsistent;
+  return c;
+}
+
+std::vector<std::vector<std::int32_t>> boundaryLoops(const std::vector<Triangle>& triangles) {
+  std::unordered_map<std::uint64_t, int> undirected;
+  undirected.reserve(triangles.size() * 2);
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) ++undirected[edgeKey(t[k], t[(k + 1) % 3])];
+  // Boundary edges in triangle order, and the outgoing ones of each vertex.
+  std::vector<std::pair<std::int32_t, std::int32_t>> edges;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k)
+      if (undirected[edgeKey(t[k], t[(k + 1) % 3])] == 1) edges.push_back({t[k], t[(k + 1) % 3]});
+  std::unordered_map<std::int32_t, std::vector<std::size_t>> outgoing;
+  for (std::size_t e = 0; e < edges.size(); ++e) outgoing[edges[e].first].push_back(e);
+  std::vector<char> used(edges.size(), 0);
+  std::vector<std::vector<std::int32_t>> loops;
+  for (std::size_t first = 0; first < edges.size(); ++first) {
+    if (used[first]) continue;
+    std::vector<std::int32_t> loop;
+    std::size_t e = first;
+    const std::int32_t start = edges[first].first;
+    while (true) {
+      used[e] = 1;
+      loop.push_back(edges[e].first);
+      const std::int32_t to = edges[e].second;
+      if (to == start) break;
+      std::size_t next = edges.size();
+      for (const std::size_t candidate : outgoing[to])
+        if (!used[candidate]) {
+          next = candidate;
+          break;
+        }
+      if (next == edges.size()) break;  // inconsistent orientation: an open chain
+      e = next;
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+NearestBoundaryVertex bruteForceNearest(const std::vector<Eigen::Vector3d>& vertices,
+                                        const std::vector<std::vector<Triangle>>& shells) {
+  std::vector<std::pair<std::int32_t, std::int32_t>> boundary;  // vertex, shell
+  for (std::size_t s = 0; s < shells.size(); ++s)
+    for (const auto& loop : boundaryLoops(shells[s]))
+      for (const std::int32_t v : loop) boundary.push_back({v, static_cast<std::int32_t>(s)});
+  return [&vertices, boundary](std::int32_t vertex, std::int32_t shell) {
+    std::int32_t best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (const auto& [v, s] : boundary) {
+      if (s == shell) continue;
+      const double d = (vertices[v] - vertices[vertex]).squaredNorm();
+      if (d < best_d) {
+        best_d = d;
+        best = v;
+      }
+    }
+    return best;
+  };
+}
+
+std::size_t orientConsistently(const std::vector<Eigen::Vector3d>& vertices, std::vector<Triangle>& triangles,
+                               const std::vector<double>& keep_weight, std::size_t* conflicts, std::size_t* components) {
+  const std::size_t n = triangles.size();
+  const std::vector<Triangle> original = triangles;
+  // Edge -> the triangles that use it (only edges with exactly two matter).
+  std::unordered_map<std::uint64_t, std::vector<std::int32_t>> users;
+  users.reserve(n * 2);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) users[edgeKey(triangles[i][k], triangles[i][(k + 1) % 3])].push_back(static_cast<std::int32_t>(i));
+  auto hasDirected = [&](const Triangle& t, std::int32_t a, std::int32_t b) {
+    for (int k = 0; k < 3; ++k)
+      if (t[k] == a && t[(k + 1) % 3] == b) return true;
+    return false;
+  };
+  std::vector<std::int32_t> component(n, -1);
+  std::size_t conflict_count = 0, flipped = 0;
+  std::int32_t count = 0;
+  std::vector<std::int32_t> queue;
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (component[seed] >= 0) continue;
+    const std::int32_t c = count++;
+    queue.assign(1, static_cast<std::int32_t>(seed));
+    component[seed] = c;
+    bool closed = true;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const Triangle t = triangles[static_cast<std::size_t>(queue[head])];
+      for (int k = 0; k < 3; ++k) {
+        const std::int32_t a = t[k], b = t[(k + 1) % 3];
+        const auto& list = users[edgeKey(a, b)];
+        if (list.size() != 2) {
+          closed = false;
+          continue;
+        }
+        const std::int32_t other = list[0] == queue[head] ? list[1] : list[0];
+        Triangle& o = triangles[static_cast<std::size_t>(other)];
+        if (component[static_cast<std::size_t>(other)] < 0) {
+          if (hasDirected(o, a, b)) std::swap(o[1], o[2]);
+          component[static_cast<std::size_t>(other)] = c;
+          queue.push_back(other);
+        } else if (hasDirected(o, a, b)) {
+          ++conflict_count;
+        }
+      }
+    }
+    // Which way round: outward for a closed component, else the weighted majority of the originals.
+    double vote = 0.0;
+    if (closed) {
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for (const std::int32_t i : queue) centre += vertices[triangles[i][0]];
+      centre /= static_cast<double>(queue.size());
+      for (const std::int32_t i : queue) {
+        const Triangle& t = triangles[i];
+        vote += (vertices[t[0]] - centre).dot((vertices[t[1]] - centre).cross(vertices[t[2]] - centre));
+      }
+    } else {
+      for (const std::int32_t i : queue) {
+        const Triangle& t = triangles[i];
+        const double area = 0.5 * (vertices[t[1]] - vertices[t[0]]).cross(vertices[t[2]] - vertices[t[0]]).norm();
+        const double w = keep_weight.empty() ? area : keep_weight[static_cast<std::size_t>(i)];
+        vote += hasDirected(original[i], t[0], t[1]) ? w : -w;
+      }
+    }
+    if (vote < 0.0)
+      for (const std::int32_t i : queue) std::swap(triangles[i][1], triangles[i][2]);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!hasDirected(original[i], triangles[i][0], triangles[i][1])) ++flipped;
+  if (conflicts) *conflicts = conflict_count / 2;
+  if (components) *components = static_cast<std::size_t>(count);
+  return flipped;
+}
+
+StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::vector<Triangle>>& shells,
+                          const NearestBoundaryVertex& nearest, const StitchOptions& options) {
+  StitchResult result;
+  std::vector<std::int32_t> owner(vertices.size(), -1);
+  for (std::size_t s = 0; s < shells.size(); ++s)
+    for (const auto& t : shells[s])
+      for (const std::int32_t v : t) {
+        if (v < 0 || static_cast<std::size_t>(v) >= vertices.size())
+          throw std::invalid_argument("olsa: stitching: vertex index " + std::to_string(v) + " out of range");
+        if (owner[v] >= 0 && owner[v] != static_cast<std::int32_t>(s))
+          throw std::invalid_argument("olsa: stitching: vertex " + std::to_string(v) + " belongs to two shells");
+        owner[v] = static_cast<std::int32_t>(s);
+      }
+  for (const auto& shell : shells) result.triangles.insert(result.triangles.end(), shell.begin(), shell.end());
+  result.shell_triangles = result.triangles.size();
+  EdgeTable edges(result.triangles);
+
+  // 1. The shells' boundary loops and where each boundary vertex sits in them.
+  std::vector<Loop> loops;
+  std::unordered_map<std::int32_t, std::pair<std::int32_t, std::int32_t>> where;  // vertex -> (loop, position)
+  for (std::size_t s = 0; s < shells.size(); ++s)
+    for (auto& l : boundaryLoops(shells[s])) {
+      const auto id = static_cast<std::int32_t>(loops.size());
+      for (std::size_t p = 0; p < l.size(); ++p) where[l[p]] = {id, static_cast<std::int32_t>(p)};
+      loops.push_back({std::move(l), static_cast<std::int32_t>(s)});
+    }
+  // 2. Rungs: every boundary vertex to its nearest boundary vertex on another shell, grouped by
+  //    pair of loops (ordered map: deterministic order).
+  std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::pair<std::int32_t, std::int32_t>>> strips;
+  for (const auto& loop : loops)
+    for (const std::int32_t v : loop.vertices) {
+      const std::int32_t w = nearest(v, loop.shell);
+      const auto it = where.find(w);
+      if (w < 0 || it == where.end() || owner[w] == loop.shell) continue;
+      auto pv = where[v], pw = it->second;
+      if (pv.first > pw.first) std::swap(pv, pw);
+      strips[{pv.first, pw.first}].push_back({pv.second, pw.second});
+    }
+  // 3. Strips, the pairs with most rungs first.
+  std::vector<std::pair<std::size_t, std::pair<std::int32_t, std::int32_t>>> order;
+  for (const auto& [key, rungs] : strips) order.push_back({rungs.size(), key});
+  std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  StripTiler tiler(vertices, edges, result.triangles, result.skipped_triangles, options.max_rung_gap);
+  for (const auto& [size, key] : order)
+    result.strip_triangles += tiler.tile(loops[key.first], loops[key.second], strips[key]);
+
+  // 4. One orientation for everything; the shells vote with their area, fill triangles do not.
+  std::vector<double> weight(result.triangles.size(), 0.0);
+  for (std::size_t i = 0; i < result.shell_triangles; ++i) {
+    const Triangle& t = result.triangles[i];
+    weight[i] = 0.5 * (vertices[t[1]] - vertices[t[0]]).cross(vertices[t[2]] - vertices[t[0]]).norm();
+  }
+  result.flipped_triangles = orientConsistently(vertices, result.triangles, weight);
+
+  // 5. Close the gaps between shells: short boundary loops through at least two shells.
+  EdgeTable oriented(result.triangles);
+  for (const auto& loop : boundaryLoops(result.triangles)) {
+    if (loop.size() < 3 || loop.size() > static_cast<std::size_t>(options.max_hole_edges)) continue;
+    bool several = false;
+    for (const std::int32_t v : loop) several = several || owner[v] != owner[loop[0]];
+    if (!several) continue;
+    const auto added = clipEars(vertices, loop, oriented);
+    result.hole_triangles += added.size();
+    result.triangles.insert(result.triangles.end(), added.begin(), added.end());
+  }
+  // Orientation once more: a closed model may only now be closed (outward by volume).
+  std::vector<double> weight_all(result.triangles.size(), 0.0);
+  std::copy(weight.begin(), weight.end(), weight_all.begin());
+  result.flipped_triangles = orientConsistently(vertices, result.triangles, weight_all, &result.orientation_conflicts,
+                                                &result.components);
+  const EdgeCounts counts = countEdges(result.triangles);
+  result.boundary_edges = counts.boundary;
+  result.non_manifold_edges = counts.non_manifold;
+  return result;
+}
+
+}  // namespace olsa::topology
