@@ -305,9 +305,10 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
     print_info(" ms]\n");
     for (std::size_t i = 0; i < result.shells.size(); ++i) {
       const auto& sh = result.shells[i];
-      std::printf("  sub-domain %zu: %zu points, %d vertices, cut %d, n = (%.3f, %.3f, %.3f), folded %.1f%%, E %.4g -> %.4g\n", i,
-                  sh.points, sh.vertices, sh.cut, sh.normal.x() + 0.0, sh.normal.y() + 0.0, sh.normal.z() + 0.0,
-                  100.0 * sh.folded_share, sh.stats.initial_error, sh.stats.final_error);
+      std::printf("  sub-domain %zu: %zu points, %d vertices, cut %d, n = (%.3f, %.3f, %.3f), folded %.1f%%, E %.4g -> %.4g, "
+                  "%zu empty hull triangles trimmed\n", i, sh.points, sh.vertices, sh.cut, sh.normal.x() + 0.0,
+                  sh.normal.y() + 0.0, sh.normal.z() + 0.0, 100.0 * sh.folded_share, sh.stats.initial_error,
+                  sh.stats.final_error, sh.trimmed_triangles);
     }
     print_highlight("Optimizing ");
     print_info("[done, ");
@@ -354,6 +355,7 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
           .add("cut", sh.cut)
           .add("normal", std::vector<double>{sh.normal.x(), sh.normal.y(), sh.normal.z()})
           .add("folded_share", sh.folded_share)
+          .add("trimmed_triangles", static_cast<std::uint64_t>(sh.trimmed_triangles))
           .add("initial_error", sh.stats.initial_error)
           .add("final_error", sh.stats.final_error)
           .add("iterations", sh.stats.iterations);

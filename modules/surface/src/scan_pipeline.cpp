@@ -103,6 +103,35 @@ class BoundaryIndex {
   pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
 };
 
+/// A remainder of a few points (what no automatic cap took: points between caps, noise) would be
+/// a shell of its own spanning across the model; each of them joins the sub-domain of its
+/// nearest other point instead.
+void mergeStragglers(const std::vector<Eigen::Vector3d>& points, std::vector<topology::SubDomainSelection>& selections,
+                     std::size_t limit) {
+  if (selections.size() < 2 || selections.back().cut >= 0 || selections.back().indices.size() > limit) return;
+  const std::vector<std::size_t> stragglers = std::move(selections.back().indices);
+  selections.pop_back();
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  std::vector<std::pair<std::size_t, std::size_t>> where;  // (selection, position) of each tree point
+  for (std::size_t s = 0; s < selections.size(); ++s)
+    for (const std::size_t i : selections[s].indices) {
+      const Eigen::Vector3d& p = points[i];
+      cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+      where.push_back({s, i});
+    }
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(cloud);
+  std::vector<int> found;
+  std::vector<float> distances;
+  for (const std::size_t i : stragglers) {
+    const Eigen::Vector3d& p = points[i];
+    if (tree.nearestKSearch(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())), 1,
+                            found, distances) < 1)
+      continue;
+    selections[where[static_cast<std::size_t>(found[0])].first].indices.push_back(i);
+  }
+}
+
 }  // namespace
 
 double ScanResult::initialError() const {
@@ -170,6 +199,7 @@ ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const Sca
     selections.push_back(std::move(all));
   } else {
     selections = topology::applyCuts(local, cuts);
+    mergeStragglers(local, selections, std::max<std::size_t>(options.auto_cuts.min_points, local.size() / 200));
   }
   const Eigen::Vector3d centre = io::centroid(local);
 
@@ -231,8 +261,23 @@ ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const Sca
   std::vector<annealing::Result> results = annealing::approximateAll(domains, options.annealing, budgets, options.threads);
   out.seconds_optimizing = secondsSince(start);
 
-  // 4. Shells in world coordinates, then stitched.
+  // 4. Trim the webbing of every shell.
   start = std::chrono::steady_clock::now();
+  const bool trim = options.trim == ScanOptions::Trim::Always;
+  if (trim)
+    for (std::size_t s = 0; s < results.size(); ++s) {
+      auto& r = results[s];
+      const double spacing = topology::medianSpacing(domains[s].sites);
+      const std::vector<char> keep = topology::keepSupportedTriangles(r.sites, r.triangles, domains[s].sites, spacing,
+                                                                      options.trim_options);
+      std::size_t kept = 0;
+      for (std::size_t t = 0; t < r.triangles.size(); ++t)
+        if (keep[t]) r.triangles[kept++] = r.triangles[t];
+      out.shells[s].trimmed_triangles = r.triangles.size() - kept;
+      r.triangles.resize(kept);
+    }
+
+  // 5. Shells in world coordinates, then stitched.
   std::vector<std::vector<topology::Triangle>> shells;
   std::vector<std::int32_t> owner;
   for (std::size_t s = 0; s < results.size(); ++s) {

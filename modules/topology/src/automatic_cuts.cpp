@@ -1,5 +1,6 @@
 #include <olsa/topology/automatic_cuts.h>
 #include <olsa/topology/height_field_check.h>
+#include <olsa/topology/normals.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -77,12 +78,28 @@ bool isHeightFieldAlong(const std::vector<Eigen::Vector3d>& points, const std::v
 
 AutoCutResult chooseCuts(const std::vector<Eigen::Vector3d>& points, const AutoCutOptions& options) {
   AutoCutResult result;
+  const std::vector<Eigen::Vector3d> normals = options.max_normal_angle < 90.0 ? estimateNormals(points, options.normal_neighbours)
+                                                                                : std::vector<Eigen::Vector3d>(points.size(), Eigen::Vector3d::Zero());
+  // Relaxation: the normal-angle limit first, then wider ones, the fold check alone last.
+  std::vector<double> angles = {options.max_normal_angle};
+  for (const double a : {75.0, 90.0})
+    if (a > angles.back()) angles.push_back(a);
+  double min_cos = 0.0;
+  auto steep = [&](std::size_t p, const Eigen::Vector3d& n) {
+    return normals[p].squaredNorm() > 0.0 && std::abs(normals[p].dot(n)) < min_cos;
+  };
+  auto facesAlong = [&](const std::vector<std::size_t>& indices, const Eigen::Vector3d& n) {
+    std::size_t bad = 0;
+    for (const std::size_t p : indices) bad += steep(p, n) ? 1 : 0;
+    return static_cast<double>(bad) <= options.max_steep_share * static_cast<double>(indices.size());
+  };
   std::vector<std::size_t> rest(points.size());
   std::iota(rest.begin(), rest.end(), std::size_t{0});
-  std::vector<std::size_t> order;
-  std::vector<double> level;
+  std::vector<std::size_t> order, steep_prefix;
+  std::vector<double> level(points.size(), 0.0);
+  const std::size_t stragglers = std::max<std::size_t>(options.min_points, points.size() / 200);
   while (true) {
-    if (rest.size() < 3 || isHeightFieldAlong(points, rest, Eigen::Vector3d::Zero(), options)) {
+    if (rest.size() < 3) {
       result.complete = true;
       return result;
     }
@@ -96,37 +113,59 @@ AutoCutResult chooseCuts(const std::vector<Eigen::Vector3d>& points, const AutoC
     std::size_t best_count = 0;
     Eigen::Vector3d best_n = Eigen::Vector3d::UnitZ();
     double best_offset = 0.0;
-    for (int i = -1; i <= 1; ++i)
-      for (int j = -1; j <= 1; ++j)
-        for (int k = -1; k <= 1; ++k) {
-          if (i == 0 && j == 0 && k == 0) continue;
-          const Eigen::Vector3d n = (axes * Eigen::Vector3d(i, j, k)).normalized();
-          // Points by decreasing height along n.
-          order = rest;
-          level.resize(points.size());
-          for (const std::size_t p : rest) level[p] = (points[p] - origin).dot(n);
-          std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-            return level[a] > level[b] || (level[a] == level[b] && a < b);
-          });
-          // Largest cap that passes: bisection on the number of points (a cap is a prefix).
-          std::size_t lo = 0, hi = order.size();
-          if (passes(project(points, order, hi, n, origin), options)) {
-            lo = hi;
-          } else {
-            for (int step = 0; step < options.bisection_steps && hi - lo > 1; ++step) {
-              const std::size_t mid = lo + (hi - lo) / 2;
-              (mid >= 3 && passes(project(points, order, mid, n, origin), options) ? lo : hi) = mid;
+    for (const double angle : angles) {
+      min_cos = angle >= 90.0 ? 0.0 : std::cos(angle * 3.14159265358979323846 / 180.0);
+      // What is left may be a sub-domain as it is.
+      if (isHeightFieldAlong(points, rest, Eigen::Vector3d::Zero(), options) && facesAlong(rest, axes.col(2))) {
+        result.complete = true;
+        return result;
+      }
+      for (int i = -1; i <= 1; ++i)
+        for (int j = -1; j <= 1; ++j)
+          for (int k = -1; k <= 1; ++k) {
+            if (i == 0 && j == 0 && k == 0) continue;
+            const Eigen::Vector3d n = (axes * Eigen::Vector3d(i, j, k)).normalized();
+            // Points by decreasing height along n.
+            order = rest;
+            for (const std::size_t p : rest) level[p] = (points[p] - origin).dot(n);
+            std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+              return level[a] > level[b] || (level[a] == level[b] && a < b);
+            });
+            // Largest cap that passes: bisection on the number of points (a cap is a prefix);
+            // the steep points' prefix counts reject a cap before its fold check.
+            steep_prefix.assign(order.size() + 1, 0);
+            for (std::size_t q = 0; q < order.size(); ++q)
+              steep_prefix[q + 1] = steep_prefix[q] + (steep(order[q], n) ? 1 : 0);
+            auto capPasses = [&](std::size_t count) {
+              if (count < 3) return false;
+              if (static_cast<double>(steep_prefix[count]) > options.max_steep_share * static_cast<double>(count)) return false;
+              return passes(project(points, order, count, n, origin), options);
+            };
+            std::size_t lo = 0, hi = order.size();
+            if (capPasses(hi)) {
+              lo = hi;
+            } else {
+              for (int step = 0; step < options.bisection_steps && hi - lo > 1; ++step) {
+                const std::size_t mid = lo + (hi - lo) / 2;
+                (capPasses(mid) ? lo : hi) = mid;
+              }
             }
+            // Never split points of equal height: move the cap's end to a gap in the levels.
+            while (lo > 0 && lo < order.size() && level[order[lo - 1]] == level[order[lo]]) --lo;
+            if (lo <= best_count) continue;
+            best_count = lo;
+            best_n = n;
+            const double below = lo < order.size() ? level[order[lo]] : level[order[lo - 1]] - 1.0;
+            best_offset = -(0.5 * (level[order[lo - 1]] + below) + n.dot(origin));
           }
-          // Never split points of equal height: move the cap's end to a gap in the levels.
-          while (lo > 0 && lo < order.size() && level[order[lo - 1]] == level[order[lo]]) --lo;
-          if (lo <= best_count) continue;
-          best_count = lo;
-          best_n = n;
-          const double below = lo < order.size() ? level[order[lo]] : level[order[lo - 1]] - 1.0;
-          best_offset = -(0.5 * (level[order[lo - 1]] + below) + n.dot(origin));
-        }
+      if (best_count >= options.min_points) break;
+    }
     if (best_count < options.min_points) {
+      if (rest.size() <= stragglers) {
+        // A few stragglers (between caps, or noise) that no cap takes: the last sub-domain.
+        result.complete = true;
+        return result;
+      }
       result.message = "no cap of at least " + std::to_string(options.min_points) +
                        " points is a height field (" + std::to_string(rest.size()) + " points left)";
       return result;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <tuple>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -56,6 +57,51 @@ struct Loop {
   std::int32_t shell = -1;
 };
 
+/// Along the rungs between loops A and B (positions in A, positions in B, sorted by A): how often
+/// B runs forward and how often backward while A advances. Shells oriented alike run opposite
+/// ways along their common seam.
+std::pair<std::int64_t, std::int64_t> stripDirection(const std::vector<std::pair<std::int32_t, std::int32_t>>& rungs,
+                                                     std::int32_t nb) {
+  std::int64_t forward = 0, backward = 0;
+  for (std::size_t i = 0; i < rungs.size(); ++i) {
+    const auto& r1 = rungs[i];
+    const auto& r2 = rungs[(i + 1) % rungs.size()];
+    const std::int32_t db = ((r2.second - r1.second) % nb + nb) % nb;
+    if (db == 0) continue;
+    (2 * db <= nb ? forward : backward) += 1;
+  }
+  return {forward, backward};
+}
+
+/// Union-find with the parity of each element relative to its root (flip or not).
+class ParityUnionFind {
+ public:
+  explicit ParityUnionFind(std::size_t n) : parent_(n), parity_(n, 0) {
+    for (std::size_t i = 0; i < n; ++i) parent_[i] = i;
+  }
+  std::pair<std::size_t, int> find(std::size_t i) {
+    int p = 0;
+    while (parent_[i] != i) {
+      p ^= parity_[i];
+      i = parent_[i];
+    }
+    return {i, p};
+  }
+  /// Joins a and b with parity(a) ^ parity(b) == relation; false if they were joined already.
+  bool join(std::size_t a, std::size_t b, int relation) {
+    const auto [ra, pa] = find(a);
+    const auto [rb, pb] = find(b);
+    if (ra == rb) return false;
+    parent_[rb] = ra;
+    parity_[rb] = pa ^ pb ^ relation;
+    return true;
+  }
+
+ private:
+  std::vector<std::size_t> parent_;
+  std::vector<int> parity_;
+};
+
 /// The strip between loops A and B along their rungs (positions pa in A, pb in B).
 class StripTiler {
  public:
@@ -69,16 +115,11 @@ class StripTiler {
     std::sort(rungs.begin(), rungs.end());
     rungs.erase(std::unique(rungs.begin(), rungs.end()), rungs.end());
     if (rungs.empty()) return 0;
-    // Which way B runs while A advances: the majority of consecutive rungs decides.
-    std::int64_t forward = 0, backward = 0;
-    for (std::size_t i = 0; i < rungs.size(); ++i) {
-      const auto& r1 = rungs[i];
-      const auto& r2 = rungs[(i + 1) % rungs.size()];
-      const std::int32_t db = ((r2.second - r1.second) % nb + nb) % nb;
-      if (db == 0) continue;
-      (2 * db <= nb ? forward : backward) += 1;
-    }
+    // Which way B runs while A advances: the majority of consecutive rungs decides. Shells of one
+    // orientation run opposite ways; a strip between shells that disagree cannot be oriented.
+    const auto [forward, backward] = stripDirection(rungs, nb);
     const bool reversed = backward > forward;
+    if (!reversed) return 0;
     if (reversed)
       for (auto& r : rungs) r.second = (nb - r.second) % nb;
     auto vertexA = [&](std::int64_t k) { return a.vertices[static_cast<std::size_t>(k % na)]; };
@@ -155,8 +196,9 @@ class StripTiler {
         advance_a = length(vertices_, vertexA(i + 1), vertexB(j)) <= length(vertices_, vertexA(i), vertexB(j + 1));
       }
       // A's boundary edge runs A(i) -> A(i+1) in its shell, so the fill triangle uses it backwards.
+      // Both kinds run the rung behind them A -> B and the rung ahead B -> A, so neighbours agree.
       const Triangle t = advance_a ? Triangle{vertexA(i + 1), vertexA(i), vertexB(j)}
-                                   : Triangle{vertexB(j), vertexA(i), vertexB(j + 1)};
+                                   : Triangle{vertexA(i), vertexB(j), vertexB(j + 1)};
       const std::int32_t e0 = advance_a ? vertexA(i) : vertexB(j);
       const std::int32_t e1 = advance_a ? vertexA(i + 1) : vertexB(j + 1);
       if (edges_.count(e0, e1) != 1 || !edges_.fits(t)) {
@@ -367,12 +409,57 @@ std::size_t orientConsistently(const std::vector<Eigen::Vector3d>& vertices, std
   return flipped;
 }
 
-StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::vector<Triangle>>& shells,
+namespace {
+
+/// Boundary loops of every shell, where each boundary vertex sits, and the rungs per loop pair.
+struct Seams {
+  std::vector<Loop> loops;
+  std::unordered_map<std::int32_t, std::pair<std::int32_t, std::int32_t>> where;  // vertex -> (loop, position)
+  std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::pair<std::int32_t, std::int32_t>>> strips;
+
+  Seams(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::vector<Triangle>>& shells,
+        const std::vector<std::int32_t>& owner, const NearestBoundaryVertex& nearest, double max_rung_factor) {
+    for (std::size_t s = 0; s < shells.size(); ++s)
+      for (auto& l : boundaryLoops(shells[s])) {
+        const auto id = static_cast<std::int32_t>(loops.size());
+        for (std::size_t p = 0; p < l.size(); ++p) where[l[p]] = {id, static_cast<std::int32_t>(p)};
+        loops.push_back({std::move(l), static_cast<std::int32_t>(s)});
+      }
+    // Every boundary vertex to its nearest boundary vertex on another shell, grouped by pair of
+    // loops (an ordered map: deterministic order), each rung once.
+    // A rung much longer than the boundary edges beside it crosses the model, not a gap.
+    for (const auto& loop : loops)
+      for (std::size_t p = 0; p < loop.vertices.size(); ++p) {
+        const std::size_t m = loop.vertices.size();
+        const std::int32_t v = loop.vertices[p];
+        const std::int32_t w = nearest(v, loop.shell);
+        const auto it = where.find(w);
+        if (w < 0 || it == where.end() || owner[w] == loop.shell) continue;
+        const double side = std::max(length(vertices, v, loop.vertices[(p + 1) % m]), length(vertices, v, loop.vertices[(p + m - 1) % m]));
+        if (length(vertices, v, w) > max_rung_factor * side) continue;
+        auto pv = where[v], pw = it->second;
+        if (pv.first > pw.first) std::swap(pv, pw);
+        strips[{pv.first, pw.first}].push_back({pv.second, pw.second});
+      }
+    for (auto& [key, rungs] : strips) {
+      std::sort(rungs.begin(), rungs.end());
+      rungs.erase(std::unique(rungs.begin(), rungs.end()), rungs.end());
+    }
+  }
+};
+
+double triangleArea(const std::vector<Eigen::Vector3d>& v, const Triangle& t) {
+  return 0.5 * (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).norm();
+}
+
+}  // namespace
+
+StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::vector<Triangle>>& input,
                           const NearestBoundaryVertex& nearest, const StitchOptions& options) {
   StitchResult result;
   std::vector<std::int32_t> owner(vertices.size(), -1);
-  for (std::size_t s = 0; s < shells.size(); ++s)
-    for (const auto& t : shells[s])
+  for (std::size_t s = 0; s < input.size(); ++s)
+    for (const auto& t : input[s])
       for (const std::int32_t v : t) {
         if (v < 0 || static_cast<std::size_t>(v) >= vertices.size())
           throw std::invalid_argument("olsa: stitching: vertex index " + std::to_string(v) + " out of range");
@@ -380,66 +467,112 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
           throw std::invalid_argument("olsa: stitching: vertex " + std::to_string(v) + " belongs to two shells");
         owner[v] = static_cast<std::int32_t>(s);
       }
+
+  // 1. One orientation for all shells: along a seam two shells must run opposite ways. Each pair
+  //    of shells votes (rungs running forward: flip one of them); the strongest votes decide
+  //    first (a maximum spanning tree of the shell graph, with parity).
+  std::vector<std::vector<Triangle>> shells = input;
+  std::vector<char> flipped_shell(shells.size(), 0);
+  {
+    const Seams seams(vertices, shells, owner, nearest, options.max_rung_factor);
+    std::map<std::pair<std::int32_t, std::int32_t>, std::pair<std::int64_t, std::int64_t>> votes;  // (keep, flip)
+    for (const auto& [key, rungs] : seams.strips) {
+      const auto nb = static_cast<std::int32_t>(seams.loops[key.second].vertices.size());
+      const auto [forward, backward] = stripDirection(rungs, nb);
+      auto pair = std::minmax(seams.loops[key.first].shell, seams.loops[key.second].shell);
+      votes[{pair.first, pair.second}].first += backward;
+      votes[{pair.first, pair.second}].second += forward;
+    }
+    std::vector<std::tuple<std::int64_t, std::int32_t, std::int32_t, int>> edges;
+    for (const auto& [key, v] : votes)
+      if (v.first != v.second) edges.push_back({std::max(v.first, v.second), key.first, key.second, v.second > v.first ? 1 : 0});
+    std::stable_sort(edges.begin(), edges.end(), [](const auto& a, const auto& b) { return std::get<0>(a) > std::get<0>(b); });
+    ParityUnionFind sets(shells.size());
+    for (const auto& [weight, a, b, relation] : edges) sets.join(static_cast<std::size_t>(a), static_cast<std::size_t>(b), relation);
+    for (std::size_t s = 0; s < shells.size(); ++s)
+      if (sets.find(s).second == 1) {
+        for (auto& t : shells[s]) std::swap(t[1], t[2]);
+        flipped_shell[s] = 1;
+      }
+  }
   for (const auto& shell : shells) result.triangles.insert(result.triangles.end(), shell.begin(), shell.end());
   result.shell_triangles = result.triangles.size();
+
+  // 2. Strips along the seams, the pairs with most rungs first.
   EdgeTable edges(result.triangles);
-
-  // 1. The shells' boundary loops and where each boundary vertex sits in them.
-  std::vector<Loop> loops;
-  std::unordered_map<std::int32_t, std::pair<std::int32_t, std::int32_t>> where;  // vertex -> (loop, position)
-  for (std::size_t s = 0; s < shells.size(); ++s)
-    for (auto& l : boundaryLoops(shells[s])) {
-      const auto id = static_cast<std::int32_t>(loops.size());
-      for (std::size_t p = 0; p < l.size(); ++p) where[l[p]] = {id, static_cast<std::int32_t>(p)};
-      loops.push_back({std::move(l), static_cast<std::int32_t>(s)});
-    }
-  // 2. Rungs: every boundary vertex to its nearest boundary vertex on another shell, grouped by
-  //    pair of loops (ordered map: deterministic order).
-  std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::pair<std::int32_t, std::int32_t>>> strips;
-  for (const auto& loop : loops)
-    for (const std::int32_t v : loop.vertices) {
-      const std::int32_t w = nearest(v, loop.shell);
-      const auto it = where.find(w);
-      if (w < 0 || it == where.end() || owner[w] == loop.shell) continue;
-      auto pv = where[v], pw = it->second;
-      if (pv.first > pw.first) std::swap(pv, pw);
-      strips[{pv.first, pw.first}].push_back({pv.second, pw.second});
-    }
-  // 3. Strips, the pairs with most rungs first.
-  std::vector<std::pair<std::size_t, std::pair<std::int32_t, std::int32_t>>> order;
-  for (const auto& [key, rungs] : strips) order.push_back({rungs.size(), key});
-  std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
-  StripTiler tiler(vertices, edges, result.triangles, result.skipped_triangles, options.max_rung_gap);
-  for (const auto& [size, key] : order)
-    result.strip_triangles += tiler.tile(loops[key.first], loops[key.second], strips[key]);
-
-  // 4. One orientation for everything; the shells vote with their area, fill triangles do not.
-  std::vector<double> weight(result.triangles.size(), 0.0);
-  for (std::size_t i = 0; i < result.shell_triangles; ++i) {
-    const Triangle& t = result.triangles[i];
-    weight[i] = 0.5 * (vertices[t[1]] - vertices[t[0]]).cross(vertices[t[2]] - vertices[t[0]]).norm();
+  {
+    const Seams seams(vertices, shells, owner, nearest, options.max_rung_factor);
+    std::vector<std::pair<std::size_t, std::pair<std::int32_t, std::int32_t>>> order;
+    for (const auto& [key, rungs] : seams.strips) order.push_back({rungs.size(), key});
+    std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    StripTiler tiler(vertices, edges, result.triangles, result.skipped_triangles, options.max_rung_gap);
+    for (const auto& [size, key] : order)
+      result.strip_triangles += tiler.tile(seams.loops[key.first], seams.loops[key.second], seams.strips.at(key));
   }
-  result.flipped_triangles = orientConsistently(vertices, result.triangles, weight);
 
-  // 5. Close the gaps between shells: short boundary loops through at least two shells.
-  EdgeTable oriented(result.triangles);
+  // 3. Close the gaps between shells: short boundary loops through at least two shells. The
+  //    loops follow the oriented boundary, so the new triangles agree with their neighbours.
   for (const auto& loop : boundaryLoops(result.triangles)) {
     if (loop.size() < 3 || loop.size() > static_cast<std::size_t>(options.max_hole_edges)) continue;
     bool several = false;
     for (const std::int32_t v : loop) several = several || owner[v] != owner[loop[0]];
     if (!several) continue;
-    const auto added = clipEars(vertices, loop, oriented);
+    const auto added = clipEars(vertices, loop, edges);
     result.hole_triangles += added.size();
     result.triangles.insert(result.triangles.end(), added.begin(), added.end());
   }
-  // Orientation once more: a closed model may only now be closed (outward by volume).
-  std::vector<double> weight_all(result.triangles.size(), 0.0);
-  std::copy(weight.begin(), weight.end(), weight_all.begin());
-  result.flipped_triangles = orientConsistently(vertices, result.triangles, weight_all, &result.orientation_conflicts,
-                                                &result.components);
+
+  // 4. Outward: every connected component (over edges with two triangles) as a whole; a closed
+  //    one by its signed volume, an open one as the larger part of its shells' area came in.
+  {
+    const std::size_t n = result.triangles.size();
+    std::unordered_map<std::uint64_t, std::vector<std::int32_t>> users;
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k)
+        users[edgeKey(result.triangles[i][k], result.triangles[i][(k + 1) % 3])].push_back(static_cast<std::int32_t>(i));
+    ParityUnionFind components(n);
+    std::vector<char> open(n, 0);
+    for (const auto& [key, list] : users) {
+      if (list.size() == 2) components.join(static_cast<std::size_t>(list[0]), static_cast<std::size_t>(list[1]), 0);
+      else
+        for (const std::int32_t t : list) open[static_cast<std::size_t>(t)] = 1;
+    }
+    std::map<std::size_t, std::vector<std::int32_t>> members;
+    for (std::size_t i = 0; i < n; ++i) members[components.find(i).first].push_back(static_cast<std::int32_t>(i));
+    // Open components keep the way most of their shells' area came in (flipped_shell: step 1).
+    for (const auto& [root, list] : members) {
+      bool closed = true;
+      for (const std::int32_t t : list) closed = closed && !open[static_cast<std::size_t>(t)];
+      double vote = 0.0;
+      if (closed) {
+        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+        for (const std::int32_t t : list) centre += vertices[result.triangles[t][0]];
+        centre /= static_cast<double>(list.size());
+        for (const std::int32_t t : list) {
+          const Triangle& tr = result.triangles[t];
+          vote += (vertices[tr[0]] - centre).dot((vertices[tr[1]] - centre).cross(vertices[tr[2]] - centre));
+        }
+      } else {
+        for (const std::int32_t t : list) {
+          if (static_cast<std::size_t>(t) >= result.shell_triangles) continue;
+          const double a = triangleArea(vertices, result.triangles[t]);
+          vote += flipped_shell[static_cast<std::size_t>(owner[result.triangles[t][0]])] ? -a : a;
+        }
+      }
+      const bool flip = vote < 0.0;
+      for (const std::int32_t t : list) {
+        if (flip) std::swap(result.triangles[t][1], result.triangles[t][2]);
+        const bool is_shell = static_cast<std::size_t>(t) < result.shell_triangles;
+        if (is_shell && (flip != static_cast<bool>(flipped_shell[static_cast<std::size_t>(owner[result.triangles[t][0]])])))
+          ++result.flipped_triangles;
+      }
+    }
+    result.components = members.size();
+  }
   const EdgeCounts counts = countEdges(result.triangles);
   result.boundary_edges = counts.boundary;
   result.non_manifold_edges = counts.non_manifold;
+  result.orientation_conflicts = counts.inconsistent;
   return result;
 }
 

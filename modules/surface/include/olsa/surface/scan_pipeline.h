@@ -11,6 +11,8 @@
 //   budget: the vertex budget split over the sub-domains (annealing::splitBudget), each share
 //         capped at its distinct sites;
 //   optimize: annealing::approximateAll, sub-domain i with seed + i (thread count free);
+//   trim (optional): each shell loses the hull triangles that hold no point (webbing over
+//         concavities of its projection; E does not change);
 //   stitch: topology::stitchShells, nearest boundary vertices by a FLANN kd-tree.
 //
 // Precision: points are re-centred on the first finite point before anything else.
@@ -20,6 +22,7 @@
 #include <olsa/surface/height_field_reconstruction.h>
 #include <olsa/topology/automatic_cuts.h>
 #include <olsa/topology/half_space_cuts.h>
+#include <olsa/topology/shell_trimming.h>
 #include <olsa/topology/stitching.h>
 
 #include <Eigen/Core>
@@ -40,6 +43,12 @@ struct ScanOptions {
   PlaneChoice plane = PlaneChoice::leastSquares();  ///< CutMode::None
   annealing::BudgetRule budget_rule = annealing::BudgetRule::Points;
   topology::StitchOptions stitch;
+  /// Remove each shell's empty hull triangles before stitching (topology::keepSupportedTriangles).
+  /// Off by default: measured on the sphere, chef and dragon at 2,000 vertices it removed 0-8
+  /// triangles (the skirts of a cap hold points: they span steep walls, not empty space) and
+  /// once opened a seam the stitching could then not close (docs/benchmarks.md).
+  enum class Trim : std::uint8_t { Never, Always } trim = Trim::Never;
+  topology::TrimOptions trim_options;
   bool force = false;       ///< optimize sub-domains that fail the height-field check
   unsigned threads = 0;     ///< 0: hardware concurrency
 };
@@ -48,7 +57,8 @@ struct ScanOptions {
 struct ShellSummary {
   std::size_t points = 0;
   std::int32_t vertices = 0;
-  std::size_t triangles = 0;
+  std::size_t triangles = 0;          ///< after trimming
+  std::size_t trimmed_triangles = 0;  ///< empty hull triangles removed
   int cut = -1;                        ///< the cut that selected it, -1 for the remainder
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< projection normal (world)
   double folded_share = 0.0;           ///< height-field check of its projection

@@ -5,8 +5,14 @@
 //   while what is left is not a height field over its least-squares plane,
 //     for each candidate direction n (the 26 directions of a cube in the principal frame of what
 //     is left), find by bisection the largest cap {x : n . x >= c} whose points pass the
-//     height-field check projected along n;
-//     cut off the largest of these caps (ties: the first direction).
+//     height-field check projected along n and, optionally, face n: at most max_steep_share of
+//     them have a normal (estimateNormals) more than max_normal_angle away from +-n (the fold
+//     check alone accepts a hemisphere, whose rim is a vertical wall over its plane, and thin
+//     slabs of a closed surface, whose hull is then spanned by a lid); when no cap of
+//     min_points passes, the angle is relaxed to 75 and then 90 degrees;
+//     cut off the largest of these caps (ties: the first direction);
+//   what is left at the end may also be a handful of stragglers (at most min_points or 0.5 % of
+//   the points) that no cap takes: they are the last sub-domain.
 // Every cap passes the check over its own cut plane by construction, so every sub-domain of
 // applyCuts(points, cuts) is a height field under the same check. The result is deterministic.
 
@@ -21,7 +27,14 @@
 namespace olsa::topology {
 
 struct AutoCutOptions {
-  double max_folded_share = 0.05;  ///< stricter than a single scan's limit: caps of closed objects are steep at the rim
+  double max_folded_share = 0.02;  ///< checkHeightField's share, stricter than a single scan's limit
+  /// Degrees between a point's normal and the projection direction beyond which it is steep; 90
+  /// (default) turns the normal test off. Measured (docs/benchmarks.md): 60 or 80 keeps the walls
+  /// out of the caps but cuts the sphere into 5 and the dragon into 31 sub-domains, whose seams
+  /// the stitching does not all close yet; the fold check alone gives 2 and 4.
+  double max_normal_angle = 90.0;
+  double max_steep_share = 0.05;   ///< share of points beyond max_normal_angle that a cap may hold
+  int normal_neighbours = 12;      ///< k of the normal estimation
   double spread_cells = 5.0;       ///< checkHeightField's fold threshold
   std::size_t min_points = 20;     ///< a cap must have at least this many points to count as progress
   int max_cuts = 64;

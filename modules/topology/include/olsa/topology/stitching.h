@@ -8,17 +8,23 @@
 // the matches. We keep that construction and make it safe for any number of shells:
 //
 //  1. rungs: each boundary vertex is joined to its nearest boundary vertex on another shell
-//     (the caller supplies the query: a FLANN kd-tree in the PCL layer, brute force in tests);
+//     (the caller supplies the query: a FLANN kd-tree in the PCL layer, brute force in tests),
+//     unless that is more than max_rung_factor times longer than the boundary edges beside it;
 //  2. per pair of boundary loops the rungs are made non-crossing (the longest sequence that is
 //     monotone along both loops), and the strip between consecutive rungs is triangulated by
 //     advancing along the loop whose new diagonal is shorter (one triangle per boundary edge);
 //  3. no edge may get a third triangle: a fill triangle that would create one is skipped;
-//  4. the whole model is oriented consistently (breadth-first over manifold edges), each closed
-//     component outward (positive signed volume), each open one as most of its shell area was;
-//  5. the gaps left where three shells meet, or where a strip was cut short, are boundary loops
+//  0. before any of this the shells are oriented alike: along a common seam two shells must run
+//     opposite ways; every pair of shells votes with its rungs, and a maximum spanning tree of
+//     these votes (union-find with parity) decides which shells flip; a strip between shells
+//     that still disagree is not built (it could not be oriented);
+//  4. the gaps left where three shells meet, or where a strip was cut short, are boundary loops
 //     that run through two or more shells; loops of at most `max_hole_edges` edges are closed by
-//     ear clipping (shortest diagonal first, never creating an edge that already exists). A loop
-//     that stays inside one shell's boundary, or is longer, is a hole of the data and stays open.
+//     ear clipping along the oriented boundary (shortest diagonal first, never creating an edge
+//     that already exists). A loop that stays inside one shell's boundary, or is longer, is a
+//     hole of the data and stays open;
+//  5. each connected component is turned as a whole: a closed one outward (positive signed
+//     volume), an open one the way most of its shells' area came in.
 //
 // The vertex positions are only read (distances, orientation); nothing moves: the optimized
 // shells stay exactly as annealed.
@@ -52,6 +58,7 @@ NearestBoundaryVertex bruteForceNearest(const std::vector<Eigen::Vector3d>& vert
 struct StitchOptions {
   std::int32_t max_hole_edges = 48;  ///< gaps between shells up to this many edges are closed
   std::int32_t max_rung_gap = 12;    ///< boundary edges between two consecutive rungs of one strip
+  double max_rung_factor = 3.0;      ///< a rung may be this many times the longer boundary edge at its end
 };
 
 struct StitchResult {
@@ -63,7 +70,7 @@ struct StitchResult {
   std::size_t boundary_edges = 0;    ///< left open (holes of the data)
   std::size_t non_manifold_edges = 0;
   std::size_t flipped_triangles = 0; ///< triangles whose orientation was reversed
-  std::size_t orientation_conflicts = 0;  ///< manifold edges used twice in one direction after orienting
+  std::size_t orientation_conflicts = 0;  ///< directed edges in two triangles (0: consistently oriented)
   std::size_t components = 0;        ///< connected components (over manifold edges)
 };
 
