@@ -1,7 +1,8 @@
 #pragma once
 // The whole public API of olsa: the exact predicates, the dynamic triangulation, the annealing
 // optimizer, the PCL adapters (cloud / mesh files, projection frames) and the surface
-// reconstruction (the PCL-free pipeline and olsa::LinearSplineApproximation<PointInT>).
+// reconstruction (the PCL-free pipelines, olsa::LinearSplineApproximation<PointInT> for one height
+// field and olsa::ScanReconstruction<PointInT> for cut, optimized and stitched scans).
 // Link olsa::olsa.
 
 #include <olsa/geometry/predicates.h>
@@ -12,9 +13,13 @@
 #include <olsa/annealing/options.h>
 #include <olsa/annealing/spline_model.h>
 #include <olsa/topology/half_space_cuts.h>
+#include <olsa/topology/automatic_cuts.h>
+#include <olsa/topology/stitching.h>
 #include <olsa/topology/height_field_check.h>
 #include <olsa/io/cloud_io.h>
 #include <olsa/io/mesh_io.h>
 #include <olsa/io/projection.h>
 #include <olsa/surface/height_field_reconstruction.h>
 #include <olsa/surface/linear_spline_approximation.h>
+#include <olsa/surface/scan_pipeline.h>
+#include <olsa/surface/scan_reconstruction.h>

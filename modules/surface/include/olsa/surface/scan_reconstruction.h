@@ -1,0 +1,226 @@
+#pragma once
+// olsa::ScanReconstruction: the whole pipeline of the paper on a general scan (a closed object, or
+// any cloud that is not one height field) as a PCL surface reconstruction: cut it into height-field
+// sub-domains with half-spaces, optimize every sub-domain by simulated annealing in parallel, and
+// stitch the shells into one mesh (see olsa/surface/scan_pipeline.h).
+//
+//   olsa::ScanReconstruction<pcl::PointXYZ> scan;
+//   scan.setInputCloud(cloud);
+//   scan.setAutomaticCuts(true);      // or setCuts(half_spaces); default: no cuts
+//   scan.setNumberOfVertices(2000);   // the whole model's budget
+//   pcl::PolygonMesh mesh;
+//   scan.reconstruct(mesh);           // empty mesh + PCL_ERROR on failure
+//   scan.getResult().stitch.boundary_edges;
+//
+// The input points (all of them, or those of setIndices) are cut in one of three ways
+// (getCutMode()): not at all (CutMode::None: one sub-domain projected onto the least-squares plane
+// of the input, exactly as olsa::LinearSplineApproximation does), by the given half-spaces
+// (setCuts: CutMode::Given), or by half-spaces chosen automatically (setAutomaticCuts(true):
+// CutMode::Automatic, topology::chooseCuts). Cuts are applied in order to what is left; each cut
+// selects the points in its half-space, projected along its normal, and the remainder is projected
+// onto its own least-squares plane (see olsa/topology/half_space_cuts.h). Every sub-domain must pass
+// the height-field check unless setForce(true). The vertex budget getNumberOfVertices() is split over
+// the sub-domains (setBudgetRule), each sub-domain is optimized with its share of the budget and
+// the annealing parameters below (the step count getIterations() applies to each sub-domain; seed
+// getSeed() + sub-domain index, so the mesh does not depend on setNumberOfThreads), and the shells
+// are joined by fill-the-gap triangles (setStitchOptions). The mesh has exactly
+// getNumberOfVertices() vertices (unless the budget exceeds the distinct sites: an error).
+//
+// The output vertices are new points (not input points): mesh.cloud holds them as PointInT (x, y, z
+// set; normal_x/y/z, if PointInT has them, the area-weighted vertex normal; other fields
+// default-initialized), shell after shell. The polygons are the shells' triangles followed by the
+// fill-the-gap triangles, oriented consistently over the whole model: each closed component
+// outward (positive signed volume), each open one the way most of its shells' area came in. With
+// CutMode::None that is LinearSplineApproximation's convention: counter-clockwise seen from the
+// side the least-squares plane's normal n points to (n has a positive largest component).
+//
+// Non-finite points are skipped (getSkippedPoints()). Everything is computed in double precision
+// after re-centring; getWorldVertices() gives the vertices in double precision, as float32 cannot
+// hold UTM-sized coordinates exactly. getResult() describes the last run without the mesh: the
+// cuts used, one summary per shell (points, vertices, projection normal, statistics) and the
+// stitching counts (boundary edges, non-manifold edges, components).
+//
+// Precompiled for pcl::PointXYZ, pcl::PointXYZI and pcl::PointNormal; for other point types
+// define PCL_NO_PRECOMPILE or include <olsa/surface/impl/scan_reconstruction.hpp>.
+
+#include <olsa/annealing/options.h>
+#include <olsa/annealing/parallel.h>
+#include <olsa/surface/scan_pipeline.h>
+#include <olsa/topology/automatic_cuts.h>
+#include <olsa/topology/half_space_cuts.h>
+#include <olsa/topology/stitching.h>
+
+#include <pcl/PolygonMesh.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/surface/reconstruction.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace olsa {
+
+template <typename PointInT>
+class ScanReconstruction : public pcl::SurfaceReconstruction<PointInT> {
+ public:
+  using Ptr = std::shared_ptr<ScanReconstruction<PointInT>>;
+  using ConstPtr = std::shared_ptr<const ScanReconstruction<PointInT>>;
+  using PointCloudIn = pcl::PointCloud<PointInT>;
+  using InitMode = annealing::InitMode;
+  using HeightMode = annealing::HeightMode;
+  using BudgetRule = annealing::BudgetRule;
+  using CutMode = surface::CutMode;
+  using HalfSpace = topology::HalfSpace;
+  using Result = surface::ScanResult;
+
+  using pcl::SurfaceReconstruction<PointInT>::input_;
+  using pcl::SurfaceReconstruction<PointInT>::indices_;
+  using pcl::SurfaceReconstruction<PointInT>::initCompute;
+  using pcl::SurfaceReconstruction<PointInT>::deinitCompute;
+
+  ScanReconstruction();
+  ~ScanReconstruction() override = default;
+
+  /// Fills `output` with the stitched mesh; on any failure prints PCL_ERROR and leaves `output`
+  /// empty (no vertices, no polygons). Does not need a search tree.
+  void reconstruct(pcl::PolygonMesh& output) override;
+  /// The same, with the vertices as a point cloud and the triangles as index triples.
+  void reconstruct(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons) override;
+
+  // --- Optimizer parameters: olsa::annealing::Options (its defaults apply until set) ------------
+  /// Exact vertex count of the whole mesh, split over the sub-domains; at least the sum of their
+  /// hull corners, at most their distinct sites.
+  void setNumberOfVertices(int vertices) { options_.annealing.vertices = vertices; }
+  int getNumberOfVertices() const { return options_.annealing.vertices; }
+  /// Annealing steps per sub-domain; -1 (default): automatic, annealing::defaultIterations of the
+  /// sub-domain's share of the vertices.
+  void setIterations(std::int64_t iterations) { options_.annealing.iterations = iterations; }
+  std::int64_t getIterations() const { return options_.annealing.iterations; }
+  /// Seed of the random generator (sub-domain i uses seed + i); the same seed gives the same mesh.
+  void setSeed(std::uint64_t seed) { options_.annealing.seed = seed; }
+  std::uint64_t getSeed() const { return options_.annealing.seed; }
+  /// Probability that a step moves a vertex rather than swapping an edge, in [0, 1].
+  void setMoveVertexProbability(double p) { options_.annealing.move_vertex = p; }
+  double getMoveVertexProbability() const { return options_.annealing.move_vertex; }
+  /// A vertex moves globally if its platelet error < factor * E; -1 (default): automatic.
+  void setLocalFactor(double factor) { options_.annealing.local_factor = factor; }
+  double getLocalFactor() const { return options_.annealing.local_factor; }
+  /// Temperature factor between levels, in (0, 1).
+  void setCooling(double cooling) { options_.annealing.cooling = cooling; }
+  double getCooling() const { return options_.annealing.cooling; }
+  /// Steps per temperature level; -1 (default): iterations / 100.
+  void setStepsPerTemperature(std::int64_t steps) { options_.annealing.steps_per_temperature = steps; }
+  std::int64_t getStepsPerTemperature() const { return options_.annealing.steps_per_temperature; }
+  /// Multiplies the estimated start temperature; -1 (default): automatic (by init mode).
+  void setStartTemperatureFactor(double factor) { options_.annealing.start_temperature_factor = factor; }
+  double getStartTemperatureFactor() const { return options_.annealing.start_temperature_factor; }
+  /// Steps sampled to estimate the start temperature.
+  void setTrialSteps(std::int64_t steps) { options_.annealing.trial_steps = steps; }
+  std::int64_t getTrialSteps() const { return options_.annealing.trial_steps; }
+  /// Initial configuration (random, greedy, greedy_max).
+  void setInitMode(InitMode mode) { options_.annealing.init = mode; }
+  InitMode getInitMode() const { return options_.annealing.init; }
+  /// Vertex heights: least squares or the data heights the vertices sit on.
+  void setHeightMode(HeightMode mode) { options_.annealing.heights = mode; }
+  HeightMode getHeightMode() const { return options_.annealing.heights; }
+  /// Global least-squares refit every K steps; 0: at the end only.
+  void setRefitEvery(std::int64_t steps) { options_.annealing.refit_every = steps; }
+  std::int64_t getRefitEvery() const { return options_.annealing.refit_every; }
+  /// Weight of the pull of least-squares heights toward the data heights (see
+  /// annealing::Options::height_prior; 0: pure least squares).
+  void setHeightPrior(double weight) { options_.annealing.height_prior = weight; }
+  double getHeightPrior() const { return options_.annealing.height_prior; }
+  /// Recompute E and check the triangulation every level (slow).
+  void setDebugChecks(bool on) { options_.annealing.debug_checks = on; }
+  bool getDebugChecks() const { return options_.annealing.debug_checks; }
+  /// All optimizer parameters at once (vertices: the whole model's budget). Its progress callback
+  /// is not called: the sub-domains run on several threads.
+  void setOptions(const annealing::Options& options) { options_.annealing = options; }
+  const annealing::Options& getOptions() const { return options_.annealing; }
+
+  // --- Cuts ----------------------------------------------------------------------------------------
+  /// Cut with these half-spaces (world coordinates), applied in order to what is left; the points
+  /// no cut selects are the last sub-domain. Sets CutMode::Given.
+  void setCuts(const std::vector<HalfSpace>& cuts) {
+    options_.cuts = cuts;
+    options_.cut_mode = CutMode::Given;
+  }
+  /// The given half-spaces (meaningful when getCutMode() == CutMode::Given).
+  const std::vector<HalfSpace>& getCuts() const { return options_.cuts; }
+  /// Choose the cuts automatically (topology::chooseCuts; a failure to find them is an error unless
+  /// setForce(true)). false: back to no cuts, if the cuts were automatic.
+  void setAutomaticCuts(bool automatic) {
+    if (automatic) {
+      options_.cut_mode = CutMode::Automatic;
+    } else if (options_.cut_mode == CutMode::Automatic) {
+      options_.cut_mode = CutMode::None;
+    }
+  }
+  bool getAutomaticCuts() const { return options_.cut_mode == CutMode::Automatic; }
+  /// None (default: one height field), Given (setCuts) or Automatic (setAutomaticCuts).
+  CutMode getCutMode() const { return options_.cut_mode; }
+  /// Parameters of the automatic cuts (folded share allowed per cap, minimum cap size, ...).
+  void setAutoCutOptions(const topology::AutoCutOptions& options) { options_.auto_cuts = options; }
+  const topology::AutoCutOptions& getAutoCutOptions() const { return options_.auto_cuts; }
+
+  // --- Budget, stitching, threads ------------------------------------------------------------------
+  /// How the vertices are split over the sub-domains: by point count (default) or hull area.
+  void setBudgetRule(BudgetRule rule) { options_.budget_rule = rule; }
+  BudgetRule getBudgetRule() const { return options_.budget_rule; }
+  /// Parameters of the fill-the-gap stitching (longest gap closed, longest strip between rungs).
+  void setStitchOptions(const topology::StitchOptions& options) { options_.stitch = options; }
+  const topology::StitchOptions& getStitchOptions() const { return options_.stitch; }
+  /// Sub-domains optimized in parallel; 0 (default): hardware concurrency. The mesh is the same
+  /// for every thread count.
+  void setNumberOfThreads(unsigned threads) { options_.threads = threads; }
+  unsigned getNumberOfThreads() const { return options_.threads; }
+  /// Optimize sub-domains that fold over their projection plane, and what automatic cutting
+  /// leaves when it gives up (by default both are refused with PCL_ERROR).
+  void setForce(bool force) { options_.force = force; }
+  bool getForce() const { return options_.force; }
+  /// Everything at once (cuts, cut mode, projection plane of CutMode::None, budget rule, stitching,
+  /// trimming of the shells' empty hull triangles, threads, force and the annealing parameters).
+  void setScanOptions(const surface::ScanOptions& options) { options_ = options; }
+  const surface::ScanOptions& getScanOptions() const { return options_; }
+
+  // --- Results of the last reconstruct() -------------------------------------------------------
+  /// The last successful reconstruction without the mesh: the cuts used (world coordinates), one
+  /// summary per shell, the stitching counts, the double-precision vertices and the triangles
+  /// (empty after a failure).
+  const Result& getResult() const { return result_; }
+  /// Non-finite input points skipped by the last reconstruction.
+  std::size_t getSkippedPoints() const { return skipped_points_; }
+  /// The mesh vertices of the last reconstruction in double precision (world coordinates).
+  const std::vector<Eigen::Vector3d>& getWorldVertices() const { return result_.vertices; }
+  /// The message of the last failure ("" after a success).
+  const std::string& getLastError() const { return last_error_; }
+
+ protected:
+  std::string getClassName() const override { return "ScanReconstruction"; }
+
+  void performReconstruction(pcl::PolygonMesh& output) override;
+  void performReconstruction(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons) override;
+
+ private:
+  /// Runs the pipeline; fills `points` and `polygons`, or returns false after PCL_ERROR.
+  bool compute(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons);
+  void fail(const char* function, const std::string& message);
+  void resetResults();
+
+  surface::ScanOptions options_;
+
+  Result result_;
+  std::size_t skipped_points_ = 0;
+  std::string last_error_;
+};
+
+}  // namespace olsa
+
+#ifdef PCL_NO_PRECOMPILE
+#include <olsa/surface/impl/scan_reconstruction.hpp>
+#endif
