@@ -57,20 +57,24 @@ struct Loop {
   std::int32_t shell = -1;
 };
 
-/// Along the rungs between loops A and B (positions in A, positions in B, sorted by A): how often
-/// B runs forward and how often backward while A advances. Shells oriented alike run opposite
-/// ways along their common seam.
-std::pair<std::int64_t, std::int64_t> stripDirection(const std::vector<std::pair<std::int32_t, std::int32_t>>& rungs,
-                                                     std::int32_t nb) {
-  std::int64_t forward = 0, backward = 0;
-  for (std::size_t i = 0; i < rungs.size(); ++i) {
-    const auto& r1 = rungs[i];
-    const auto& r2 = rungs[(i + 1) % rungs.size()];
-    const std::int32_t db = ((r2.second - r1.second) % nb + nb) % nb;
-    if (db == 0) continue;
-    (2 * db <= nb ? forward : backward) += 1;
+/// Along the rungs between loops A and B, how much B's boundary runs the same way as A's (first)
+/// and the opposite way (second): the dot products of the unit tangents at the two ends of every
+/// rung. Shells oriented alike run opposite ways along their common seam.
+std::pair<double, double> stripDirection(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::int32_t>& a,
+                                         const std::vector<std::int32_t>& b,
+                                         const std::vector<std::pair<std::int32_t, std::int32_t>>& rungs) {
+  auto tangent = [&](const std::vector<std::int32_t>& loop, std::int32_t p) -> Eigen::Vector3d {
+    const auto n = static_cast<std::int32_t>(loop.size());
+    const Eigen::Vector3d d = vertices[loop[static_cast<std::size_t>((p + 1) % n)]] - vertices[loop[static_cast<std::size_t>((p + n - 1) % n)]];
+    const double l = d.norm();
+    return l > 0.0 ? Eigen::Vector3d(d / l) : Eigen::Vector3d::Zero();
+  };
+  double same = 0.0, opposite = 0.0;
+  for (const auto& [pa, pb] : rungs) {
+    const double dot = tangent(a, pa).dot(tangent(b, pb));
+    (dot > 0.0 ? same : opposite) += std::abs(dot);
   }
-  return {forward, backward};
+  return {same, opposite};
 }
 
 /// Union-find with the parity of each element relative to its root (flip or not).
@@ -106,8 +110,8 @@ class ParityUnionFind {
 class StripTiler {
  public:
   StripTiler(const std::vector<Eigen::Vector3d>& vertices, EdgeTable& edges, std::vector<Triangle>& out,
-             std::size_t& skipped, std::int32_t max_gap)
-      : vertices_(vertices), edges_(edges), out_(out), skipped_(skipped), max_gap_(max_gap) {}
+             std::size_t& skipped, std::int32_t max_gap, double max_rung_factor)
+      : vertices_(vertices), edges_(edges), out_(out), skipped_(skipped), max_gap_(max_gap), max_rung_factor_(max_rung_factor) {}
 
   std::size_t tile(const Loop& a, const Loop& b, std::vector<std::pair<std::int32_t, std::int32_t>> rungs) {
     const auto na = static_cast<std::int32_t>(a.vertices.size());
@@ -117,7 +121,7 @@ class StripTiler {
     if (rungs.empty()) return 0;
     // Which way B runs while A advances: the majority of consecutive rungs decides. Shells of one
     // orientation run opposite ways; a strip between shells that disagree cannot be oriented.
-    const auto [forward, backward] = stripDirection(rungs, nb);
+    const auto [forward, backward] = stripDirection(vertices_, a.vertices, b.vertices, rungs);
     const bool reversed = backward > forward;
     if (!reversed) return 0;
     if (reversed)
@@ -201,6 +205,13 @@ class StripTiler {
                                    : Triangle{vertexA(i), vertexB(j), vertexB(j + 1)};
       const std::int32_t e0 = advance_a ? vertexA(i) : vertexB(j);
       const std::int32_t e1 = advance_a ? vertexA(i + 1) : vertexB(j + 1);
+      // The new rung may not be much longer than the boundary edge it closes over: long fans
+      // from one vertex would take boundary edges that face another shell.
+      const double ahead = advance_a ? length(vertices_, vertexA(i + 1), vertexB(j)) : length(vertices_, vertexA(i), vertexB(j + 1));
+      if (ahead > max_rung_factor_ * length(vertices_, e0, e1) && ahead > length(vertices_, vertexA(i), vertexB(j))) {
+        ++skipped_;
+        break;
+      }
       if (edges_.count(e0, e1) != 1 || !edges_.fits(t)) {
         ++skipped_;
         break;
@@ -218,6 +229,7 @@ class StripTiler {
   std::vector<Triangle>& out_;
   std::size_t& skipped_;
   std::int32_t max_gap_;
+  double max_rung_factor_;
 };
 
 /// Closes one boundary loop by ear clipping: the shortest new diagonal first, never an edge that
@@ -475,15 +487,14 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
   std::vector<char> flipped_shell(shells.size(), 0);
   {
     const Seams seams(vertices, shells, owner, nearest, options.max_rung_factor);
-    std::map<std::pair<std::int32_t, std::int32_t>, std::pair<std::int64_t, std::int64_t>> votes;  // (keep, flip)
+    std::map<std::pair<std::int32_t, std::int32_t>, std::pair<double, double>> votes;  // (keep, flip)
     for (const auto& [key, rungs] : seams.strips) {
-      const auto nb = static_cast<std::int32_t>(seams.loops[key.second].vertices.size());
-      const auto [forward, backward] = stripDirection(rungs, nb);
+      const auto [forward, backward] = stripDirection(vertices, seams.loops[key.first].vertices, seams.loops[key.second].vertices, rungs);
       auto pair = std::minmax(seams.loops[key.first].shell, seams.loops[key.second].shell);
       votes[{pair.first, pair.second}].first += backward;
       votes[{pair.first, pair.second}].second += forward;
     }
-    std::vector<std::tuple<std::int64_t, std::int32_t, std::int32_t, int>> edges;
+    std::vector<std::tuple<double, std::int32_t, std::int32_t, int>> edges;
     for (const auto& [key, v] : votes)
       if (v.first != v.second) edges.push_back({std::max(v.first, v.second), key.first, key.second, v.second > v.first ? 1 : 0});
     std::stable_sort(edges.begin(), edges.end(), [](const auto& a, const auto& b) { return std::get<0>(a) > std::get<0>(b); });
@@ -505,7 +516,7 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
     std::vector<std::pair<std::size_t, std::pair<std::int32_t, std::int32_t>>> order;
     for (const auto& [key, rungs] : seams.strips) order.push_back({rungs.size(), key});
     std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
-    StripTiler tiler(vertices, edges, result.triangles, result.skipped_triangles, options.max_rung_gap);
+    StripTiler tiler(vertices, edges, result.triangles, result.skipped_triangles, options.max_rung_gap, options.max_rung_factor);
     for (const auto& [size, key] : order)
       result.strip_triangles += tiler.tile(seams.loops[key.first], seams.loops[key.second], seams.strips.at(key));
   }
