@@ -400,6 +400,7 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
         .add("skipped_fill_triangles", static_cast<std::uint64_t>(result.stitch.skipped_triangles))
         .add("boundary_edges", static_cast<std::uint64_t>(result.stitch.boundary_edges))
         .add("non_manifold_edges", static_cast<std::uint64_t>(result.stitch.non_manifold_edges))
+        .add("non_manifold_vertices", static_cast<std::uint64_t>(result.stitch.non_manifold_vertices))
         .add("orientation_conflicts", static_cast<std::uint64_t>(result.stitch.orientation_conflicts))
         .add("components", static_cast<std::uint64_t>(result.stitch.components))
         .add("load_ms", load_ms)

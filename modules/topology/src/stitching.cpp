@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <functional>
 #include <map>
 #include <tuple>
 #include <stdexcept>
@@ -270,6 +271,28 @@ std::vector<Triangle> clipEars(const std::vector<Eigen::Vector3d>& vertices, std
   return added;
 }
 
+/// Splits a closed vertex sequence that visits a vertex more than once into simple loops.
+std::vector<std::vector<std::int32_t>> simpleLoops(const std::vector<std::int32_t>& loop) {
+  std::vector<std::vector<std::int32_t>> parts;
+  std::vector<std::int32_t> stack;
+  std::unordered_map<std::int32_t, std::size_t> at;  // vertex -> position in stack
+  for (const std::int32_t v : loop) {
+    const auto it = at.find(v);
+    if (it != at.end()) {
+      // The cycle since the last visit of v is a loop of its own.
+      std::vector<std::int32_t> part(stack.begin() + static_cast<std::ptrdiff_t>(it->second), stack.end());
+      for (std::size_t k = it->second + 1; k < stack.size(); ++k) at.erase(stack[k]);
+      stack.resize(it->second + 1);
+      parts.push_back(std::move(part));
+      continue;
+    }
+    at[v] = stack.size();
+    stack.push_back(v);
+  }
+  parts.push_back(std::move(stack));
+  return parts;
+}
+
 }  // namespace
 
 EdgeCounts countEdges(const std::vector<Triangle>& triangles) {
@@ -281,6 +304,32 @@ EdgeCounts countEdges(const std::vector<Triangle>& triangles) {
     }
   EdgeCounts c;
   c.edges = undirected.size();
+  // A vertex is manifold when its link (the opposite edges of its triangles) is one path or cycle.
+  std::unordered_map<std::int32_t, std::vector<std::pair<std::int32_t, std::int32_t>>> links;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) links[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
+  for (const auto& [v, link] : links) {
+    std::unordered_map<std::int32_t, std::int32_t> parent;
+    std::function<std::int32_t(std::int32_t)> find = [&](std::int32_t x) {
+      auto it = parent.find(x);
+      if (it == parent.end()) {
+        parent[x] = x;
+        return x;
+      }
+      if (it->second == x) return x;
+      const std::int32_t r = find(it->second);
+      parent[x] = r;
+      return r;
+    };
+    std::size_t components = 0;
+    for (const auto& [a, b] : link) {
+      const std::int32_t ra = find(a), rb = find(b);
+      if (ra != rb) parent[ra] = rb;
+    }
+    for (const auto& [x, p] : parent)
+      if (find(x) == x) ++components;
+    if (components > 1) ++c.non_manifold_vertices;
+  }
   for (const auto& [key, n] : undirected) {
     if (n == 1) ++c.boundary;
     if (n > 2) ++c.non_manifold;
@@ -522,15 +571,85 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
   }
 
   // 3. Close the gaps between shells: short boundary loops through at least two shells. The
-  //    loops follow the oriented boundary, so the new triangles agree with their neighbours.
-  for (const auto& loop : boundaryLoops(result.triangles)) {
-    if (loop.size() < 3 || loop.size() > static_cast<std::size_t>(options.max_hole_edges)) continue;
-    bool several = false;
-    for (const std::int32_t v : loop) several = several || owner[v] != owner[loop[0]];
-    if (!several) continue;
-    const auto added = clipEars(vertices, loop, edges);
-    result.hole_triangles += added.size();
-    result.triangles.insert(result.triangles.end(), added.begin(), added.end());
+  //    loops follow the oriented boundary, so the new triangles agree with their neighbours (and
+  //    an ear shares an edge with its neighbours at each of its corners: it never pinches).
+  auto closeGaps = [&]() {
+    for (const auto& loop : boundaryLoops(result.triangles)) {
+      if (loop.size() < 3 || loop.size() > 8 * static_cast<std::size_t>(options.max_hole_edges)) continue;
+      if (loop.size() > static_cast<std::size_t>(options.max_hole_edges)) {
+        // Longer loops only if they are slits (a seam left open), not round openings: isoperimetric
+        // ratio 4 pi area / perimeter^2 (1 for a circle) below options.max_slit_ratio.
+        Eigen::Vector3d vector_area = Eigen::Vector3d::Zero();
+        double perimeter = 0.0;
+        for (std::size_t k = 0; k < loop.size(); ++k) {
+          const Eigen::Vector3d& p = vertices[loop[k]];
+          const Eigen::Vector3d& q = vertices[loop[(k + 1) % loop.size()]];
+          vector_area += 0.5 * (p - vertices[loop[0]]).cross(q - vertices[loop[0]]);
+          perimeter += (q - p).norm();
+        }
+        const double ratio = perimeter > 0.0 ? 4.0 * 3.14159265358979323846 * vector_area.norm() / (perimeter * perimeter) : 0.0;
+        if (ratio >= options.max_slit_ratio) continue;
+      }
+      bool several = loop.size() <= static_cast<std::size_t>(options.max_notch_edges);
+      for (const std::int32_t v : loop) several = several || owner[v] != owner[loop[0]];
+      if (!several) continue;
+      // A loop through a vertex twice (two gaps touching there) is closed as its simple parts.
+      for (const auto& part : simpleLoops(loop)) {
+        if (part.size() < 3) continue;
+        const auto added = clipEars(vertices, part, edges);
+        result.hole_triangles += added.size();
+        result.triangles.insert(result.triangles.end(), added.begin(), added.end());
+      }
+    }
+  };
+  closeGaps();
+  // A strip that starts at a vertex without sharing an edge there can leave two fans of
+  // triangles touching at one vertex. Fans made of fill triangles only go, and the gap they
+  // leave is closed again (a few rounds).
+  for (int round = 0; round < 3; ++round) {
+    std::unordered_map<std::int32_t, std::vector<std::size_t>> around;
+    for (std::size_t t = 0; t < result.triangles.size(); ++t)
+      for (const std::int32_t v : result.triangles[t]) around[v].push_back(t);
+    std::vector<char> drop(result.triangles.size(), 0);
+    bool any = false;
+    for (const auto& [v, list] : around) {
+      // Fans at v: triangles joined when they share an edge at v.
+      std::vector<std::size_t> fan(list.size());
+      for (std::size_t i = 0; i < list.size(); ++i) fan[i] = i;
+      std::function<std::size_t(std::size_t)> find = [&](std::size_t x) { return fan[x] == x ? x : fan[x] = find(fan[x]); };
+      for (std::size_t i = 0; i < list.size(); ++i)
+        for (std::size_t j = i + 1; j < list.size(); ++j) {
+          int shared = 0;
+          for (const std::int32_t x : result.triangles[list[i]])
+            for (const std::int32_t y : result.triangles[list[j]]) shared += (x == y && x != v) ? 1 : 0;
+          if (shared > 0) fan[find(i)] = find(j);
+        }
+      std::map<std::size_t, bool> has_shell;
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        bool& h = has_shell[find(i)];
+        h = h || list[i] < result.shell_triangles;
+      }
+      if (has_shell.size() < 2) continue;
+      for (std::size_t i = 0; i < list.size(); ++i)
+        if (!has_shell[find(i)]) {
+          drop[list[i]] = 1;
+          any = true;
+        }
+    }
+    if (!any) break;
+    std::vector<Triangle> kept;
+    std::size_t kept_strips = 0;
+    for (std::size_t t = 0; t < result.triangles.size(); ++t) {
+      if (drop[t]) continue;
+      if (t >= result.shell_triangles && t < result.shell_triangles + result.strip_triangles) ++kept_strips;
+      kept.push_back(result.triangles[t]);
+    }
+    const std::size_t removed = result.triangles.size() - kept.size();
+    result.hole_triangles -= removed - (result.strip_triangles - kept_strips);
+    result.strip_triangles = kept_strips;
+    result.triangles = std::move(kept);
+    edges = EdgeTable(result.triangles);
+    closeGaps();
   }
 
   // 4. Outward: every connected component (over edges with two triangles) as a whole; a closed
@@ -584,6 +703,7 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
   result.boundary_edges = counts.boundary;
   result.non_manifold_edges = counts.non_manifold;
   result.orientation_conflicts = counts.inconsistent;
+  result.non_manifold_vertices = counts.non_manifold_vertices;
   return result;
 }
 

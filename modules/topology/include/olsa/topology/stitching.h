@@ -19,10 +19,13 @@
 //     these votes (union-find with parity) decides which shells flip; a strip between shells
 //     that still disagree is not built (it could not be oriented);
 //  4. the gaps left where three shells meet, or where a strip was cut short, are boundary loops
-//     that run through two or more shells; loops of at most `max_hole_edges` edges are closed by
-//     ear clipping along the oriented boundary (shortest diagonal first, never creating an edge
-//     that already exists). A loop that stays inside one shell's boundary, or is longer, is a
-//     hole of the data and stays open;
+//     that run through two or more shells; loops of at most `max_hole_edges` edges, or longer
+//     slits (isoperimetric ratio below `max_slit_ratio`), are closed by ear clipping along the
+//     oriented boundary (shortest diagonal first, never creating an edge that already exists;
+//     a loop through a vertex twice is closed as its simple parts). A loop that stays inside
+//     one shell's boundary (unless at most `max_notch_edges` long), or is longer, is a hole of
+//     the data and stays open. Fans of fill triangles that touch the rest only at a vertex are
+//     removed and their gap closed again;
 //  5. each connected component is turned as a whole: a closed one outward (positive signed
 //     volume), an open one the way most of its shells' area came in.
 //
@@ -57,6 +60,8 @@ NearestBoundaryVertex bruteForceNearest(const std::vector<Eigen::Vector3d>& vert
 
 struct StitchOptions {
   std::int32_t max_hole_edges = 48;  ///< gaps between shells up to this many edges are closed
+  std::int32_t max_notch_edges = 8;  ///< loops this short are closed even inside one shell's boundary
+  double max_slit_ratio = 0.25;      ///< and up to 8 times as many if they are slits (4 pi area / perimeter^2 below this)
   std::int32_t max_rung_gap = 12;    ///< boundary edges between two consecutive rungs of one strip
   double max_rung_factor = 3.0;      ///< a rung may be this many times the longer boundary edge at its end
 };
@@ -69,6 +74,7 @@ struct StitchResult {
   std::size_t skipped_triangles = 0; ///< fill triangles refused because an edge would get a third triangle
   std::size_t boundary_edges = 0;    ///< left open (holes of the data)
   std::size_t non_manifold_edges = 0;
+  std::size_t non_manifold_vertices = 0;  ///< vertices where two fans of triangles touch
   std::size_t flipped_triangles = 0; ///< triangles whose orientation was reversed
   std::size_t orientation_conflicts = 0;  ///< directed edges in two triangles (0: consistently oriented)
   std::size_t components = 0;        ///< connected components (over manifold edges)
@@ -94,6 +100,7 @@ struct EdgeCounts {
   std::size_t boundary = 0;
   std::size_t non_manifold = 0;
   std::size_t inconsistent = 0;  ///< edges used twice in the same direction
+  std::size_t non_manifold_vertices = 0;  ///< vertices whose triangles form more than one fan
 };
 EdgeCounts countEdges(const std::vector<Triangle>& triangles);
 
