@@ -3,11 +3,17 @@
 #   expect.sh ok   OUTPUT -- command...   exit 0, OUTPUT exists and is not empty
 #   expect.sh fail OUTPUT -- command...   exit 1..127 (an error, not a crash), OUTPUT does not exist
 #   expect.sh help -      -- command...   exit 0 and the text mentions every option's default
+#   expect.sh MODE OUTPUT --message TEXT -- command...   also: the output of the command contains TEXT
 # In every mode no temporary file OUTPUT.tmp-* may remain.
 set -u
 mode=$1
 output=$2
 shift 2
+message=""
+if [ "${1:-}" = "--message" ]; then
+  message=$2
+  shift 2
+fi
 if [ "${1:-}" = "--" ]; then shift; fi
 
 problem() {
@@ -50,4 +56,7 @@ case "$mode" in
     problem "unknown mode $mode"
     ;;
 esac
+if [ -n "$message" ]; then
+  printf '%s\n' "$log" | grep -qF -- "$message" || problem "the output does not say: $message"
+fi
 echo "expect.sh: ok ($mode)"

@@ -1,11 +1,25 @@
 # Runs one olsa_reconstruct invocation through expect.sh and checks its -report file.
 #   cmake -DEXPECT=expect.sh -DMODE=ok|fail -DOUTPUT=mesh -DREPORT=report.json|"" -DARGS="tool|arg|..."
-#         [-DVERTICES=N] [-DFLOAT64=ON|OFF] -P run_reconstruct.cmake
+#         [-DVERTICES=N] [-DFLOAT64=ON|OFF] [-DMESSAGE=text] [-DCUTS=ON -DCHECK_MESH=check_mesh
+#         [-DCLOSED=ON] [-DMIN_CUTS=N] [-DMAX_CUTS=N] [-DCOMPONENTS=N] [-DEULER=N] [-DVOLUME_MIN=v]
+#         [-DVOLUME_MAX=v]]
+#         -P run_reconstruct.cmake
 # ok:   expect.sh ok, then the report exists and holds every required key (numbers where numbers
 #       are due, level_errors an array of at least 2), vertices == VERTICES if given.
 # fail: expect.sh fail (non-zero exit, message, no mesh), and no report (nor its temporary).
 # help: expect.sh help, and every option line of -h states a default.
+# MESSAGE: the tool's output must contain this text (any mode).
+# CUTS (a -cuts run, ok mode): the report of the cut pipeline instead (points, vertices,
+#       triangles, boundary_edges, non_manifold_edges, components, cuts and shells arrays, the
+#       shells' points and vertices adding up to the totals, at least MIN_CUTS / at most MAX_CUTS
+#       cuts, COMPONENTS components), and check_mesh --stats (--closed with CLOSED) on the mesh,
+#       whose counts must equal the report's (and its Euler characteristic be EULER, its signed
+#       volume lie in [VOLUME_MIN, VOLUME_MAX]).
 string(REPLACE "|" ";" command "${ARGS}")
+set(message_args "")
+if(DEFINED MESSAGE)
+  set(message_args --message "${MESSAGE}")
+endif()
 if(REPORT)
   file(REMOVE "${REPORT}")
   file(GLOB stale "${REPORT}.tmp-*")
@@ -13,7 +27,7 @@ if(REPORT)
     file(REMOVE ${stale})
   endif()
 endif()
-execute_process(COMMAND bash "${EXPECT}" ${MODE} "${OUTPUT}" -- ${command}
+execute_process(COMMAND bash "${EXPECT}" ${MODE} "${OUTPUT}" ${message_args} -- ${command}
   RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
 message("${log}")
 if(NOT rc EQUAL 0)
@@ -44,6 +58,11 @@ if(NOT EXISTS "${REPORT}")
   message(FATAL_ERROR "no report ${REPORT}")
 endif()
 file(READ "${REPORT}" json)
+if(CUTS)
+  include("${CMAKE_CURRENT_LIST_DIR}/check_cut_report.cmake")
+  olsa_check_cut_report()
+  return()
+endif()
 set(numbers points vertices triangles initial_error final_error initial_rms final_rms final_max iterations
     accepted seconds iterations_per_second seed init_seconds anneal_seconds initial_temperature skipped_points)
 set(strings init heights input output)

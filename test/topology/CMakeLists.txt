@@ -1,4 +1,5 @@
-add_executable(test_topology test_topology.cpp)
-target_link_libraries(test_topology PRIVATE olsa::topology GTest::gtest_main)
+add_executable(test_topology test_topology.cpp test_stitching.cpp test_automatic_cuts.cpp)
+target_link_libraries(test_topology PRIVATE olsa::topology olsa::triangulation GTest::gtest_main)
+target_compile_definitions(test_topology PRIVATE OLSA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 olsa_target_warnings(test_topology)
-gtest_discover_tests(test_topology DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_topology TEST_PREFIX "topology." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS topology)
