@@ -489,9 +489,9 @@ if(TARGET olsa_reconstruct)
     CUTS COMPONENTS 1 EULER 1 VERTICES 300 MIN_CUTS 1 MAX_CUTS 1
     ARGS "${share}/samp54.txt" "${c}/terrain.ply" -cuts "${c}/terrain_cut.txt" -vertices 300 -iterations 5000 -threads 2 -quiet)
   # Known bug (stitching of open shells, see topology.StitchShells.TwoFlatSquaresSideBySide...):
-  # at 3938ec6 the two halves are not joined (2 components; the remainder's normal points away
-  # from the centroid, i.e. down, so the shells disagree and no strip is tiled); at 3e0891b their
-  # outer boundaries were glued into a closed bag (0 boundary edges, Euler 2). Re-enable when fixed.
+  # at 3e0891b and again at efcea43 the two halves' outer boundaries are glued into a closed bag
+  # (0 boundary edges, Euler 2, an enclosed "volume" of 387007 m^3); at 3938ec6 they were not joined
+  # at all (2 components). Re-enable when fixed.
   set_tests_properties(tools.olsa_reconstruct.cuts_file_open_terrain_stays_one_open_sheet PROPERTIES DISABLED TRUE)
   # -cuts auto on an open range scan: one connected mesh, no non-manifold edge.
   olsa_reconstruct_case(cuts_auto_bunny_scan ok "${c}/bunny_auto.ply" "${c}/bunny_auto.json" CUTS COMPONENTS 1 VERTICES 300

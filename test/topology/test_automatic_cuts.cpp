@@ -195,7 +195,7 @@ TEST(ChooseCuts, EitherCompleteWithHeightFieldsOrGivesUpWithAMessage) {
 }
 
 TEST(ChooseCuts, AClosedCloudIsNeverCompleteWithoutACut) {
-  GTEST_SKIP() << "known bug (3938ec6): with min_points >= the cloud's size every point counts as a "
+  GTEST_SKIP() << "known bug (3938ec6, efcea43): with min_points >= the cloud's size every point counts as a "
                   "'straggler', so chooseCuts returns complete == true with no cut for the closed sphere, "
                   "whose only sub-domain then folds (complete promises every sub-domain passes the check); "
                   "remove this skip when fixed";

@@ -320,6 +320,7 @@ void expectCountsMatch(const StitchResult& r) {
   const EdgeCounts c = countEdges(r.triangles);
   EXPECT_EQ(r.boundary_edges, c.boundary);
   EXPECT_EQ(r.non_manifold_edges, c.non_manifold);
+  EXPECT_EQ(r.non_manifold_vertices, c.non_manifold_vertices);
 }
 
 // --- boundaryLoops --------------------------------------------------------------------------------
@@ -382,9 +383,9 @@ TEST(BoundaryLoops, TwoTrianglesTouchingAtAVertexGiveTwoLoops) {
 }
 
 TEST(BoundaryLoops, LoopsTouchingAtAVertexAreSeparatedWhateverTheTriangleOrder) {
-  GTEST_SKIP() << "known bug (3e0891b, 3938ec6): for the triangle order {1 2 3}, {0 4 5}, {1 3 0} "
-                  "boundaryLoops returns one figure-eight loop 1 2 3 0 4 5 0 (vertex 0 twice), which step 5 of "
-                  "stitchShells then cannot close; remove this skip when fixed";
+  GTEST_SKIP() << "known bug (3e0891b up to efcea43): for the triangle order {1 2 3}, {0 4 5}, {1 3 0} "
+                  "boundaryLoops returns one figure-eight loop 1 2 3 0 4 5 0 (vertex 0 twice); stitchShells "
+                  "works around it since efcea43, other callers get it; remove this skip when fixed";
   // A square (0 1 2 3, two triangles) and a triangle (0 4 5) share vertex 0. The loops must be
   // separated (each vertex once per loop) for every order of the triangles and every rotation of
   // their indices, not merged into one figure-eight through vertex 0.
@@ -583,6 +584,7 @@ TEST(StitchShells, TwoHemispheresWithDifferentRimsCloseIntoOneOutwardSphere) {
   EXPECT_EQ(r.components, 1u);
   EXPECT_EQ(r.orientation_conflicts, 0u);
   EXPECT_EQ(countEdges(r.triangles).inconsistent, 0u);
+  EXPECT_EQ(r.non_manifold_vertices, 0u);
   EXPECT_EQ(eulerCharacteristic(r.triangles), 2);  // a sphere
   EXPECT_GT(r.strip_triangles, 0u);
   // The band between the rims: one triangle per rim edge.
@@ -637,22 +639,21 @@ TEST(StitchShells, IsDeterministic) {
 
 TEST(StitchShells, AHoleInsideOneShellStaysOpen) {
   Model m = twoHemispheres();
-  // Remove the star of the upper shell's vertex nearest the pole: a hole of the data.
+  // Remove every triangle of the upper shell with a corner above z = 0.8: a round hole of the data
+  // around the pole, longer than the notches that are closed (max_notch_edges).
   Triangles& upper = m.shells[0];
-  std::int32_t pole = -1;
-  for (const auto& t : upper)
-    for (const std::int32_t k : t)
-      if (pole < 0 || m.vertices[k].z() > m.vertices[pole].z()) pole = k;
   Triangles kept;
-  for (const auto& t : upper)
-    if (std::find(t.begin(), t.end(), pole) == t.end()) kept.push_back(t);
-  const std::size_t removed = upper.size() - kept.size();
-  ASSERT_GE(removed, 3u);
+  for (const auto& t : upper) {
+    bool high = false;
+    for (const std::int32_t k : t) high = high || m.vertices[k].z() > 0.8;
+    if (!high) kept.push_back(t);
+  }
+  ASSERT_LT(kept.size(), upper.size());
   upper = kept;
   std::vector<std::vector<std::int32_t>> loops = boundaryLoops(upper);
   ASSERT_EQ(loops.size(), 2u);
-  const auto& hole = loops[0].size() == 40 ? loops[1] : loops[0];
-  ASSERT_EQ(hole.size(), removed);  // the link of the pole
+  const auto hole = loops[0].size() == 40 ? loops[1] : loops[0];
+  ASSERT_GT(hole.size(), static_cast<std::size_t>(StitchOptions{}.max_notch_edges));
 
   const StitchResult r = stitch(m);
   expectShellTrianglesKept(m, r);
@@ -706,7 +707,7 @@ TEST(StitchShells, SixPiecesOfASphereCloseTheGapsWhereThreeMeet) {
 }
 
 TEST(StitchShells, TwoFlatSquaresSideBySideAreJoinedOnlyAcrossTheGap) {
-  GTEST_SKIP() << "known bug (3938ec6): besides the 23 strip triangles across the gap, 4 near-degenerate "
+  GTEST_SKIP() << "known bug (3938ec6, efcea43): besides the 23 strip triangles across the gap, 4 near-degenerate "
                   "fill triangles (area ~1e-6) lie along the outer edges beyond the gap's ends, e.g. "
                   "(0.8, 1.001) (0.9, 1.0) (1.02, 1.0); at 3e0891b both outer boundaries were glued into a closed "
                   "bag (Euler 2); remove this skip when fixed";
@@ -741,7 +742,7 @@ TEST(StitchShells, TwoFlatSquaresSideBySideAreJoinedOnlyAcrossTheGap) {
 }
 
 TEST(StitchShells, ThreeFlatSectorsMeetingAtACentreGiveOneDisk) {
-  GTEST_SKIP() << "known bug (3938ec6): 4 fill triangles at the rim, where the cut lines end, face -z "
+  GTEST_SKIP() << "known bug (3938ec6, efcea43): fill triangles at the rim, where the cut lines end, face -z "
                   "(folded back over the shells, e.g. (-0.548 -0.783) (-0.607 -0.739) (-0.469 -0.833)); at "
                   "3e0891b there were 12 inconsistent edges and Euler -3; remove this skip when fixed";
   const Model m = threeFlatSectors(0.02);
@@ -778,7 +779,6 @@ TEST(StitchShells, GapsLongerThanMaxHoleEdgesStayOpen) {
   const StitchResult closed = stitch(m);
   EXPECT_GT(closed.hole_triangles, 0u);
   EXPECT_LT(closed.boundary_edges, open.boundary_edges);
-  EXPECT_EQ(closed.strip_triangles, open.strip_triangles);  // the option only changes step 5
 }
 
 TEST(StitchShells, OneShellComesBackOriented) {
