@@ -161,7 +161,7 @@ AutoCutResult chooseCuts(const std::vector<Eigen::Vector3d>& points, const AutoC
       if (best_count >= options.min_points) break;
     }
     if (best_count < options.min_points) {
-      if (rest.size() <= stragglers) {
+      if (rest.size() <= stragglers && !result.cuts.empty()) {
         // A few stragglers (between caps, or noise) that no cap takes: the last sub-domain.
         result.complete = true;
         return result;

@@ -45,7 +45,6 @@ class EdgeTable {
       if (count(t[k], t[(k + 1) % 3]) >= 2) return false;
     return true;
   }
-
  private:
   std::unordered_map<std::uint64_t, int> counts_;
 };
@@ -340,36 +339,68 @@ EdgeCounts countEdges(const std::vector<Triangle>& triangles) {
 }
 
 std::vector<std::vector<std::int32_t>> boundaryLoops(const std::vector<Triangle>& triangles) {
-  std::unordered_map<std::uint64_t, int> undirected;
-  undirected.reserve(triangles.size() * 2);
-  for (const auto& t : triangles)
-    for (int k = 0; k < 3; ++k) ++undirected[edgeKey(t[k], t[(k + 1) % 3])];
-  // Boundary edges in triangle order, and the outgoing ones of each vertex.
-  std::vector<std::pair<std::int32_t, std::int32_t>> edges;
-  for (const auto& t : triangles)
+  // Undirected edge -> the triangles using it.
+  std::unordered_map<std::uint64_t, std::vector<std::int32_t>> users;
+  users.reserve(triangles.size() * 2);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(static_cast<std::int32_t>(t));
+  // Boundary edges in triangle order (directed as in their triangle), by their start vertex.
+  struct Edge {
+    std::int32_t from, to, triangle;
+  };
+  std::vector<Edge> edges;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
     for (int k = 0; k < 3; ++k)
-      if (undirected[edgeKey(t[k], t[(k + 1) % 3])] == 1) edges.push_back({t[k], t[(k + 1) % 3]});
+      if (users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])].size() == 1)
+        edges.push_back({triangles[t][k], triangles[t][(k + 1) % 3], static_cast<std::int32_t>(t)});
+  std::unordered_map<std::uint64_t, std::size_t> edge_index;  // directed boundary edge -> index
   std::unordered_map<std::int32_t, std::vector<std::size_t>> outgoing;
-  for (std::size_t e = 0; e < edges.size(); ++e) outgoing[edges[e].first].push_back(e);
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    edge_index[directedKey(edges[e].from, edges[e].to)] = e;
+    outgoing[edges[e].from].push_back(e);
+  }
+  // The boundary edge that follows e: turn around e.to through e's fan of triangles (across
+  // edges with two triangles) until a boundary edge leaves e.to. Loops touching at a vertex
+  // stay apart this way; a non-manifold edge ends the turn (then any unused outgoing edge).
+  auto following = [&](std::size_t e) -> std::size_t {
+    const std::int32_t v = edges[e].to;
+    std::int32_t t = edges[e].triangle;
+    for (std::size_t guard = 0; guard <= triangles.size(); ++guard) {
+      const Triangle& tri = triangles[static_cast<std::size_t>(t)];
+      int k = 0;
+      while (tri[k] != v) ++k;
+      const std::int32_t x = tri[(k + 1) % 3];  // the edge v -> x of this triangle
+      const auto& list = users[edgeKey(v, x)];
+      if (list.size() == 1) {
+        const auto it = edge_index.find(directedKey(v, x));
+        return it == edge_index.end() ? edges.size() : it->second;
+      }
+      if (list.size() != 2) break;
+      t = list[0] == t ? list[1] : list[0];
+    }
+    return edges.size();
+  };
   std::vector<char> used(edges.size(), 0);
   std::vector<std::vector<std::int32_t>> loops;
   for (std::size_t first = 0; first < edges.size(); ++first) {
     if (used[first]) continue;
     std::vector<std::int32_t> loop;
     std::size_t e = first;
-    const std::int32_t start = edges[first].first;
     while (true) {
       used[e] = 1;
-      loop.push_back(edges[e].first);
-      const std::int32_t to = edges[e].second;
-      if (to == start) break;
-      std::size_t next = edges.size();
-      for (const std::size_t candidate : outgoing[to])
-        if (!used[candidate]) {
-          next = candidate;
-          break;
-        }
-      if (next == edges.size()) break;  // inconsistent orientation: an open chain
+      loop.push_back(edges[e].from);
+      std::size_t next = following(e);
+      if (next < edges.size() && used[next]) {
+        if (next == first) break;  // closed
+        next = edges.size();
+      }
+      if (next == edges.size())
+        for (const std::size_t candidate : outgoing[edges[e].to])
+          if (!used[candidate]) {
+            next = candidate;
+            break;
+          }
+      if (next == edges.size()) break;  // back at the start, or inconsistent orientation: an open chain
       e = next;
     }
     loops.push_back(std::move(loop));
@@ -575,20 +606,27 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
   //    an ear shares an edge with its neighbours at each of its corners: it never pinches).
   auto closeGaps = [&]() {
     for (const auto& loop : boundaryLoops(result.triangles)) {
-      if (loop.size() < 3 || loop.size() > 8 * static_cast<std::size_t>(options.max_hole_edges)) continue;
-      if (loop.size() > static_cast<std::size_t>(options.max_hole_edges)) {
-        // Longer loops only if they are slits (a seam left open), not round openings: isoperimetric
-        // ratio 4 pi area / perimeter^2 (1 for a circle) below options.max_slit_ratio.
+      if (loop.size() < 3 || loop.size() > static_cast<std::size_t>(options.max_hole_edges)) continue;
+      {
+        // A gap, not an opening of the data: its vector area (the size of a lid over it) is at
+        // most max_gap_area of the shells' shadow along the lid's normal.
         Eigen::Vector3d vector_area = Eigen::Vector3d::Zero();
-        double perimeter = 0.0;
         for (std::size_t k = 0; k < loop.size(); ++k) {
           const Eigen::Vector3d& p = vertices[loop[k]];
           const Eigen::Vector3d& q = vertices[loop[(k + 1) % loop.size()]];
           vector_area += 0.5 * (p - vertices[loop[0]]).cross(q - vertices[loop[0]]);
-          perimeter += (q - p).norm();
         }
-        const double ratio = perimeter > 0.0 ? 4.0 * 3.14159265358979323846 * vector_area.norm() / (perimeter * perimeter) : 0.0;
-        if (ratio >= options.max_slit_ratio) continue;
+        // Compared with the shells seen along the lid's normal: the outline of an open scan is as
+        // large as the scan's own shadow on the lid; a gap in a closed model is a small part of
+        // its shadow (which covers every direction twice).
+        const double lid = vector_area.norm();
+        const Eigen::Vector3d axis = lid > 0.0 ? Eigen::Vector3d(vector_area / lid) : Eigen::Vector3d::UnitZ();
+        double shadow = 0.0;
+        for (std::size_t t = 0; t < result.shell_triangles; ++t) {
+          const Triangle& tr = result.triangles[t];
+          shadow += 0.5 * std::abs(axis.dot((vertices[tr[1]] - vertices[tr[0]]).cross(vertices[tr[2]] - vertices[tr[0]])));
+        }
+        if (loop.size() > static_cast<std::size_t>(options.max_short_gap_edges) && lid > options.max_gap_area * shadow) continue;
       }
       bool several = loop.size() <= static_cast<std::size_t>(options.max_notch_edges);
       for (const std::int32_t v : loop) several = several || owner[v] != owner[loop[0]];

@@ -19,9 +19,9 @@
 //     these votes (union-find with parity) decides which shells flip; a strip between shells
 //     that still disagree is not built (it could not be oriented);
 //  4. the gaps left where three shells meet, or where a strip was cut short, are boundary loops
-//     that run through two or more shells; loops of at most `max_hole_edges` edges, or longer
-//     slits (isoperimetric ratio below `max_slit_ratio`), are closed by ear clipping along the
-//     oriented boundary (shortest diagonal first, never creating an edge that already exists;
+//     that run through two or more shells; those whose vector area (a lid over them) is at most
+//     `max_gap_area` of the shells' shadow on the lid's plane (an open scan's outline: about 1;
+//     a gap in a closed model: its shadow covers every direction twice) are closed by ear clipping along the oriented boundary (shortest diagonal first, never creating an edge that already exists;
 //     a loop through a vertex twice is closed as its simple parts). A loop that stays inside
 //     one shell's boundary (unless at most `max_notch_edges` long), or is longer, is a hole of
 //     the data and stays open. Fans of fill triangles that touch the rest only at a vertex are
@@ -59,9 +59,10 @@ NearestBoundaryVertex bruteForceNearest(const std::vector<Eigen::Vector3d>& vert
                                         const std::vector<std::vector<Triangle>>& shells);
 
 struct StitchOptions {
-  std::int32_t max_hole_edges = 48;  ///< gaps between shells up to this many edges are closed
+  std::int32_t max_hole_edges = 400;  ///< gaps between shells up to this many edges are closed,
+  double max_gap_area = 0.3;          ///< if a lid over them has at most this share of the shells' shadow on it
+  std::int32_t max_short_gap_edges = 48;  ///< or whatever their size if they have at most this many edges
   std::int32_t max_notch_edges = 8;  ///< loops this short are closed even inside one shell's boundary
-  double max_slit_ratio = 0.25;      ///< and up to 8 times as many if they are slits (4 pi area / perimeter^2 below this)
   std::int32_t max_rung_gap = 12;    ///< boundary edges between two consecutive rungs of one strip
   double max_rung_factor = 3.0;      ///< a rung may be this many times the longer boundary edge at its end
 };
