@@ -195,10 +195,6 @@ TEST(ChooseCuts, EitherCompleteWithHeightFieldsOrGivesUpWithAMessage) {
 }
 
 TEST(ChooseCuts, AClosedCloudIsNeverCompleteWithoutACut) {
-  GTEST_SKIP() << "known bug (3938ec6, efcea43): with min_points >= the cloud's size every point counts as a "
-                  "'straggler', so chooseCuts returns complete == true with no cut for the closed sphere, "
-                  "whose only sub-domain then folds (complete promises every sub-domain passes the check); "
-                  "remove this skip when fixed";
   const Points points = noisySphere(1500, 0.003, 4);
   for (const std::size_t min_points : {std::size_t{20}, std::size_t{1000}, points.size(), points.size() + 1}) {
     AutoCutOptions options;

@@ -383,9 +383,6 @@ TEST(BoundaryLoops, TwoTrianglesTouchingAtAVertexGiveTwoLoops) {
 }
 
 TEST(BoundaryLoops, LoopsTouchingAtAVertexAreSeparatedWhateverTheTriangleOrder) {
-  GTEST_SKIP() << "known bug (3e0891b up to efcea43): for the triangle order {1 2 3}, {0 4 5}, {1 3 0} "
-                  "boundaryLoops returns one figure-eight loop 1 2 3 0 4 5 0 (vertex 0 twice); stitchShells "
-                  "works around it since efcea43, other callers get it; remove this skip when fixed";
   // A square (0 1 2 3, two triangles) and a triangle (0 4 5) share vertex 0. The loops must be
   // separated (each vertex once per loop) for every order of the triangles and every rotation of
   // their indices, not merged into one figure-eight through vertex 0.
@@ -708,9 +705,9 @@ TEST(StitchShells, SixPiecesOfASphereCloseTheGapsWhereThreeMeet) {
 
 TEST(StitchShells, TwoFlatSquaresSideBySideAreJoinedOnlyAcrossTheGap) {
   GTEST_SKIP() << "known bug (3938ec6, efcea43): besides the 23 strip triangles across the gap, 4 near-degenerate "
-                  "fill triangles (area ~1e-6) lie along the outer edges beyond the gap's ends, e.g. "
-                  "(0.8, 1.001) (0.9, 1.0) (1.02, 1.0); at 3e0891b both outer boundaries were glued into a closed "
-                  "bag (Euler 2); remove this skip when fixed";
+  "fill triangles (area ~1e-6) lie along the outer edges beyond the gap's ends, e.g. "
+  "(0.8, 1.001) (0.9, 1.0) (1.02, 1.0); at 3e0891b both outer boundaries were glued into a closed "
+  "bag (Euler 2); remove this skip when fixed";
   // An open model cut in two (a terrain with a cut plane x = 1.01): the strip may only fill the
   // gap 1 <= x <= 1.02; the outer boundary stays open and nothing folds over.
   Model m;
@@ -743,8 +740,8 @@ TEST(StitchShells, TwoFlatSquaresSideBySideAreJoinedOnlyAcrossTheGap) {
 
 TEST(StitchShells, ThreeFlatSectorsMeetingAtACentreGiveOneDisk) {
   GTEST_SKIP() << "known bug (3938ec6, efcea43): fill triangles at the rim, where the cut lines end, face -z "
-                  "(folded back over the shells, e.g. (-0.548 -0.783) (-0.607 -0.739) (-0.469 -0.833)); at "
-                  "3e0891b there were 12 inconsistent edges and Euler -3; remove this skip when fixed";
+  "(folded back over the shells, e.g. (-0.548 -0.783) (-0.607 -0.739) (-0.469 -0.833)); at "
+  "3e0891b there were 12 inconsistent edges and Euler -3; remove this skip when fixed";
   const Model m = threeFlatSectors(0.02);
   const StitchResult r = stitch(m);
   expectShellTrianglesKept(m, r);
