@@ -33,7 +33,7 @@
 #include <pcl/PolygonMesh.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-#include <pcl/surface/reconstruction.h>
+#include <olsa/surface/reconstruction_base.h>
 
 #include <Eigen/Core>
 
@@ -47,7 +47,7 @@
 namespace olsa {
 
 template <typename PointInT>
-class LinearSplineApproximation : public pcl::SurfaceReconstruction<PointInT> {
+class LinearSplineApproximation : public ReconstructionBase<PointInT> {
  public:
   using Ptr = std::shared_ptr<LinearSplineApproximation<PointInT>>;
   using ConstPtr = std::shared_ptr<const LinearSplineApproximation<PointInT>>;
@@ -57,10 +57,8 @@ class LinearSplineApproximation : public pcl::SurfaceReconstruction<PointInT> {
   using Statistics = annealing::Statistics;
   using ProgressCallback = std::function<void(const annealing::Progress&)>;
 
-  using pcl::SurfaceReconstruction<PointInT>::input_;
-  using pcl::SurfaceReconstruction<PointInT>::indices_;
-  using pcl::SurfaceReconstruction<PointInT>::initCompute;
-  using pcl::SurfaceReconstruction<PointInT>::deinitCompute;
+  using ReconstructionBase<PointInT>::input_;
+  using ReconstructionBase<PointInT>::indices_;
 
   /// Where the projection plane comes from.
   enum class PlaneSource : std::uint8_t { LeastSquares, Given, SensorViewpoint };
@@ -68,11 +66,8 @@ class LinearSplineApproximation : public pcl::SurfaceReconstruction<PointInT> {
   LinearSplineApproximation();
   ~LinearSplineApproximation() override = default;
 
-  /// Fills `output` with the optimized mesh; on any failure prints PCL_ERROR and leaves `output`
-  /// empty (no vertices, no polygons). Does not need a search tree.
-  void reconstruct(pcl::PolygonMesh& output) override;
-  /// The same, with the vertices as a point cloud and the triangles as index triples.
-  void reconstruct(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons) override;
+  // reconstruct(pcl::PolygonMesh&) and reconstruct(points, polygons): see ReconstructionBase (an
+  // empty mesh and PCL_ERROR on any failure; no search tree needed).
 
   // --- Optimizer parameters: olsa::annealing::Options (its defaults apply until set) ------------
   /// Exact vertex count of the mesh; at least the hull's corner count, at most the distinct sites.
@@ -154,26 +149,23 @@ class LinearSplineApproximation : public pcl::SurfaceReconstruction<PointInT> {
   // --- Results of the last reconstruct() -------------------------------------------------------
   /// Statistics of the last successful reconstruction (all zero after a failure).
   const Statistics& getStatistics() const { return stats_; }
-  /// Non-finite input points skipped by the last reconstruction.
-  std::size_t getSkippedPoints() const { return skipped_points_; }
+  // getSkippedPoints() and getLastError(): see ReconstructionBase.
   /// The mesh vertices of the last reconstruction in double precision (world coordinates).
   const std::vector<Eigen::Vector3d>& getWorldVertices() const { return world_vertices_; }
   /// The projection frame (world coordinates) of the last reconstruction.
   const io::ProjectionFrame& getProjectionFrame() const { return frame_; }
-  /// The message of the last failure ("" after a success).
-  const std::string& getLastError() const { return last_error_; }
 
  protected:
   std::string getClassName() const override { return "LinearSplineApproximation"; }
 
-  void performReconstruction(pcl::PolygonMesh& output) override;
-  void performReconstruction(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons) override;
-
  private:
-  /// Runs the pipeline; fills `points` and `polygons`, or returns false after PCL_ERROR.
-  bool compute(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons);
-  void fail(const char* function, const std::string& message);
-  void resetResults();
+  using ReconstructionBase<PointInT>::fail;
+  using ReconstructionBase<PointInT>::fillMesh;
+  using ReconstructionBase<PointInT>::selectedPoints;
+  using ReconstructionBase<PointInT>::skipped_points_;
+
+  bool compute(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons) override;
+  void resetResults() override;
 
   annealing::Options options_;
   bool force_ = false;
@@ -181,10 +173,8 @@ class LinearSplineApproximation : public pcl::SurfaceReconstruction<PointInT> {
   Eigen::Vector4d plane_ = Eigen::Vector4d(0.0, 0.0, 1.0, 0.0);
 
   Statistics stats_;
-  std::size_t skipped_points_ = 0;
   std::vector<Eigen::Vector3d> world_vertices_;
   io::ProjectionFrame frame_;
-  std::string last_error_;
 };
 
 }  // namespace olsa

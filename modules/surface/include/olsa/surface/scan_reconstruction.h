@@ -53,7 +53,7 @@
 #include <pcl/PolygonMesh.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-#include <pcl/surface/reconstruction.h>
+#include <olsa/surface/reconstruction_base.h>
 
 #include <Eigen/Core>
 
@@ -66,7 +66,7 @@
 namespace olsa {
 
 template <typename PointInT>
-class ScanReconstruction : public pcl::SurfaceReconstruction<PointInT> {
+class ScanReconstruction : public ReconstructionBase<PointInT> {
  public:
   using Ptr = std::shared_ptr<ScanReconstruction<PointInT>>;
   using ConstPtr = std::shared_ptr<const ScanReconstruction<PointInT>>;
@@ -78,19 +78,14 @@ class ScanReconstruction : public pcl::SurfaceReconstruction<PointInT> {
   using HalfSpace = topology::HalfSpace;
   using Result = surface::ScanResult;
 
-  using pcl::SurfaceReconstruction<PointInT>::input_;
-  using pcl::SurfaceReconstruction<PointInT>::indices_;
-  using pcl::SurfaceReconstruction<PointInT>::initCompute;
-  using pcl::SurfaceReconstruction<PointInT>::deinitCompute;
+  using ReconstructionBase<PointInT>::input_;
+  using ReconstructionBase<PointInT>::indices_;
 
   ScanReconstruction();
   ~ScanReconstruction() override = default;
 
-  /// Fills `output` with the stitched mesh; on any failure prints PCL_ERROR and leaves `output`
-  /// empty (no vertices, no polygons). Does not need a search tree.
-  void reconstruct(pcl::PolygonMesh& output) override;
-  /// The same, with the vertices as a point cloud and the triangles as index triples.
-  void reconstruct(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons) override;
+  // reconstruct(pcl::PolygonMesh&) and reconstruct(points, polygons): see ReconstructionBase (an
+  // empty mesh and PCL_ERROR on any failure; no search tree needed).
 
   // --- Optimizer parameters: olsa::annealing::Options (its defaults apply until set) ------------
   /// Exact vertex count of the whole mesh, split over the sub-domains; at least the sum of their
@@ -193,30 +188,25 @@ class ScanReconstruction : public pcl::SurfaceReconstruction<PointInT> {
   /// summary per shell, the stitching counts, the double-precision vertices and the triangles
   /// (empty after a failure).
   const Result& getResult() const { return result_; }
-  /// Non-finite input points skipped by the last reconstruction.
-  std::size_t getSkippedPoints() const { return skipped_points_; }
+  // getSkippedPoints() and getLastError(): see ReconstructionBase.
   /// The mesh vertices of the last reconstruction in double precision (world coordinates).
   const std::vector<Eigen::Vector3d>& getWorldVertices() const { return result_.vertices; }
-  /// The message of the last failure ("" after a success).
-  const std::string& getLastError() const { return last_error_; }
 
  protected:
   std::string getClassName() const override { return "ScanReconstruction"; }
 
-  void performReconstruction(pcl::PolygonMesh& output) override;
-  void performReconstruction(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons) override;
-
  private:
-  /// Runs the pipeline; fills `points` and `polygons`, or returns false after PCL_ERROR.
-  bool compute(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons);
-  void fail(const char* function, const std::string& message);
-  void resetResults();
+  using ReconstructionBase<PointInT>::fail;
+  using ReconstructionBase<PointInT>::fillMesh;
+  using ReconstructionBase<PointInT>::selectedPoints;
+  using ReconstructionBase<PointInT>::skipped_points_;
+
+  bool compute(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons) override;
+  void resetResults() override;
 
   surface::ScanOptions options_;
 
   Result result_;
-  std::size_t skipped_points_ = 0;
-  std::string last_error_;
 };
 
 }  // namespace olsa

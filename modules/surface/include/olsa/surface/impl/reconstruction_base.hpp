@@ -1,0 +1,157 @@
+#pragma once
+// Implementation of olsa::ReconstructionBase (see the header). Included by the implementations of
+// the reconstructions (instantiated with them), or by users with PCL_NO_PRECOMPILE.
+
+#include <olsa/surface/reconstruction_base.h>
+
+#include <pcl/common/io.h>
+#include <pcl/conversions.h>
+#include <pcl/console/print.h>
+#include <pcl/point_traits.h>
+#include <pcl/surface/impl/reconstruction.hpp>  // the base's virtual functions for every PointInT
+
+#include <Eigen/Geometry>
+
+#include <utility>
+
+namespace olsa {
+
+template <typename PointInT>
+ReconstructionBase<PointInT>::ReconstructionBase() {
+  // The optimizer finds its own neighbourhoods: no search tree needed.
+  this->check_tree_ = false;
+}
+
+template <typename PointInT>
+void ReconstructionBase<PointInT>::fail(const char* function, const std::string& message) {
+  const std::string text = message.rfind("olsa: ", 0) == 0 ? message.substr(6) : message;
+  last_error_ = text;
+  PCL_ERROR("[olsa::%s::%s] %s\n", this->getClassName().c_str(), function, text.c_str());
+}
+
+template <typename PointInT>
+void ReconstructionBase<PointInT>::reconstruct(pcl::PolygonMesh& output) {
+  output.cloud = pcl::PCLPointCloud2{};
+  output.polygons.clear();
+  skipped_points_ = 0;
+  last_error_.clear();
+  resetResults();
+  // pcl::SurfaceReconstruction::reconstruct dereferences input_ before checking it.
+  if (!input_) {
+    fail("reconstruct", "no input cloud given (setInputCloud)");
+    return;
+  }
+  output.header = input_->header;
+  if (!initCompute()) {
+    fail("reconstruct", "invalid input cloud or indices");
+    return;
+  }
+  performReconstruction(output);
+  deinitCompute();
+}
+
+template <typename PointInT>
+void ReconstructionBase<PointInT>::reconstruct(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons) {
+  points.clear();
+  polygons.clear();
+  skipped_points_ = 0;
+  last_error_.clear();
+  resetResults();
+  if (!input_) {
+    fail("reconstruct", "no input cloud given (setInputCloud)");
+    return;
+  }
+  points.header = input_->header;
+  if (!initCompute()) {
+    fail("reconstruct", "invalid input cloud or indices");
+    return;
+  }
+  performReconstruction(points, polygons);
+  deinitCompute();
+}
+
+template <typename PointInT>
+void ReconstructionBase<PointInT>::performReconstruction(pcl::PolygonMesh& output) {
+  pcl::PointCloud<PointInT> points;
+  std::vector<pcl::Vertices> polygons;
+  output.polygons.clear();
+  points.header = input_->header;
+  if (!compute(points, polygons)) {
+    output.cloud = pcl::PCLPointCloud2{};
+    output.cloud.header = input_->header;
+    return;
+  }
+  pcl::toPCLPointCloud2(points, output.cloud);
+  output.polygons = std::move(polygons);
+}
+
+template <typename PointInT>
+void ReconstructionBase<PointInT>::performReconstruction(pcl::PointCloud<PointInT>& points,
+                                                         std::vector<pcl::Vertices>& polygons) {
+  points.clear();
+  polygons.clear();
+  points.header = input_->header;
+  if (!compute(points, polygons)) {
+    points.clear();
+    polygons.clear();
+  }
+}
+
+template <typename PointInT>
+std::vector<Eigen::Vector3d> ReconstructionBase<PointInT>::selectedPoints(std::size_t& nonfinite) const {
+  std::vector<Eigen::Vector3d> xyz;
+  xyz.reserve(indices_->size());
+  nonfinite = 0;
+  for (const auto index : *indices_) {
+    const PointInT& p = (*input_)[static_cast<std::size_t>(index)];
+    const Eigen::Vector3d q(static_cast<double>(p.x), static_cast<double>(p.y), static_cast<double>(p.z));
+    if (!q.allFinite()) ++nonfinite;
+    xyz.push_back(q);
+  }
+  return xyz;
+}
+
+template <typename PointInT>
+void ReconstructionBase<PointInT>::fillMesh(const std::vector<Eigen::Vector3d>& vertices,
+                                            const std::vector<std::array<std::int32_t, 3>>& triangles,
+                                            const std::function<Eigen::Vector3d(std::size_t)>& fallback_normal,
+                                            pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons) {
+  const std::size_t n = vertices.size();
+  points.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    PointInT& p = points[i];
+    p.x = static_cast<float>(vertices[i].x());
+    p.y = static_cast<float>(vertices[i].y());
+    p.z = static_cast<float>(vertices[i].z());
+  }
+  points.width = static_cast<std::uint32_t>(n);
+  points.height = 1;
+  points.is_dense = true;
+
+  if constexpr (pcl::traits::has_normal_v<PointInT>) {
+    // Area-weighted vertex normals (the triangles are oriented, so they agree with its side).
+    std::vector<Eigen::Vector3d> normals(n, Eigen::Vector3d::Zero());
+    for (const auto& t : triangles) {
+      const Eigen::Vector3d& a = vertices[static_cast<std::size_t>(t[0])];
+      const Eigen::Vector3d& b = vertices[static_cast<std::size_t>(t[1])];
+      const Eigen::Vector3d& c = vertices[static_cast<std::size_t>(t[2])];
+      const Eigen::Vector3d area = (b - a).cross(c - a);
+      for (const auto v : t) normals[static_cast<std::size_t>(v)] += area;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const double length = normals[i].norm();
+      const Eigen::Vector3d unit = length > 0.0 ? Eigen::Vector3d(normals[i] / length) : fallback_normal(i);
+      points[i].normal_x = static_cast<float>(unit.x());
+      points[i].normal_y = static_cast<float>(unit.y());
+      points[i].normal_z = static_cast<float>(unit.z());
+    }
+  }
+
+  polygons.resize(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    polygons[t].vertices = {static_cast<pcl::index_t>(triangles[t][0]), static_cast<pcl::index_t>(triangles[t][1]),
+                            static_cast<pcl::index_t>(triangles[t][2])};
+  }
+}
+
+}  // namespace olsa
