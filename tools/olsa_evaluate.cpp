@@ -138,6 +138,23 @@ int main(int argc, char** argv) {
     olsa::io::LoadReport load_report;
     double load_cloud_ms = 0.0;
     if (!olsa::tools::loadPointsVerbosely(s.cloud, points, load_report, s.quiet, load_cloud_ms)) return 1;
+    // The cloud's bounding-box diagonal (finite points, re-centred on the first): the scale that
+    // relative distances are quoted against.
+    double diagonal = 0.0;
+    {
+      bool any = false;
+      Eigen::Vector3d pivot = Eigen::Vector3d::Zero(), lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+      for (const auto& p : points) {
+        if (!p.allFinite()) continue;
+        if (!any) {
+          pivot = p;
+          any = true;
+        }
+        lo = lo.cwiseMin(p - pivot);
+        hi = hi.cwiseMax(p - pivot);
+      }
+      diagonal = (hi - lo).norm();
+    }
     tt.tic();
     pcl::PolygonMesh mesh;
     if (!olsa::io::loadMesh(s.mesh, mesh, &error)) {
@@ -195,6 +212,7 @@ int main(int argc, char** argv) {
           .add("skipped_points", static_cast<U>(load_report.nonfinite_skipped))
           .add("vertices", static_cast<U>(ev.vertices))
           .add("triangles", static_cast<U>(ev.triangles))
+          .add("cloud_diagonal", diagonal)
           .add("rms_3d", ev.cloud_to_mesh.rms)
           .add("mean_3d", ev.cloud_to_mesh.mean)
           .add("max_3d", ev.cloud_to_mesh.max)
@@ -245,7 +263,8 @@ int main(int argc, char** argv) {
 
     if (!s.quiet) {
       std::printf("olsa_evaluate: %zu points, %zu vertices, %zu triangles\n", ev.points, ev.vertices, ev.triangles);
-      std::printf("  cloud -> mesh (3D): RMS %.6g, mean %.6g, p95 %.6g, max %.6g\n", ev.cloud_to_mesh.rms,
+      std::printf("  cloud -> mesh (3D): RMS %.6g (%.3g %% of the bounding-box diagonal %.6g), mean %.6g, p95 %.6g, max %.6g\n",
+                  ev.cloud_to_mesh.rms, diagonal > 0.0 ? 100.0 * ev.cloud_to_mesh.rms / diagonal : 0.0, diagonal,
                   ev.cloud_to_mesh.mean, ev.cloud_to_mesh.p95, ev.cloud_to_mesh.max);
       std::printf("  mesh -> cloud (%lld area samples + vertices): RMS %.6g, mean %.6g, p95 %.6g, max %.6g\n",
                   static_cast<long long>(ev.samples), ev.mesh_to_cloud.rms, ev.mesh_to_cloud.mean, ev.mesh_to_cloud.p95,
