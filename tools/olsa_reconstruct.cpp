@@ -358,7 +358,11 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
           .add("trimmed_triangles", static_cast<std::uint64_t>(sh.trimmed_triangles))
           .add("initial_error", sh.stats.initial_error)
           .add("final_error", sh.stats.final_error)
-          .add("iterations", sh.stats.iterations);
+          .add("iterations", sh.stats.iterations)
+          .add("accepted", sh.stats.accepted)
+          .add("final_rms", sh.stats.final_rms)
+          .add("final_max", sh.stats.final_max)
+          .add("level_errors", sh.stats.level_errors);
       shells += (i ? ", " : "") + o.str();
     }
     shells += "]";
@@ -388,6 +392,10 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
         .add("seconds", reconstruct_ms / 1000.0)
         .add("iterations_per_second", steps_per_second)
         .add("seed", static_cast<std::uint64_t>(s.annealing.seed))
+        .add("init", initName(s.annealing.init))
+        .add("heights", heightsName(s.annealing.heights))
+        .add("height_prior", s.annealing.height_prior)
+        .add("requested_iterations", s.annealing.iterations)  // per sub-domain; -1: automatic
         .add("cuts_source", cut_source)
         .add("budget", s.budget == olsa::annealing::BudgetRule::Points ? "points" : "area")
         .add("forced", s.force)
