@@ -95,6 +95,15 @@ AutoCutResult chooseCuts(const std::vector<Eigen::Vector3d>& points, const AutoC
   };
   std::vector<std::size_t> rest(points.size());
   std::iota(rest.begin(), rest.end(), std::size_t{0});
+  // A single scan's limit first: a height field as a whole needs no cut.
+  {
+    AutoCutOptions scan = options;
+    scan.max_folded_share = options.scan_folded_share;
+    if (rest.size() < 3 || isHeightFieldAlong(points, rest, Eigen::Vector3d::Zero(), scan)) {
+      result.complete = true;
+      return result;
+    }
+  }
   std::vector<std::size_t> order, steep_prefix;
   std::vector<double> level(points.size(), 0.0);
   const std::size_t stragglers = std::max<std::size_t>(options.min_points, points.size() / 200);

@@ -1,7 +1,10 @@
 #pragma once
 // Automatic cutting (`-cuts auto`): the half-spaces of paper section 2 chosen without a person.
 //
-// Greedy, in the paper's own model (cuts applied in order, each splitting what is left):
+// A cloud that passes the check a single scan must pass (kMaxFoldedShare over its least-squares
+// plane: range scans and airborne LiDAR measure 0.1-6.4 %, closed objects 75 % and more) needs no
+// cut: it is one height field, as without -cuts. Otherwise,
+// greedy, in the paper's own model (cuts applied in order, each splitting what is left):
 //   while what is left is not a height field over its least-squares plane,
 //     for each candidate direction n (the 26 directions of a cube in the principal frame of what
 //     is left), find by bisection the largest cap {x : n . x >= c} whose points pass the
@@ -27,7 +30,8 @@
 namespace olsa::topology {
 
 struct AutoCutOptions {
-  double max_folded_share = 0.02;  ///< checkHeightField's share, stricter than a single scan's limit
+  double scan_folded_share = 0.2;  ///< the whole cloud within this share: no cut (topology::kMaxFoldedShare)
+  double max_folded_share = 0.02;  ///< checkHeightField's share for caps, stricter than a single scan's limit
   /// Degrees between a point's normal and the projection direction beyond which it is steep; 90
   /// (default) turns the normal test off. Measured (docs/benchmarks.md): 60 or 80 keeps the walls
   /// out of the caps but cuts the sphere into 5 and the dragon into 31 sub-domains, whose seams
