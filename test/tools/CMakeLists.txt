@@ -493,8 +493,9 @@ if(TARGET olsa_reconstruct)
   # (0 boundary edges, Euler 2, an enclosed "volume" of 387007 m^3); at 3938ec6 they were not joined
   # at all (2 components). Re-enable when fixed.
   set_tests_properties(tools.olsa_reconstruct.cuts_file_open_terrain_stays_one_open_sheet PROPERTIES DISABLED TRUE)
-  # -cuts auto on an open range scan: one connected mesh, no non-manifold edge.
-  olsa_reconstruct_case(cuts_auto_bunny_scan ok "${c}/bunny_auto.ply" "${c}/bunny_auto.json" CUTS COMPONENTS 1 VERTICES 300
+  # -cuts auto on an open range scan: no cut at all (it passes the single-scan fold limit), one
+  # connected mesh, no non-manifold edge.
+  olsa_reconstruct_case(cuts_auto_bunny_scan ok "${c}/bunny_auto.ply" "${c}/bunny_auto.json" CUTS COMPONENTS 1 VERTICES 300 MAX_CUTS 0
     ARGS "${share}/bun045.ply" "${c}/bunny_auto.ply" -cuts auto -vertices 300 -iterations 5000 -threads 2 -quiet)
   add_test(NAME tools.olsa_reconstruct.cuts_auto_bunny_scan_is_manifold
     COMMAND "${CMAKE_COMMAND}" "-DREPORT=${c}/bunny_auto.json" -DKEY=non_manifold_edges -DEXPECT_EQ=0
