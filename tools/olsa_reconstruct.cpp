@@ -212,7 +212,7 @@ bool readSettings(const Options& options, Settings& s, std::string& error) {
   if (options.has("-cuts")) {
     s.cuts = options.valueOf("-cuts");
     if (s.cuts.empty() || s.cuts.front() == '-') return bad("-cuts", "needs auto or a cut file");
-    for (const char* other : {"-levels", "-max_error", "-plane", "-viewpoint", "-svg", "-plot"})
+    for (const char* other : {"-max_error", "-plane", "-viewpoint", "-svg", "-plot"})
       if (options.has(other)) {
         error = std::string("-cuts cannot be combined with ") + other + " (yet)";
         return false;
@@ -284,15 +284,22 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
   }
   if (!s.quiet) {
     print_highlight("Reconstructing ");
-    print_info("%d vertices over the sub-domains of %s cuts, seed %llu\n", s.annealing.vertices,
+    print_info("%d vertices over the sub-domains of %s cuts, seed %llu\n",
+               s.levels.empty() ? s.annealing.vertices : s.levels.back(),
                options.cut_mode == olsa::surface::CutMode::Automatic ? "automatic" : "the given",
                static_cast<unsigned long long>(s.annealing.seed));
   }
   pcl::console::TicToc tt;
   tt.tic();
   olsa::surface::ScanResult result;
+  std::vector<olsa::surface::ScanResult> hierarchy;  // with -levels: every level, coarse first
   try {
-    result = olsa::surface::reconstructScan(points, options);
+    if (!s.levels.empty()) {
+      hierarchy = olsa::surface::reconstructScanLevels(points, options, s.levels);
+      result = hierarchy.back();
+    } else {
+      result = olsa::surface::reconstructScan(points, options);
+    }
   } catch (const std::invalid_argument& e) {
     print_error("%s: %s\n", s.input.c_str(), e.what());
     return 1;
@@ -327,10 +334,36 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
   }
   tt.tic();
   std::string error;
+  // With -levels the coarser levels first, as <stem>_<V><ext>; the finest takes the output's place
+  // under its own level name too. A failure removes what was written.
+  std::vector<std::string> written;
+  if (!hierarchy.empty()) {
+    const std::string base = s.output;
+    const std::size_t dot = base.find_last_of('.');
+    auto levelPath = [&](std::size_t level) {
+      return base.substr(0, dot) + "_" + std::to_string(s.levels[level]) + base.substr(dot);
+    };
+    for (std::size_t level = 0; level + 1 < hierarchy.size(); ++level) {
+      const auto& h = hierarchy[level];
+      const std::string path = levelPath(level);
+      const pcl::PolygonMesh level_mesh = olsa::io::makeMesh(h.vertices, h.triangles, olsa::surface::needsFloat64(h.vertices));
+      if (!olsa::io::saveMesh(path, level_mesh, s.binary, &error)) {
+        print_error("Error saving %s\n", error.c_str());
+        for (const std::string& w : written) std::remove(w.c_str());
+        return 1;
+      }
+      written.push_back(path);
+      if (!s.quiet)
+        std::printf("  level %zu: %d vertices, %zu triangles, E %.6g, %zu boundary edges -> %s\n", level, s.levels[level],
+                    h.triangles.size(), h.finalError(), h.stitch.boundary_edges, path.c_str());
+    }
+    s.output = levelPath(hierarchy.size() - 1);
+  }
   const bool float64 = olsa::surface::needsFloat64(result.vertices);
   const pcl::PolygonMesh mesh = olsa::io::makeMesh(result.vertices, result.triangles, float64);
   if (!olsa::io::saveMesh(s.output, mesh, s.binary, &error)) {
     print_error("Error saving %s\n", error.c_str());
+    for (const std::string& w : written) std::remove(w.c_str());
     return 1;
   }
   const double save_ms = tt.toc();
@@ -415,9 +448,19 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
         .add("save_ms", save_ms)
         .raw("cuts", cuts)
         .raw("shells", shells);
+    if (!hierarchy.empty()) {
+      std::vector<double> vertices, errors, boundary;
+      for (std::size_t level = 0; level < hierarchy.size(); ++level) {
+        vertices.push_back(static_cast<double>(s.levels[level]));
+        errors.push_back(hierarchy[level].finalError());
+        boundary.push_back(static_cast<double>(hierarchy[level].stitch.boundary_edges));
+      }
+      json.add("hierarchy_vertices", vertices).add("hierarchy_final_errors", errors).add("hierarchy_boundary_edges", boundary);
+    }
     if (!olsa::io::writeFileAtomically(s.report, json.str(), &error)) {
       print_error("Error writing the report %s\n", error.c_str());
       std::remove(s.output.c_str());  // no mesh without its report
+      for (const std::string& w : written) std::remove(w.c_str());
       return 1;
     }
   }

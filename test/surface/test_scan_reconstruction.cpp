@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -638,3 +639,45 @@ TEST(ScanReconstruction, SettersAndGetters) {
 }
 
 }  // namespace
+
+// The whole-model hierarchy (surface::reconstructScanLevels): every level has exactly its vertex
+// count, is closed, its error falls, and it contains the previous level's vertices: in every
+// shell the coarse vertices come first, at the same sites (least squares refits their heights,
+// so a coarse vertex may only have moved along its shell's projection normal).
+TEST(ScanReconstructionLevels, LevelsAreNestedClosedAndTheErrorFalls) {
+  olsa::surface::ScanOptions options;
+  options.cut_mode = olsa::surface::CutMode::Automatic;
+  options.annealing.iterations = 20000;
+  const std::vector<std::int32_t> levels = {300, 600, 1000};
+  const auto hierarchy = olsa::surface::reconstructScanLevels(spherePoints(), options, levels);
+  ASSERT_EQ(hierarchy.size(), levels.size());
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    const auto& level = hierarchy[k];
+    EXPECT_EQ(level.vertices.size(), static_cast<std::size_t>(levels[k]));
+    EXPECT_EQ(level.stitch.boundary_edges, 0u) << "level " << k;
+    EXPECT_EQ(level.stitch.non_manifold_edges, 0u) << "level " << k;
+    EXPECT_EQ(level.stitch.components, 1u) << "level " << k;
+    if (k == 0) continue;
+    const auto& coarse = hierarchy[k - 1];
+    EXPECT_LT(level.finalError(), coarse.finalError()) << "level " << k;
+    ASSERT_EQ(level.shells.size(), coarse.shells.size());
+    std::size_t fine_base = 0, coarse_base = 0;
+    for (std::size_t s = 0; s < level.shells.size(); ++s) {
+      ASSERT_GE(level.shells[s].vertices, coarse.shells[s].vertices) << "shell " << s;
+      const Eigen::Vector3d n = level.shells[s].normal;
+      for (std::int32_t j = 0; j < coarse.shells[s].vertices; ++j) {
+        const Eigen::Vector3d d = level.vertices[fine_base + static_cast<std::size_t>(j)] - coarse.vertices[coarse_base + static_cast<std::size_t>(j)];
+        EXPECT_LT((d - d.dot(n) * n).norm(), 1e-9) << "level " << k << " shell " << s << " vertex " << j;
+      }
+      fine_base += static_cast<std::size_t>(level.shells[s].vertices);
+      coarse_base += static_cast<std::size_t>(coarse.shells[s].vertices);
+    }
+  }
+}
+
+TEST(ScanReconstructionLevels, LevelsThatDoNotIncreaseAreRefused) {
+  olsa::surface::ScanOptions options;
+  options.cut_mode = olsa::surface::CutMode::Automatic;
+  EXPECT_THROW(olsa::surface::reconstructScanLevels(spherePoints(), options, {600, 300}), std::invalid_argument);
+  EXPECT_THROW(olsa::surface::reconstructScanLevels(spherePoints(), options, {2, 300}), std::invalid_argument);
+}

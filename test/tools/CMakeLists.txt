@@ -438,6 +438,12 @@ if(TARGET olsa_reconstruct)
       "-DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/levels.ply" "-DREPORT=${CMAKE_CURRENT_BINARY_DIR}/levels.json"
       -DLEVELS=100,200,400 -P "${CMAKE_CURRENT_SOURCE_DIR}/check_levels.cmake")
   set_tests_properties(tools.olsa_reconstruct.levels_write_one_mesh_each_and_error_falls PROPERTIES LABELS tools TIMEOUT 300)
+  # The same for a whole object: -levels with -cuts auto (the nesting itself: test/surface).
+  add_test(NAME tools.olsa_reconstruct.levels_with_cuts_write_one_mesh_each_and_error_falls
+    COMMAND "${CMAKE_COMMAND}" -DTOOL=$<TARGET_FILE:olsa_reconstruct> "-DINPUT=${CMAKE_SOURCE_DIR}/test/data/sphere_3000.xyz"
+      "-DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/levels_cuts.ply" "-DREPORT=${CMAKE_CURRENT_BINARY_DIR}/levels_cuts.json"
+      -DLEVELS=300,600,1000 "-DEXTRA=-cuts;auto" -P "${CMAKE_CURRENT_SOURCE_DIR}/check_levels.cmake")
+  set_tests_properties(tools.olsa_reconstruct.levels_with_cuts_write_one_mesh_each_and_error_falls PROPERTIES LABELS tools TIMEOUT 300)
   olsa_reconstruct_case(levels_not_increasing_is_refused fail "${CMAKE_CURRENT_BINARY_DIR}/levels_bad_100.ply" ""
     ARGS "${CMAKE_SOURCE_DIR}/share/bun045.ply" "${CMAKE_CURRENT_BINARY_DIR}/levels_bad.ply" -levels 200,100)
   olsa_reconstruct_case(levels_malformed_is_refused fail "${CMAKE_CURRENT_BINARY_DIR}/levels_x_100.ply" ""
@@ -545,7 +551,7 @@ if(TARGET olsa_reconstruct)
     ARGS "${sphere}" "${c}/f_novalue.ply" -cuts -quiet)
 
   # Options -cuts does not combine with (yet): non-zero, a message naming both.
-  foreach(spec "levels|-levels|100,200" "max_error|-max_error|0.1" "plane|-plane|0,0,1,0"
+  foreach(spec "max_error|-max_error|0.1" "plane|-plane|0,0,1,0"
                "svg|-svg|${c}/x.svg" "plot|-plot|${c}/x_plot.svg" "viewpoint|-viewpoint")
     string(REPLACE "|" ";" spec "${spec}")
     list(GET spec 0 name)

@@ -1,6 +1,6 @@
 # Runs olsa_reconstruct -levels and checks: one mesh per level named <stem>_<V><ext>, and the
 # report's per-level errors falling level by level.
-#   cmake -DTOOL=... -DINPUT=... -DOUTPUT=dir/stem.ply -DREPORT=... -DLEVELS=100,200,400 -P check_levels.cmake
+#   cmake -DTOOL=... -DINPUT=... -DOUTPUT=dir/stem.ply -DREPORT=... -DLEVELS=100,200,400 [-DEXTRA=-cuts;auto] -P check_levels.cmake
 string(REPLACE "," ";" levels "${LEVELS}")
 get_filename_component(dir "${OUTPUT}" DIRECTORY)
 get_filename_component(stem "${OUTPUT}" NAME_WE)
@@ -9,7 +9,7 @@ foreach(v IN LISTS levels)
   file(REMOVE "${dir}/${stem}_${v}${ext}")
 endforeach()
 file(REMOVE "${REPORT}")
-execute_process(COMMAND "${TOOL}" "${INPUT}" "${OUTPUT}" -levels ${LEVELS} -iterations 20000 -quiet -report "${REPORT}"
+execute_process(COMMAND "${TOOL}" "${INPUT}" "${OUTPUT}" -levels ${LEVELS} -iterations 20000 ${EXTRA} -quiet -report "${REPORT}"
                 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "olsa_reconstruct exited with ${rc}")

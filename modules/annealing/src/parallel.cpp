@@ -57,20 +57,18 @@ std::vector<std::int32_t> splitBudget(const std::vector<SubDomain>& domains, std
   return budget;
 }
 
-std::vector<Result> approximateAll(const std::vector<SubDomain>& domains, const Options& options,
-                                   const std::vector<std::int32_t>& budgets, unsigned threads) {
-  if (budgets.size() != domains.size()) throw std::invalid_argument("olsa: one budget per sub-domain is needed");
-  std::vector<Result> results(domains.size());
-  std::vector<std::exception_ptr> errors(domains.size());
+namespace {
+
+/// Runs job(i) for i in [0, n) on up to `threads` threads (0: hardware concurrency); the first
+/// failure, in index order, is rethrown (std::invalid_argument naming the sub-domain).
+template <class Job>
+void forEachSubDomain(std::size_t n, unsigned threads, const Job& job) {
+  std::vector<std::exception_ptr> errors(n);
   std::atomic<std::size_t> next{0};
   auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < domains.size();) {
-      Options o = options;
-      o.vertices = budgets[i];
-      o.seed = options.seed + i;
-      o.progress = nullptr;  // callbacks from several threads would interleave
+    for (std::size_t i; (i = next.fetch_add(1)) < n;) {
       try {
-        results[i] = approximate(domains[i], o);
+        job(i);
       } catch (const std::invalid_argument& e) {
         errors[i] = std::make_exception_ptr(std::invalid_argument(std::string(e.what()) + " (sub-domain " + std::to_string(i) + ")"));
       } catch (...) {
@@ -79,13 +77,44 @@ std::vector<Result> approximateAll(const std::vector<SubDomain>& domains, const 
     }
   };
   unsigned count = threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
-  count = static_cast<unsigned>(std::min<std::size_t>(count, domains.size()));
+  count = static_cast<unsigned>(std::min<std::size_t>(count, n));
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < count; ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
+}
+
+/// The options of sub-domain i: its seed, no progress callback (several threads would interleave).
+Options subDomainOptions(const Options& options, std::size_t i) {
+  Options o = options;
+  o.seed = options.seed + i;
+  o.progress = nullptr;
+  return o;
+}
+
+}  // namespace
+
+std::vector<Result> approximateAll(const std::vector<SubDomain>& domains, const Options& options,
+                                   const std::vector<std::int32_t>& budgets, unsigned threads) {
+  if (budgets.size() != domains.size()) throw std::invalid_argument("olsa: one budget per sub-domain is needed");
+  std::vector<Result> results(domains.size());
+  forEachSubDomain(domains.size(), threads, [&](std::size_t i) {
+    Options o = subDomainOptions(options, i);
+    o.vertices = budgets[i];
+    results[i] = approximate(domains[i], o);
+  });
+  return results;
+}
+
+std::vector<std::vector<Result>> approximateAllLevels(const std::vector<SubDomain>& domains, const Options& options,
+                                                      const std::vector<std::vector<std::int32_t>>& levels,
+                                                      unsigned threads) {
+  if (levels.size() != domains.size()) throw std::invalid_argument("olsa: one list of levels per sub-domain is needed");
+  std::vector<std::vector<Result>> results(domains.size());
+  forEachSubDomain(domains.size(), threads,
+                   [&](std::size_t i) { results[i] = approximateLevels(domains[i], subDomainOptions(options, i), levels[i]); });
   return results;
 }
 

@@ -155,9 +155,22 @@ std::int64_t ScanResult::accepted() const {
   return n;
 }
 
-ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
+namespace {
+
+/// Steps 1 and 2: the cuts, the projected sub-domains and their summaries (in out), and the
+/// distinct sites of each (the cap of its budget).
+struct Prepared {
   ScanResult out;
-  auto start = std::chrono::steady_clock::now();
+  std::vector<HeightFieldProblem> problems;
+  std::vector<annealing::SubDomain> domains;
+  std::vector<std::int32_t> caps;
+};
+
+Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
+  Prepared prepared;
+  ScanResult& out = prepared.out;
+  std::vector<HeightFieldProblem>& problems = prepared.problems;
+  std::vector<annealing::SubDomain>& domains = prepared.domains;
 
   // Re-centre on the first finite point, in double precision.
   std::vector<Eigen::Vector3d> local;
@@ -204,8 +217,6 @@ ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const Sca
   const Eigen::Vector3d centre = io::centroid(local);
 
   // 2. Project every sub-domain; refuse folds unless forced.
-  std::vector<HeightFieldProblem> problems;
-  std::vector<annealing::SubDomain> domains;
   for (std::size_t s = 0; s < selections.size(); ++s) {
     const auto& sel = selections[s];
     std::vector<Eigen::Vector3d> subset;
@@ -246,23 +257,22 @@ ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const Sca
     problems.push_back(std::move(problem));
     out.shells.push_back(summary);
   }
-  out.seconds_cutting = secondsSince(start);
-
-  // 3. Budgets, capped at the distinct sites; optimize in parallel.
-  start = std::chrono::steady_clock::now();
-  std::vector<std::int32_t> budgets = annealing::splitBudget(domains, options.annealing.vertices, options.budget_rule);
-  std::vector<std::int32_t> caps;
   for (const auto& d : domains) {
     std::size_t distinct = 0;
     (void)triangulation::strictConvexHull(d.sites, &distinct);
-    caps.push_back(static_cast<std::int32_t>(std::min<std::size_t>(distinct, std::numeric_limits<std::int32_t>::max())));
+    prepared.caps.push_back(static_cast<std::int32_t>(std::min<std::size_t>(distinct, std::numeric_limits<std::int32_t>::max())));
   }
-  capBudgets(budgets, caps);
-  std::vector<annealing::Result> results = annealing::approximateAll(domains, options.annealing, budgets, options.threads);
-  out.seconds_optimizing = secondsSince(start);
+  return prepared;
+}
 
+/// Steps 4 and 5 for one set of shell results (one per sub-domain of `prepared`): trimmed,
+/// mapped to 3D, stitched.
+ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> results, const ScanOptions& options) {
+  ScanResult out = prepared.out;
+  const auto& problems = prepared.problems;
+  const auto& domains = prepared.domains;
+  auto start = std::chrono::steady_clock::now();
   // 4. Trim the webbing of every shell.
-  start = std::chrono::steady_clock::now();
   const bool trim = options.trim == ScanOptions::Trim::Always;
   if (trim)
     for (std::size_t s = 0; s < results.size(); ++s) {
@@ -306,6 +316,76 @@ ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const Sca
     out.stitch.triangles.clear();
   }
   out.seconds_stitching = secondsSince(start);
+  return out;
+}
+
+}  // namespace
+
+ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Prepared prepared = prepare(points, options);
+  // 3. Budgets, capped at the distinct sites; optimize in parallel.
+  const auto optimize = std::chrono::steady_clock::now();
+  std::vector<std::int32_t> budgets =
+      annealing::splitBudget(prepared.domains, options.annealing.vertices, options.budget_rule);
+  capBudgets(budgets, prepared.caps);
+  std::vector<annealing::Result> results =
+      annealing::approximateAll(prepared.domains, options.annealing, budgets, options.threads);
+  prepared.out.seconds_cutting = std::chrono::duration<double>(optimize - start).count();
+  prepared.out.seconds_optimizing = secondsSince(optimize);
+  return assemble(prepared, std::move(results), options);
+}
+
+std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
+                                              const std::vector<std::int32_t>& levels) {
+  for (std::size_t k = 0; k < levels.size(); ++k)
+    if (levels[k] < 3 || (k > 0 && levels[k] <= levels[k - 1]))
+      throw std::invalid_argument("olsa: levels must be strictly increasing vertex counts >= 3");
+  if (levels.empty()) return {};
+  const auto start = std::chrono::steady_clock::now();
+  Prepared prepared = prepare(points, options);
+  const auto optimize = std::chrono::steady_clock::now();
+  const std::size_t n = prepared.domains.size();
+  // Budgets per level, nested: no sub-domain gets fewer vertices than at the level before; the
+  // excess this causes comes off the sub-domains that grew most.
+  std::vector<std::vector<std::int32_t>> budget(levels.size());
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    budget[k] = annealing::splitBudget(prepared.domains, levels[k], options.budget_rule);
+    capBudgets(budget[k], prepared.caps);
+    if (k == 0) continue;
+    std::int64_t excess = -static_cast<std::int64_t>(levels[k]);
+    for (std::size_t i = 0; i < n; ++i) {
+      budget[k][i] = std::max(budget[k][i], budget[k - 1][i]);
+      excess += budget[k][i];
+    }
+    while (excess > 0) {
+      std::size_t grow = n;
+      for (std::size_t i = 0; i < n; ++i)
+        if (budget[k][i] > budget[k - 1][i] && (grow == n || budget[k][i] - budget[k - 1][i] > budget[k][grow] - budget[k - 1][grow]))
+          grow = i;
+      if (grow == n) break;
+      --budget[k][grow];
+      --excess;
+    }
+  }
+  // Each sub-domain's own hierarchy over its distinct budgets (seed + i), in parallel.
+  std::vector<std::vector<std::int32_t>> own(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < levels.size(); ++k)
+      if (own[i].empty() || budget[k][i] > own[i].back()) own[i].push_back(budget[k][i]);
+  const std::vector<std::vector<annealing::Result>> hierarchies =
+      annealing::approximateAllLevels(prepared.domains, options.annealing, own, options.threads);
+  prepared.out.seconds_cutting = std::chrono::duration<double>(optimize - start).count();
+  prepared.out.seconds_optimizing = secondsSince(optimize);
+  std::vector<ScanResult> out;
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    std::vector<annealing::Result> results(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto at = std::find(own[i].begin(), own[i].end(), budget[k][i]) - own[i].begin();
+      results[i] = hierarchies[i][static_cast<std::size_t>(at)];
+    }
+    out.push_back(assemble(prepared, std::move(results), options));
+  }
   return out;
 }
 

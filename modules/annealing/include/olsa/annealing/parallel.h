@@ -25,4 +25,11 @@ std::vector<std::int32_t> splitBudget(const std::vector<SubDomain>& domains, std
 std::vector<Result> approximateAll(const std::vector<SubDomain>& domains, const Options& options,
                                    const std::vector<std::int32_t>& budgets, unsigned threads = 0);
 
+/// approximateLevels for every sub-domain on up to `threads` threads: sub-domain i runs the
+/// hierarchy levels[i] (strictly increasing) with seed = options.seed + i; the result holds one
+/// Result per level of each sub-domain. Same determinism and errors as approximateAll.
+std::vector<std::vector<Result>> approximateAllLevels(const std::vector<SubDomain>& domains, const Options& options,
+                                                      const std::vector<std::vector<std::int32_t>>& levels,
+                                                      unsigned threads = 0);
+
 }  // namespace olsa::annealing

@@ -85,4 +85,14 @@ struct ScanResult {
 /// sub-domains' hull corners.
 ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options);
 
+/// The nested hierarchy of a whole model (paper, Figure 6, for every sub-domain): one stitched
+/// result per vertex count in `levels` (strictly increasing). The cuts are chosen once; each level's
+/// budget is split over the sub-domains so that no sub-domain gets fewer vertices than at the
+/// level before, and each sub-domain runs its own hierarchy (annealing::approximateLevels, seed +
+/// its index), so every level's vertices contain the previous level's. The shells of each level
+/// are stitched on their own (the fill triangles use shell vertices only). Throws as
+/// reconstructScan, and for levels that are not strictly increasing counts >= 3.
+std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
+                                              const std::vector<std::int32_t>& levels);
+
 }  // namespace olsa::surface
