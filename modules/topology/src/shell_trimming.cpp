@@ -12,7 +12,7 @@ namespace {
 /// Points bucketed in square cells.
 class PointGrid {
  public:
-  PointGrid(const std::vector<geometry::Point2>& points, double cell) : points_(points), cell_(cell) {
+  PointGrid(const std::vector<geometry::Point2>& points, double cell) : cell_(cell) {
     for (std::size_t i = 0; i < points.size(); ++i) cells_[key(cellOf(points[i].x), cellOf(points[i].y))].push_back(i);
   }
   std::int64_t cellOf(double x) const { return static_cast<std::int64_t>(std::floor(x / cell_)); }
@@ -25,7 +25,6 @@ class PointGrid {
   }
 
  private:
-  const std::vector<geometry::Point2>& points_;
   double cell_;
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
 };
