@@ -212,7 +212,7 @@ bool readSettings(const Options& options, Settings& s, std::string& error) {
   if (options.has("-cuts")) {
     s.cuts = options.valueOf("-cuts");
     if (s.cuts.empty() || s.cuts.front() == '-') return bad("-cuts", "needs auto or a cut file");
-    for (const char* other : {"-max_error", "-plane", "-viewpoint", "-svg", "-plot"})
+    for (const char* other : {"-plane", "-viewpoint", "-svg", "-plot"})
       if (options.has(other)) {
         error = std::string("-cuts cannot be combined with ") + other + " (yet)";
         return false;
@@ -284,10 +284,15 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
   }
   if (!s.quiet) {
     print_highlight("Reconstructing ");
-    print_info("%d vertices over the sub-domains of %s cuts, seed %llu\n",
-               s.levels.empty() ? s.annealing.vertices : s.levels.back(),
-               options.cut_mode == olsa::surface::CutMode::Automatic ? "automatic" : "the given",
-               static_cast<unsigned long long>(s.annealing.seed));
+    const char* kind = options.cut_mode == olsa::surface::CutMode::Automatic ? "automatic" : "the given";
+    if (s.max_error >= 0.0)
+      print_info("each sub-domain of %s cuts with the fewest vertices whose %s vertical error is at most %g, seed %llu\n",
+                 kind, s.max_error_norm == olsa::annealing::ErrorNorm::Rms ? "RMS" : "max", s.max_error,
+                 static_cast<unsigned long long>(s.annealing.seed));
+    else
+      print_info("%d vertices over the sub-domains of %s cuts, seed %llu\n",
+                 s.levels.empty() ? s.annealing.vertices : s.levels.back(), kind,
+                 static_cast<unsigned long long>(s.annealing.seed));
   }
   pcl::console::TicToc tt;
   tt.tic();
@@ -297,6 +302,8 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
     if (!s.levels.empty()) {
       hierarchy = olsa::surface::reconstructScanLevels(points, options, s.levels);
       result = hierarchy.back();
+    } else if (s.max_error >= 0.0) {
+      result = olsa::surface::reconstructScanToError(points, options, s.max_error, s.max_error_norm);
     } else {
       result = olsa::surface::reconstructScan(points, options);
     }
@@ -430,6 +437,8 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
         .add("height_prior", s.annealing.height_prior)
         .add("requested_iterations", s.annealing.iterations)  // per sub-domain; -1: automatic
         .add("cuts_source", cut_source)
+        .add("max_error", s.max_error)  // -1: off
+        .add("max_error_norm", s.max_error_norm == olsa::annealing::ErrorNorm::Rms ? "rms" : "max")
         .add("budget", s.budget == olsa::annealing::BudgetRule::Points ? "points" : "area")
         .add("forced", s.force)
         .add("float64", float64)

@@ -681,3 +681,22 @@ TEST(ScanReconstructionLevels, LevelsThatDoNotIncreaseAreRefused) {
   EXPECT_THROW(olsa::surface::reconstructScanLevels(spherePoints(), options, {600, 300}), std::invalid_argument);
   EXPECT_THROW(olsa::surface::reconstructScanLevels(spherePoints(), options, {2, 300}), std::invalid_argument);
 }
+
+// Error-bounded mode for a whole model: every sub-domain meets the bound, so the model's vertical
+// RMS does; the mesh is still one closed model.
+TEST(ScanReconstructionToError, TheBoundHoldsForTheWholeModel) {
+  olsa::surface::ScanOptions options;
+  options.cut_mode = olsa::surface::CutMode::Automatic;
+  options.annealing.iterations = 20000;
+  const double bound = 0.01;
+  const auto result = olsa::surface::reconstructScanToError(spherePoints(), options, bound, olsa::annealing::ErrorNorm::Rms);
+  std::size_t points = 0;
+  for (const auto& shell : result.shells) {
+    EXPECT_LE(shell.stats.final_rms, bound);
+    points += shell.points;
+  }
+  EXPECT_LE(std::sqrt(result.finalError() / static_cast<double>(points)), bound);
+  EXPECT_LT(result.vertices.size(), spherePoints().size());
+  EXPECT_EQ(result.stitch.boundary_edges, 0u);
+  EXPECT_EQ(result.stitch.non_manifold_edges, 0u);
+}

@@ -423,6 +423,17 @@ if(TARGET olsa_reconstruct)
         -DBOUND=${bound} -DNORM=${norm} -DMAX_VERTICES=2000 -P "${CMAKE_CURRENT_SOURCE_DIR}/check_max_error.cmake")
     set_tests_properties(tools.olsa_reconstruct.max_error_${norm}_is_met PROPERTIES LABELS tools TIMEOUT 300)
   endforeach()
+  # A whole object: every sub-domain of -cuts auto meets the bound, so the model does.
+  foreach(spec "rms|0.01" "max|0.06")
+    string(REPLACE "|" ";" spec "${spec}")
+    list(GET spec 0 norm)
+    list(GET spec 1 bound)
+    add_test(NAME tools.olsa_reconstruct.max_error_${norm}_with_cuts_is_met
+      COMMAND "${CMAKE_COMMAND}" -DTOOL=$<TARGET_FILE:olsa_reconstruct> "-DINPUT=${CMAKE_SOURCE_DIR}/test/data/sphere_3000.xyz"
+        "-DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/max_error_cuts_${norm}.ply" "-DREPORT=${CMAKE_CURRENT_BINARY_DIR}/max_error_cuts_${norm}.json"
+        -DBOUND=${bound} -DNORM=${norm} -DMAX_VERTICES=3000 "-DEXTRA=-cuts;auto" -P "${CMAKE_CURRENT_SOURCE_DIR}/check_max_error.cmake")
+    set_tests_properties(tools.olsa_reconstruct.max_error_${norm}_with_cuts_is_met PROPERTIES LABELS tools TIMEOUT 300)
+  endforeach()
   olsa_reconstruct_case(max_error_with_vertices_is_refused fail "${CMAKE_CURRENT_BINARY_DIR}/max_error_bad.ply" ""
     ARGS "${CMAKE_SOURCE_DIR}/share/samp54.txt" "${CMAKE_CURRENT_BINARY_DIR}/max_error_bad.ply" -max_error 2 -vertices 100)
   olsa_reconstruct_case(max_error_negative_is_refused fail "${CMAKE_CURRENT_BINARY_DIR}/max_error_neg.ply" ""
@@ -551,7 +562,7 @@ if(TARGET olsa_reconstruct)
     ARGS "${sphere}" "${c}/f_novalue.ply" -cuts -quiet)
 
   # Options -cuts does not combine with (yet): non-zero, a message naming both.
-  foreach(spec "max_error|-max_error|0.1" "plane|-plane|0,0,1,0"
+  foreach(spec "plane|-plane|0,0,1,0"
                "svg|-svg|${c}/x.svg" "plot|-plot|${c}/x_plot.svg" "viewpoint|-viewpoint")
     string(REPLACE "|" ";" spec "${spec}")
     list(GET spec 0 name)

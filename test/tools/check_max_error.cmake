@@ -1,9 +1,9 @@
 # Runs olsa_reconstruct in error-bounded mode and checks the report: the bound holds and the
 # vertex count stays well below the number of distinct sites.
-#   cmake -DTOOL=... -DINPUT=... -DOUTPUT=... -DREPORT=... -DBOUND=... -DNORM=rms|max -DMAX_VERTICES=... -P check_max_error.cmake
+#   cmake -DTOOL=... -DINPUT=... -DOUTPUT=... -DREPORT=... -DBOUND=... -DNORM=rms|max -DMAX_VERTICES=... [-DEXTRA=-cuts;auto] -P check_max_error.cmake
 file(REMOVE "${OUTPUT}" "${REPORT}")
 execute_process(COMMAND "${TOOL}" "${INPUT}" "${OUTPUT}" -max_error ${BOUND} -max_error_norm ${NORM}
-                        -iterations 20000 -quiet -report "${REPORT}" RESULT_VARIABLE rc)
+                        -iterations 20000 ${EXTRA} -quiet -report "${REPORT}" RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "olsa_reconstruct exited with ${rc}")
 endif()
@@ -15,18 +15,23 @@ else()
   string(JSON achieved GET "${json}" final_max)
 endif()
 message(STATUS "vertices ${vertices}, ${NORM} ${achieved} (bound ${BOUND})")
-# CMake has no float comparison: compare with math(EXPR) on values scaled to integers (1e-6).
-math(EXPR scaled_bound "${BOUND} * 1000000" OUTPUT_FORMAT DECIMAL)
-string(REGEX REPLACE "^([0-9]+)\\.([0-9]*)$" "\\1;\\2" parts "${achieved}")
-list(LENGTH parts n)
-if(n EQUAL 2)
-  list(GET parts 0 whole)
-  list(GET parts 1 frac)
-  string(SUBSTRING "${frac}000000" 0 6 frac6)
-  math(EXPR scaled "${whole} * 1000000 + ${frac6}")
-else()
-  math(EXPR scaled "${achieved} * 1000000")
-endif()
+# CMake has no float comparison: compare integers in millionths ("a.b" or an integer; both the
+# bound and the achieved value are printed without exponents here).
+function(to_millionths value out)
+  string(REGEX REPLACE "^([0-9]+)\\.([0-9]*)$" "\\1;\\2" parts "${value}")
+  list(LENGTH parts n)
+  if(n EQUAL 2)
+    list(GET parts 0 whole)
+    list(GET parts 1 frac)
+    string(SUBSTRING "${frac}000000" 0 6 frac6)
+    math(EXPR result "${whole} * 1000000 + ${frac6}")
+  else()
+    math(EXPR result "${value} * 1000000")
+  endif()
+  set(${out} ${result} PARENT_SCOPE)
+endfunction()
+to_millionths("${BOUND}" scaled_bound)
+to_millionths("${achieved}" scaled)
 if(scaled GREATER scaled_bound)
   message(FATAL_ERROR "${NORM} ${achieved} exceeds the bound ${BOUND}")
 endif()

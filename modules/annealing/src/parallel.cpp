@@ -118,4 +118,13 @@ std::vector<std::vector<Result>> approximateAllLevels(const std::vector<SubDomai
   return results;
 }
 
+std::vector<Result> approximateAllToError(const std::vector<SubDomain>& domains, const Options& options, double max_error,
+                                          ErrorNorm norm, unsigned threads) {
+  std::vector<Result> results(domains.size());
+  forEachSubDomain(domains.size(), threads, [&](std::size_t i) {
+    results[i] = approximateToError(domains[i], subDomainOptions(options, i), max_error, norm);
+  });
+  return results;
+}
+
 }  // namespace olsa::annealing

@@ -389,4 +389,16 @@ std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>
   return out;
 }
 
+ScanResult reconstructScanToError(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
+                                  double max_error, annealing::ErrorNorm norm) {
+  const auto start = std::chrono::steady_clock::now();
+  Prepared prepared = prepare(points, options);
+  const auto optimize = std::chrono::steady_clock::now();
+  std::vector<annealing::Result> results =
+      annealing::approximateAllToError(prepared.domains, options.annealing, max_error, norm, options.threads);
+  prepared.out.seconds_cutting = std::chrono::duration<double>(optimize - start).count();
+  prepared.out.seconds_optimizing = secondsSince(optimize);
+  return assemble(prepared, std::move(results), options);
+}
+
 }  // namespace olsa::surface

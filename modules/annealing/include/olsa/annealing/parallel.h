@@ -32,4 +32,11 @@ std::vector<std::vector<Result>> approximateAllLevels(const std::vector<SubDomai
                                                       const std::vector<std::vector<std::int32_t>>& levels,
                                                       unsigned threads = 0);
 
+/// approximateToError for every sub-domain on up to `threads` threads (seed = options.seed + i):
+/// each sub-domain gets the smallest budget whose own vertical error meets `max_error`, so the
+/// error over all of them does too (RMS: a weighted mean of squares; max: the largest). Same
+/// determinism and errors as approximateAll.
+std::vector<Result> approximateAllToError(const std::vector<SubDomain>& domains, const Options& options, double max_error,
+                                          ErrorNorm norm, unsigned threads = 0);
+
 }  // namespace olsa::annealing

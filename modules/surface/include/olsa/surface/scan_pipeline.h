@@ -95,4 +95,11 @@ ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const Sca
 std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
                                               const std::vector<std::int32_t>& levels);
 
+/// Error-bounded mode for a whole model: every sub-domain gets the smallest budget whose own
+/// vertical error (RMS or max |residual|, in its frame) is at most `max_error`
+/// (annealing::approximateAllToError), so the model's does too; options.annealing.vertices is
+/// ignored (the result says how many vertices it took). Throws as reconstructScan.
+ScanResult reconstructScanToError(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
+                                  double max_error, annealing::ErrorNorm norm);
+
 }  // namespace olsa::surface
