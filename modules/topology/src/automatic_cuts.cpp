@@ -1,6 +1,7 @@
 #include <olsa/topology/automatic_cuts.h>
 #include <olsa/topology/height_field_check.h>
 #include <olsa/topology/normals.h>
+#include <olsa/triangulation/triangulation.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -65,6 +66,53 @@ annealing::SubDomain project(const std::vector<Eigen::Vector3d>& points, const s
 
 bool passes(const annealing::SubDomain& d, const AutoCutOptions& options) {
   return checkHeightField(d, options.spread_cells).isHeightField(options.max_folded_share);
+}
+
+/// The share of a cap's points whose sites lie outside the convex hull of its rim (the points
+/// within two spacings above its lowest height, i.e. along the cut). A cap that overhangs its
+/// plane, or bulges out beyond its cut, has points there; its shell's hull would then not end
+/// at the cut but at the bulge, with steep skirts down to the cut. 1 for a degenerate rim.
+double overhangShare(const annealing::SubDomain& d) {
+  const std::size_t n = d.sites.size();
+  if (n < 3) return 1.0;
+  double lo_s = d.sites[0].x, hi_s = lo_s, lo_t = d.sites[0].y, hi_t = lo_t, lo_h = d.heights[0];
+  for (std::size_t i = 0; i < n; ++i) {
+    lo_s = std::min(lo_s, d.sites[i].x);
+    hi_s = std::max(hi_s, d.sites[i].x);
+    lo_t = std::min(lo_t, d.sites[i].y);
+    hi_t = std::max(hi_t, d.sites[i].y);
+    lo_h = std::min(lo_h, d.heights[i]);
+  }
+  const double spacing = std::sqrt(std::max((hi_s - lo_s) * (hi_t - lo_t), 1e-300) / static_cast<double>(n));
+  std::vector<geometry::Point2> rim;
+  for (std::size_t i = 0; i < n; ++i)
+    if (d.heights[i] <= lo_h + 2.0 * spacing) rim.push_back(d.sites[i]);
+  const std::vector<std::int32_t> hull = triangulation::strictConvexHull(rim);
+  if (hull.size() < 3) return 1.0;
+  std::vector<geometry::Point2> h;
+  for (const std::int32_t i : hull) h.push_back(rim[static_cast<std::size_t>(i)]);
+  // Counter-clockwise for the wedge search.
+  double area = 0.0;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const auto& a = h[i];
+    const auto& b = h[(i + 1) % h.size()];
+    area += a.x * b.y - a.y * b.x;
+  }
+  if (area < 0.0) std::reverse(h.begin(), h.end());
+  // Point in convex polygon: the wedge at h[0] by bisection, then the edge across it.
+  auto inside = [&](const geometry::Point2& p) {
+    const std::size_t m = h.size();
+    if (geometry::orient2d(h[0], h[1], p) < 0 || geometry::orient2d(h[0], h[m - 1], p) > 0) return false;
+    std::size_t lo = 1, hi = m - 1;
+    while (hi - lo > 1) {
+      const std::size_t mid = (lo + hi) / 2;
+      (geometry::orient2d(h[0], h[mid], p) >= 0 ? lo : hi) = mid;
+    }
+    return geometry::orient2d(h[lo], h[hi], p) >= 0;
+  };
+  std::size_t outside = 0;
+  for (const auto& p : d.sites) outside += inside(p) ? 0 : 1;
+  return static_cast<double>(outside) / static_cast<double>(n);
 }
 
 }  // namespace
@@ -148,7 +196,8 @@ AutoCutResult chooseCuts(const std::vector<Eigen::Vector3d>& points, const AutoC
             auto capPasses = [&](std::size_t count) {
               if (count < 3) return false;
               if (static_cast<double>(steep_prefix[count]) > options.max_steep_share * static_cast<double>(count)) return false;
-              return passes(project(points, order, count, n, origin), options);
+              const annealing::SubDomain cap = project(points, order, count, n, origin);
+              return passes(cap, options) && (options.max_overhang_share >= 1.0 || overhangShare(cap) <= options.max_overhang_share);
             };
             std::size_t lo = 0, hi = order.size();
             if (capPasses(hi)) {

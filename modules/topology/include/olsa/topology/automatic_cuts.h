@@ -38,6 +38,9 @@ struct AutoCutOptions {
   /// the stitching does not all close yet; the fold check alone gives 2 and 4.
   double max_normal_angle = 90.0;
   double max_steep_share = 0.05;   ///< share of points beyond max_normal_angle that a cap may hold
+  /// Share of a cap's points that may lie outside the convex hull of its rim (the points along the
+  /// cut) in projection; 1 turns the test off. A cap larger than a hemisphere overhangs its plane.
+  double max_overhang_share = 0.01;
   int normal_neighbours = 12;      ///< k of the normal estimation
   double spread_cells = 5.0;       ///< checkHeightField's fold threshold
   std::size_t min_points = 20;     ///< a cap must have at least this many points to count as progress
