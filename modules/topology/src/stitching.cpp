@@ -601,6 +601,82 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
       result.strip_triangles += tiler.tile(seams.loops[key.first], seams.loops[key.second], seams.strips.at(key));
   }
 
+  // 2b. Join what the strips left apart. Where a seam's shells disagreed in orientation (a weak
+  //     vote lost in the spanning tree) its strip was not built, and the model is in pieces
+  //     whose boundaries face each other. Per pair of facing pieces: turn the smaller one round
+  //     if their boundaries run the same way, then tile the strip between them (a few rounds).
+  for (int round = 0; round < 8; ++round) {
+    const std::size_t n = result.triangles.size();
+    std::unordered_map<std::uint64_t, std::vector<std::int32_t>> users;
+    for (std::size_t t = 0; t < n; ++t)
+      for (int k = 0; k < 3; ++k)
+        users[edgeKey(result.triangles[t][k], result.triangles[t][(k + 1) % 3])].push_back(static_cast<std::int32_t>(t));
+    ParityUnionFind pieces(n);
+    for (const auto& [key, list] : users)
+      if (list.size() == 2) pieces.join(static_cast<std::size_t>(list[0]), static_cast<std::size_t>(list[1]), 0);
+    std::unordered_map<std::int32_t, std::size_t> piece_of;  // vertex -> piece (root triangle)
+    std::map<std::size_t, std::size_t> piece_size;
+    for (std::size_t t = 0; t < n; ++t) {
+      const std::size_t root = pieces.find(t).first;
+      ++piece_size[root];
+      for (const std::int32_t v : result.triangles[t]) piece_of.emplace(v, root);
+    }
+    if (piece_size.size() < 2) break;
+    // The model's boundary loops, and rungs between loops of different pieces.
+    std::vector<Loop> loops;
+    std::unordered_map<std::int32_t, std::pair<std::int32_t, std::int32_t>> where;
+    for (auto& l : boundaryLoops(result.triangles)) {
+      const auto id = static_cast<std::int32_t>(loops.size());
+      for (std::size_t q = 0; q < l.size(); ++q) where[l[q]] = {id, static_cast<std::int32_t>(q)};
+      loops.push_back({std::move(l), -1});
+    }
+    std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::pair<std::int32_t, std::int32_t>>> facing;
+    for (const auto& loop : loops)
+      for (std::size_t q = 0; q < loop.vertices.size(); ++q) {
+        const std::size_t m = loop.vertices.size();
+        const std::int32_t v = loop.vertices[q];
+        const std::int32_t w = nearest(v, owner[v]);
+        const auto it = where.find(w);
+        if (w < 0 || it == where.end() || piece_of[w] == piece_of[v]) continue;
+        const double side = std::max(length(vertices, v, loop.vertices[(q + 1) % m]), length(vertices, v, loop.vertices[(q + m - 1) % m]));
+        if (length(vertices, v, w) > options.max_rung_factor * side) continue;
+        auto pv = where[v], pw = it->second;
+        if (pv.first > pw.first) std::swap(pv, pw);
+        facing[{pv.first, pw.first}].push_back({pv.second, pw.second});
+      }
+    std::pair<std::int32_t, std::int32_t> best{-1, -1};
+    std::size_t best_count = 0;
+    for (auto& [key, rungs] : facing) {
+      std::sort(rungs.begin(), rungs.end());
+      rungs.erase(std::unique(rungs.begin(), rungs.end()), rungs.end());
+      if (rungs.size() > best_count) {
+        best_count = rungs.size();
+        best = key;
+      }
+    }
+    if (best_count < 2) break;
+    const auto& rungs = facing.at(best);
+    const auto [same, opposite] = stripDirection(vertices, loops[best.first].vertices, loops[best.second].vertices, rungs);
+    if (same > opposite) {
+      // Turn the smaller piece round; the next round tiles.
+      const std::size_t a = piece_of[loops[best.first].vertices[0]], b = piece_of[loops[best.second].vertices[0]];
+      const std::size_t turn = piece_size[a] <= piece_size[b] ? a : b;
+      std::vector<char> shell_turned(shells.size(), 0);
+      for (std::size_t t = 0; t < n; ++t) {
+        if (pieces.find(t).first != turn) continue;
+        std::swap(result.triangles[t][1], result.triangles[t][2]);
+        if (t < result.shell_triangles) shell_turned[static_cast<std::size_t>(owner[result.triangles[t][0]])] = 1;
+      }
+      for (std::size_t sh = 0; sh < shells.size(); ++sh)
+        if (shell_turned[sh]) flipped_shell[sh] = !flipped_shell[sh];
+      continue;
+    }
+    StripTiler tiler(vertices, edges, result.triangles, result.skipped_triangles, options.max_rung_gap, options.max_rung_factor);
+    const std::size_t added = tiler.tile(loops[best.first], loops[best.second], rungs);
+    result.strip_triangles += added;
+    if (added == 0) break;
+  }
+
   // 3. Close the gaps between shells: short boundary loops through at least two shells. The
   //    loops follow the oriented boundary, so the new triangles agree with their neighbours (and
   //    an ear shares an edge with its neighbours at each of its corners: it never pinches).
