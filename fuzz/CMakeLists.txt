@@ -41,3 +41,4 @@ target_link_libraries(fuzz_cut_file PRIVATE olsa::topology)
 
 olsa_add_fuzzer(fuzz_stitching fuzz_stitching.cpp)
 target_link_libraries(fuzz_stitching PRIVATE olsa::topology)
+target_include_directories(fuzz_stitching PRIVATE ${CMAKE_SOURCE_DIR}/test/topology)

@@ -5,7 +5,8 @@
 // layout: no crash, every index in range, no edge in three triangles, every shell triangle kept
 // (possibly reversed), and the counts in the result agree with the triangles; any failure aborts.
 #include <olsa/topology/stitching.h>
-#include <olsa/triangulation/triangulation.h>
+
+#include "random_caps.h"  // test/topology: randomSphereCaps
 
 #include <Eigen/Geometry>
 
@@ -14,7 +15,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <random>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -44,48 +44,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int caps = 2 + data[8] % 7;
   const int per_cap = 8 + data[9] % 120;
   const double noise = (data[10] % 16) * 0.002;
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  auto unit = [&] {
-    Eigen::Vector3d p(gauss(rng), gauss(rng), gauss(rng));
-    return Eigen::Vector3d(p.normalized());
-  };
-  std::vector<Eigen::Vector3d> directions;
-  for (int c = 0; c < caps; ++c) directions.push_back(unit());
-  // Points to the cap of their nearest direction.
-  std::vector<std::vector<Eigen::Vector3d>> members(static_cast<std::size_t>(caps));
-  for (int i = 0; i < caps * per_cap; ++i) {
-    const Eigen::Vector3d p = unit() * (1.0 + noise * gauss(rng));
-    std::size_t best = 0;
-    for (std::size_t c = 1; c < directions.size(); ++c)
-      if (p.dot(directions[c]) > p.dot(directions[best])) best = c;
-    members[best].push_back(p);
-  }
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::vector<Triangle>> shells;
-  for (std::size_t c = 0; c < members.size(); ++c) {
-    const Eigen::Vector3d n = directions[c];
-    const Eigen::Vector3d helper = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-    const Eigen::Vector3d u = n.cross(helper).normalized(), w = n.cross(u);
-    std::vector<olsa::geometry::Point2> sites;
-    for (const auto& p : members[c]) sites.push_back({p.dot(u), p.dot(w)});
-    olsa::triangulation::Triangulation tri;
-    olsa::triangulation::BuildReport report;
-    try {
-      tri = olsa::triangulation::Triangulation::build(sites, &report);
-    } catch (const std::invalid_argument&) {
-      continue;  // fewer than 3 distinct or collinear sites: no shell
-    }
-    if (report.duplicate_sites != 0) continue;  // vertex i is site i only without duplicates
-    const auto base = static_cast<std::int32_t>(vertices.size());
-    vertices.insert(vertices.end(), members[c].begin(), members[c].end());
-    std::vector<Triangle> shell;
-    for (std::int32_t t = 0; t < tri.triangleSlots(); ++t) {
-      if (!tri.triangleAlive(t)) continue;
-      shell.push_back({base + tri.origin(3 * t), base + tri.origin(3 * t + 1), base + tri.origin(3 * t + 2)});
-    }
-    shells.push_back(std::move(shell));
-  }
+  olsa::test::randomSphereCaps(seed, caps, per_cap, noise, vertices, shells);
   if (shells.size() < 2) return 0;
   const auto result = olsa::topology::stitchShells(vertices, shells, olsa::topology::bruteForceNearest(vertices, shells));
 

@@ -3,6 +3,8 @@
 #include <olsa/topology/stitching.h>
 #include <olsa/triangulation/triangulation.h>
 
+#include "random_caps.h"
+
 #include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
@@ -819,3 +821,23 @@ TEST(StitchShells, BruteForceNearestFindsTheClosestBoundaryVertexOfAnotherShell)
 
 }  // namespace
 }  // namespace olsa::topology
+
+// Found by fuzz_stitching: with small caps two boundary loops touch at a vertex, and a strip
+// between them made a triangle with that vertex twice; another input had an open chain of boundary
+// edges (not a loop) filled, giving an edge a third triangle. Fill triangles never repeat a vertex,
+// and no edge gets a third triangle, on those inputs and on a sweep of small random cap layouts.
+TEST(StitchShells, LoopsSharingAVertexGiveNoTriangleWithARepeatedVertex) {
+  auto check = [](std::uint64_t seed, int caps, int per_cap, double noise) {
+    std::vector<Eigen::Vector3d> vertices;
+    std::vector<std::vector<olsa::topology::Triangle>> shells;
+    olsa::test::randomSphereCaps(seed, caps, per_cap, noise, vertices, shells);
+    if (shells.size() < 2) return;
+    const auto result = olsa::topology::stitchShells(vertices, shells, olsa::topology::bruteForceNearest(vertices, shells));
+    for (const auto& t : result.triangles)
+      EXPECT_TRUE(t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) << "seed " << seed;
+    EXPECT_EQ(olsa::topology::countEdges(result.triangles).non_manifold, 0u) << "seed " << seed;
+  };
+  check(0x00710000ff000002ULL, 5, 8, 0.006);  // the fuzzer's input
+  check(0x0300000310030003ULL, 4, 11, 0.0);     // and another: an open chain of boundary edges was filled
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) check(seed, 2 + static_cast<int>(seed % 7), 8 + static_cast<int>(seed % 13), 0.004);
+}

@@ -212,7 +212,9 @@ class StripTiler {
         ++skipped_;
         break;
       }
-      if (edges_.count(e0, e1) != 1 || !edges_.fits(t)) {
+      // Two loops can share a vertex (where they touch): never a triangle with a repeated vertex.
+      const bool repeated = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+      if (repeated || edges_.count(e0, e1) != 1 || !edges_.fits(t)) {
         ++skipped_;
         break;
       }
@@ -237,6 +239,10 @@ class StripTiler {
 std::vector<Triangle> clipEars(const std::vector<Eigen::Vector3d>& vertices, std::vector<std::int32_t> loop,
                                EdgeTable& edges) {
   std::vector<Triangle> added;
+  // Only a closed loop of boundary edges (each in one triangle) can be filled without giving an
+  // edge a third triangle; an open chain (orientation inconsistent around it) is left alone.
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    if (edges.count(loop[i], loop[(i + 1) % loop.size()]) != 1) return {};
   EdgeTable local = edges;  // committed only when the whole loop closes
   while (loop.size() > 3) {
     const std::size_t n = loop.size();
