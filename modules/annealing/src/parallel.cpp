@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <numeric>
 #include <stdexcept>
@@ -26,13 +27,15 @@ double hullArea(const SubDomain& d, const std::vector<std::int32_t>& hull) {
 
 std::vector<std::int32_t> splitBudget(const std::vector<SubDomain>& domains, std::int32_t total, BudgetRule rule) {
   const std::size_t n = domains.size();
-  std::vector<std::int32_t> budget(n, 0);
+  std::vector<std::int32_t> budget(n, 0), cap(n, 0);
   std::vector<double> weight(n, 0.0);
   std::int64_t corners = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const auto hull = triangulation::strictConvexHull(domains[i].sites);
+    std::size_t distinct = 0;
+    const auto hull = triangulation::strictConvexHull(domains[i].sites, &distinct);
     if (hull.empty()) throw std::invalid_argument("olsa: sub-domain " + std::to_string(i) + " has fewer than 3 non-collinear sites");
     budget[i] = static_cast<std::int32_t>(hull.size());
+    cap[i] = static_cast<std::int32_t>(std::min<std::size_t>(distinct, std::numeric_limits<std::int32_t>::max()));
     corners += budget[i];
     weight[i] = rule == BudgetRule::Points ? static_cast<double>(domains[i].sites.size()) : hullArea(domains[i], hull);
   }
@@ -54,6 +57,29 @@ std::vector<std::int32_t> splitBudget(const std::vector<SubDomain>& domains, std
     return a.first > b.first || (a.first == b.first && a.second < b.second);
   });
   for (std::size_t k = 0; given < rest; ++k, ++given) ++budget[remainder[k % n].second];
+  // No share above its sub-domain's distinct sites: the excess goes, one vertex at a time, to the
+  // sub-domains with most room (ties by index: deterministic).
+  std::int64_t excess = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (budget[i] > cap[i]) {
+      excess += budget[i] - cap[i];
+      budget[i] = cap[i];
+    }
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cap[a] - budget[a] > cap[b] - budget[b]; });
+  while (excess > 0) {
+    bool placed = false;
+    for (const std::size_t i : order) {
+      if (excess == 0) break;
+      if (budget[i] < cap[i]) {
+        ++budget[i];
+        --excess;
+        placed = true;
+      }
+    }
+    if (!placed) throw std::invalid_argument("olsa: vertex budget above the distinct sites of all sub-domains");
+  }
   return budget;
 }
 

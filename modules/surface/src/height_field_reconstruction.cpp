@@ -117,7 +117,10 @@ HeightFieldResult toHeightFieldResult(const HeightFieldProblem& problem, anneali
 }
 
 void requireHeightField(const HeightFieldProblem& problem, double max_folded_share) {
-  const topology::HeightFieldCheck check = topology::checkHeightField(problem.domain);
+  requireHeightField(problem, topology::checkHeightField(problem.domain), max_folded_share);
+}
+
+void requireHeightField(const HeightFieldProblem& problem, const topology::HeightFieldCheck& check, double max_folded_share) {
   if (check.isHeightField(max_folded_share)) return;
   const double s = 0.5 * (check.min_s + check.max_s), t = 0.5 * (check.min_t + check.max_t);
   const Eigen::Vector3d centre = problem.toWorld(s, t, 0.0);

@@ -23,32 +23,6 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// Caps every share at its sub-domain's distinct sites and gives the excess to the others, in
-/// order of their original share (deterministic). Throws if the whole budget cannot be placed.
-void capBudgets(std::vector<std::int32_t>& budgets, const std::vector<std::int32_t>& caps) {
-  std::int64_t excess = 0;
-  for (std::size_t i = 0; i < budgets.size(); ++i)
-    if (budgets[i] > caps[i]) {
-      excess += budgets[i] - caps[i];
-      budgets[i] = caps[i];
-    }
-  std::vector<std::size_t> order(budgets.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return caps[a] - budgets[a] > caps[b] - budgets[b]; });
-  while (excess > 0) {
-    bool placed = false;
-    for (const std::size_t i : order) {
-      if (excess == 0) break;
-      if (budgets[i] < caps[i]) {
-        ++budgets[i];
-        --excess;
-        placed = true;
-      }
-    }
-    if (!placed) throw std::invalid_argument("olsa: vertex budget above the distinct sites of all sub-domains");
-  }
-}
-
 /// Nearest boundary vertex of another shell: FLANN kd-tree over the boundary vertices (float,
 /// pivot-relative), candidates confirmed in double precision.
 class BoundaryIndex {
@@ -157,13 +131,11 @@ std::int64_t ScanResult::accepted() const {
 
 namespace {
 
-/// Steps 1 and 2: the cuts, the projected sub-domains and their summaries (in out), and the
-/// distinct sites of each (the cap of its budget).
+/// Steps 1 and 2: the cuts, the projected sub-domains and their summaries (in out).
 struct Prepared {
   ScanResult out;
   std::vector<HeightFieldProblem> problems;
   std::vector<annealing::SubDomain> domains;
-  std::vector<std::int32_t> caps;
 };
 
 Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
@@ -244,10 +216,11 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
     summary.points = subset.size();
     summary.cut = sel.cut;
     summary.normal = problem.local_frame.n;
-    summary.folded_share = topology::checkHeightField(problem.domain).foldedShare();
+    const topology::HeightFieldCheck check = topology::checkHeightField(problem.domain);
+    summary.folded_share = check.foldedShare();
     if (!options.force) {
       try {
-        requireHeightField(problem, topology::kMaxFoldedShare);
+        requireHeightField(problem, check, topology::kMaxFoldedShare);
       } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(std::string(e.what()) + " [sub-domain " + std::to_string(s) + " of " +
                                     std::to_string(selections.size()) + "]");
@@ -256,11 +229,6 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
     domains.push_back(problem.domain);
     problems.push_back(std::move(problem));
     out.shells.push_back(summary);
-  }
-  for (const auto& d : domains) {
-    std::size_t distinct = 0;
-    (void)triangulation::strictConvexHull(d.sites, &distinct);
-    prepared.caps.push_back(static_cast<std::int32_t>(std::min<std::size_t>(distinct, std::numeric_limits<std::int32_t>::max())));
   }
   return prepared;
 }
@@ -324,11 +292,10 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
 ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Prepared prepared = prepare(points, options);
-  // 3. Budgets, capped at the distinct sites; optimize in parallel.
+  // 3. Budgets (each at most its sub-domain's distinct sites); optimize in parallel.
   const auto optimize = std::chrono::steady_clock::now();
-  std::vector<std::int32_t> budgets =
+  const std::vector<std::int32_t> budgets =
       annealing::splitBudget(prepared.domains, options.annealing.vertices, options.budget_rule);
-  capBudgets(budgets, prepared.caps);
   std::vector<annealing::Result> results =
       annealing::approximateAll(prepared.domains, options.annealing, budgets, options.threads);
   prepared.out.seconds_cutting = std::chrono::duration<double>(optimize - start).count();
@@ -351,7 +318,6 @@ std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>
   std::vector<std::vector<std::int32_t>> budget(levels.size());
   for (std::size_t k = 0; k < levels.size(); ++k) {
     budget[k] = annealing::splitBudget(prepared.domains, levels[k], options.budget_rule);
-    capBudgets(budget[k], prepared.caps);
     if (k == 0) continue;
     std::int64_t excess = -static_cast<std::int64_t>(levels[k]);
     for (std::size_t i = 0; i < n; ++i) {

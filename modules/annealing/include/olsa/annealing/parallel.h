@@ -16,8 +16,9 @@ enum class BudgetRule : std::uint8_t {
 };
 
 /// Splits `total` vertices over the sub-domains: each gets at least its hull corners, the rest in
-/// proportion to `rule` (largest remainders, ties by index: deterministic). Throws
-/// std::invalid_argument if `total` is below the sum of the hull corners.
+/// proportion to `rule` (largest remainders, ties by index: deterministic), and none more than its
+/// distinct sites (the excess goes to those with room). Throws std::invalid_argument if `total` is
+/// below the sum of the hull corners or above the sum of the distinct sites.
 std::vector<std::int32_t> splitBudget(const std::vector<SubDomain>& domains, std::int32_t total, BudgetRule rule);
 
 /// Optimizes every sub-domain with its budget on up to `threads` threads (0: hardware

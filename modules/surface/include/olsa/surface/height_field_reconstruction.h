@@ -18,6 +18,7 @@
 
 #include <olsa/annealing/options.h>
 #include <olsa/io/projection.h>
+#include <olsa/topology/height_field_check.h>
 
 #include <Eigen/Core>
 
@@ -108,6 +109,8 @@ HeightFieldResult toHeightFieldResult(const HeightFieldProblem& problem, anneali
 /// cells, the number of points in them and where they are) unless the projected points pass
 /// topology::checkHeightField with at most `max_folded_share` folded cells.
 void requireHeightField(const HeightFieldProblem& problem, double max_folded_share);
+/// The same with the check already made (topology::checkHeightField of problem.domain).
+void requireHeightField(const HeightFieldProblem& problem, const topology::HeightFieldCheck& check, double max_folded_share);
 
 /// projectHeightField, requireHeightField (unless `force`), solveHeightField.
 HeightFieldResult reconstructHeightField(const std::vector<Eigen::Vector3d>& points, const PlaneChoice& plane,
