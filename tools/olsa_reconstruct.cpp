@@ -252,6 +252,33 @@ bool readSettings(const Options& options, Settings& s, std::string& error) {
   return true;
 }
 
+/// With -levels: writes every level but the finest as <stem>_<V><ext>, appending each path to
+/// `written`, and returns the finest level's path (it takes the output's place). On a failure it
+/// reports it, removes what it wrote and returns "". `describe(level, path)` prints a level's line.
+template <class Level, class Describe>
+std::string saveCoarseLevels(const Settings& s, const std::vector<Level>& hierarchy, std::vector<std::string>& written,
+                             const Describe& describe) {
+  const std::size_t dot = s.output.find_last_of('.');
+  auto levelPath = [&](std::size_t level) {
+    return s.output.substr(0, dot) + "_" + std::to_string(s.levels[level]) + s.output.substr(dot);
+  };
+  std::string error;
+  for (std::size_t level = 0; level + 1 < hierarchy.size(); ++level) {
+    const Level& h = hierarchy[level];
+    const std::string path = levelPath(level);
+    const pcl::PolygonMesh mesh = olsa::io::makeMesh(h.vertices, h.triangles, olsa::surface::needsFloat64(h.vertices));
+    if (!olsa::io::saveMesh(path, mesh, s.binary, &error)) {
+      print_error("Error saving %s\n", error.c_str());
+      for (const std::string& w : written) std::remove(w.c_str());
+      written.clear();
+      return "";
+    }
+    written.push_back(path);
+    if (!s.quiet) describe(level, path);
+  }
+  return levelPath(hierarchy.size() - 1);
+}
+
 /// The whole pipeline with -cuts (auto or a cut file): cut, optimize the sub-domains in parallel,
 /// stitch; one mesh, a report with every shell and the stitching counts.
 int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, const olsa::io::LoadReport& load_report,
@@ -345,26 +372,12 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
   // under its own level name too. A failure removes what was written.
   std::vector<std::string> written;
   if (!hierarchy.empty()) {
-    const std::string base = s.output;
-    const std::size_t dot = base.find_last_of('.');
-    auto levelPath = [&](std::size_t level) {
-      return base.substr(0, dot) + "_" + std::to_string(s.levels[level]) + base.substr(dot);
-    };
-    for (std::size_t level = 0; level + 1 < hierarchy.size(); ++level) {
+    s.output = saveCoarseLevels(s, hierarchy, written, [&](std::size_t level, const std::string& path) {
       const auto& h = hierarchy[level];
-      const std::string path = levelPath(level);
-      const pcl::PolygonMesh level_mesh = olsa::io::makeMesh(h.vertices, h.triangles, olsa::surface::needsFloat64(h.vertices));
-      if (!olsa::io::saveMesh(path, level_mesh, s.binary, &error)) {
-        print_error("Error saving %s\n", error.c_str());
-        for (const std::string& w : written) std::remove(w.c_str());
-        return 1;
-      }
-      written.push_back(path);
-      if (!s.quiet)
-        std::printf("  level %zu: %d vertices, %zu triangles, E %.6g, %zu boundary edges -> %s\n", level, s.levels[level],
-                    h.triangles.size(), h.finalError(), h.stitch.boundary_edges, path.c_str());
-    }
-    s.output = levelPath(hierarchy.size() - 1);
+      std::printf("  level %zu: %d vertices, %zu triangles, E %.6g, %zu boundary edges -> %s\n", level, s.levels[level],
+                  h.triangles.size(), h.finalError(), h.stitch.boundary_edges, path.c_str());
+    });
+    if (s.output.empty()) return 1;
   }
   const bool float64 = olsa::surface::needsFloat64(result.vertices);
   const pcl::PolygonMesh mesh = olsa::io::makeMesh(result.vertices, result.triangles, float64);
@@ -748,24 +761,11 @@ int main(int argc, char** argv) {
     if (!hierarchy.empty()) {
       // The coarser levels first (they count as written files, removed if a later file fails);
       // the finest level then takes the place of the single mesh.
-      const std::string base = s.output;
-      const std::size_t dot = base.find_last_of('.');
-      auto levelPath = [&](std::size_t level) {
-        return base.substr(0, dot) + "_" + std::to_string(s.levels[level]) + base.substr(dot);
-      };
-      for (std::size_t level = 0; level + 1 < hierarchy.size(); ++level) {
-        const auto& h = hierarchy[level];
-        const std::string path = levelPath(level);
-        const pcl::PolygonMesh level_mesh =
-            olsa::io::makeMesh(h.vertices, h.triangles, olsa::surface::needsFloat64(h.vertices));
-        if (!olsa::io::saveMesh(path, level_mesh, s.binary, &error)) {
-          print_error("Error saving %s\n", error.c_str());
-          return 1;
-        }
-        written.push_back(path);
-        if (!s.quiet) std::printf("  level %zu: %d vertices, E %.6g -> %s\n", level, s.levels[level], h.statistics().final_error, path.c_str());
-      }
-      s.output = levelPath(hierarchy.size() - 1);
+      s.output = saveCoarseLevels(s, hierarchy, written, [&](std::size_t level, const std::string& path) {
+        std::printf("  level %zu: %d vertices, E %.6g -> %s\n", level, s.levels[level], hierarchy[level].statistics().final_error,
+                    path.c_str());
+      });
+      if (s.output.empty()) return 1;
     }
     const bool float64 = olsa::surface::needsFloat64(result.vertices);
     const pcl::PolygonMesh mesh = olsa::io::makeMesh(result.vertices, result.triangles, float64);
