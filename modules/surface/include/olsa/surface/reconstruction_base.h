@@ -56,6 +56,9 @@ class ReconstructionBase : public pcl::SurfaceReconstruction<PointInT> {
   virtual bool compute(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons) = 0;
   /// Clears the subclass's results of the last run (called before every run).
   virtual void resetResults() = 0;
+  /// Both reconstruct()s: clears the results, checks the input, copies its header into `header`
+  /// and runs initCompute(); false after fail().
+  bool begin(pcl::PCLHeader& header);
   /// PCL_ERROR("[olsa::<class>::<function>] message") and getLastError(); a leading "olsa: " of
   /// the core's messages is dropped (the bracket says it).
   void fail(const char* function, const std::string& message);

@@ -30,22 +30,28 @@ void ReconstructionBase<PointInT>::fail(const char* function, const std::string&
 }
 
 template <typename PointInT>
-void ReconstructionBase<PointInT>::reconstruct(pcl::PolygonMesh& output) {
-  output.cloud = pcl::PCLPointCloud2{};
-  output.polygons.clear();
+bool ReconstructionBase<PointInT>::begin(pcl::PCLHeader& header) {
   skipped_points_ = 0;
   last_error_.clear();
   resetResults();
   // pcl::SurfaceReconstruction::reconstruct dereferences input_ before checking it.
   if (!input_) {
     fail("reconstruct", "no input cloud given (setInputCloud)");
-    return;
+    return false;
   }
-  output.header = input_->header;
+  header = input_->header;
   if (!initCompute()) {
     fail("reconstruct", "invalid input cloud or indices");
-    return;
+    return false;
   }
+  return true;
+}
+
+template <typename PointInT>
+void ReconstructionBase<PointInT>::reconstruct(pcl::PolygonMesh& output) {
+  output.cloud = pcl::PCLPointCloud2{};
+  output.polygons.clear();
+  if (!begin(output.header)) return;
   performReconstruction(output);
   deinitCompute();
 }
@@ -54,18 +60,7 @@ template <typename PointInT>
 void ReconstructionBase<PointInT>::reconstruct(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons) {
   points.clear();
   polygons.clear();
-  skipped_points_ = 0;
-  last_error_.clear();
-  resetResults();
-  if (!input_) {
-    fail("reconstruct", "no input cloud given (setInputCloud)");
-    return;
-  }
-  points.header = input_->header;
-  if (!initCompute()) {
-    fail("reconstruct", "invalid input cloud or indices");
-    return;
-  }
+  if (!begin(points.header)) return;
   performReconstruction(points, polygons);
   deinitCompute();
 }
