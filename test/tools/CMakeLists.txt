@@ -505,10 +505,15 @@ if(TARGET olsa_reconstruct)
   olsa_reconstruct_case(cuts_file_open_terrain_stays_one_open_sheet ok "${c}/terrain.ply" "${c}/terrain.json"
     CUTS COMPONENTS 1 EULER 1 VERTICES 300 MIN_CUTS 1 MAX_CUTS 1
     ARGS "${share}/samp54.txt" "${c}/terrain.ply" -cuts "${c}/terrain_cut.txt" -vertices 300 -iterations 5000 -threads 2 -quiet)
-  # Known bug (stitching of open shells, see topology.StitchShells.TwoFlatSquaresSideBySide...):
-  # at 3e0891b and again at efcea43 the two halves' outer boundaries are glued into a closed bag
-  # (0 boundary edges, Euler 2, an enclosed "volume" of 387007 m^3); at 3938ec6 they were not joined
-  # at all (2 components). Re-enable when fixed.
+  # Known bug: the two halves are glued into a closed bag (0 boundary edges, Euler 2). The unit
+  # cases of open shells (topology.StitchShells.TwoFlatSquaresSideBySide..., ThreeFlatSectors...)
+  # pass since the strips stop at slivers along the outline and at fold-overs; what remains here:
+  # the remainder's projection normal points away from the cloud's centroid, i.e. down for half a
+  # terrain, and the seam votes keep it so, because the two convex hulls overlap far beyond the
+  # seam (120 of 190 m in x) and the rungs pair boundary pieces that run side by side. With the
+  # shells facing opposite ways the outline's lid is small, so the gap closing fills it. Turning
+  # the remainder by vertex-normal votes instead left two open, unjoined halves (no strip can be
+  # tiled between overlapping hulls). Re-enable when fixed.
   set_tests_properties(tools.olsa_reconstruct.cuts_file_open_terrain_stays_one_open_sheet PROPERTIES DISABLED TRUE)
   # -cuts auto on an open range scan: no cut at all (it passes the single-scan fold limit), one
   # connected mesh, no non-manifold edge.

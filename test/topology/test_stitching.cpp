@@ -706,10 +706,6 @@ TEST(StitchShells, SixPiecesOfASphereCloseTheGapsWhereThreeMeet) {
 }
 
 TEST(StitchShells, TwoFlatSquaresSideBySideAreJoinedOnlyAcrossTheGap) {
-  GTEST_SKIP() << "known bug (3938ec6, efcea43): besides the 23 strip triangles across the gap, 4 near-degenerate "
-  "fill triangles (area ~1e-6) lie along the outer edges beyond the gap's ends, e.g. "
-  "(0.8, 1.001) (0.9, 1.0) (1.02, 1.0); at 3e0891b both outer boundaries were glued into a closed "
-  "bag (Euler 2); remove this skip when fixed";
   // An open model cut in two (a terrain with a cut plane x = 1.01): the strip may only fill the
   // gap 1 <= x <= 1.02; the outer boundary stays open and nothing folds over.
   Model m;
@@ -741,9 +737,6 @@ TEST(StitchShells, TwoFlatSquaresSideBySideAreJoinedOnlyAcrossTheGap) {
 }
 
 TEST(StitchShells, ThreeFlatSectorsMeetingAtACentreGiveOneDisk) {
-  GTEST_SKIP() << "known bug (3938ec6, efcea43): fill triangles at the rim, where the cut lines end, face -z "
-  "(folded back over the shells, e.g. (-0.548 -0.783) (-0.607 -0.739) (-0.469 -0.833)); at "
-  "3e0891b there were 12 inconsistent edges and Euler -3; remove this skip when fixed";
   const Model m = threeFlatSectors(0.02);
   const StitchResult r = stitch(m);
   expectShellTrianglesKept(m, r);

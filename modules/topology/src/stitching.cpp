@@ -111,7 +111,9 @@ class StripTiler {
  public:
   StripTiler(const std::vector<Eigen::Vector3d>& vertices, EdgeTable& edges, std::vector<Triangle>& out,
              std::size_t& skipped, std::int32_t max_gap, double max_rung_factor)
-      : vertices_(vertices), edges_(edges), out_(out), skipped_(skipped), max_gap_(max_gap), max_rung_factor_(max_rung_factor) {}
+      : vertices_(vertices), edges_(edges), out_(out), skipped_(skipped), max_gap_(max_gap), max_rung_factor_(max_rung_factor) {
+    for (const Triangle& t : out_) rememberApexes(t);
+  }
 
   std::size_t tile(const Loop& a, const Loop& b, std::vector<std::pair<std::int32_t, std::int32_t>> rungs) {
     const auto na = static_cast<std::int32_t>(a.vertices.size());
@@ -218,7 +220,17 @@ class StripTiler {
         ++skipped_;
         break;
       }
+      // Where the seam ends at the model's outline (an open scan), the nearest vertices of the
+      // other shell lie further along the outline: a triangle over a boundary edge whose apex
+      // lies on that edge's line beyond its end is a sliver along the outline, not a bridge
+      // across the gap; and a triangle that folds back over its neighbour bridges nothing.
+      const std::int32_t apex = advance_a ? vertexB(j) : vertexA(i);
+      if (liesAlongEdge(e0, e1, apex) || foldsOverNeighbour(t)) {
+        ++skipped_;
+        break;
+      }
       edges_.add(t);
+      rememberApexes(t);
       out_.push_back(t);
       ++added;
       (advance_a ? i : j) += 1;
@@ -226,8 +238,44 @@ class StripTiler {
     return added;
   }
 
+  void rememberApexes(const Triangle& t) {
+    for (int k = 0; k < 3; ++k) apex_[directedKey(t[k], t[(k + 1) % 3])] = t[(k + 2) % 3];
+  }
+
+  Eigen::Vector3d normal(const Triangle& t) const {
+    return (vertices_[t[1]] - vertices_[t[0]]).cross(vertices_[t[2]] - vertices_[t[0]]);
+  }
+
+  /// Whether p lies beyond an end of edge (a, b), within a few degrees of the edge's line: seen
+  /// from that end, p continues the edge.
+  bool liesAlongEdge(std::int32_t a, std::int32_t b, std::int32_t p) const {
+    const Eigen::Vector3d d = vertices_[b] - vertices_[a];
+    const double l2 = d.squaredNorm();
+    if (!(l2 > 0.0)) return false;
+    const Eigen::Vector3d r = vertices_[p] - vertices_[a];
+    const double along = r.dot(d) / l2;
+    const double off = (r - along * d).norm();
+    const double beyond = (along > 1.0 ? along - 1.0 : along < 0.0 ? -along : 0.0) * std::sqrt(l2);
+    return beyond > 0.0 && off < kContinuation * beyond;
+  }
+
+  /// Whether t turns more than 120 degrees against a consistently oriented neighbour.
+  bool foldsOverNeighbour(const Triangle& t) const {
+    const Eigen::Vector3d n = normal(t);
+    for (int k = 0; k < 3; ++k) {
+      const auto it = apex_.find(directedKey(t[(k + 1) % 3], t[k]));
+      if (it == apex_.end()) continue;
+      const Eigen::Vector3d m = normal(Triangle{t[(k + 1) % 3], t[k], it->second});
+      if (n.dot(m) < -0.5 * n.norm() * m.norm()) return true;
+    }
+    return false;
+  }
+
+  static constexpr double kContinuation = 0.1;  ///< tan of the angle (~6 degrees) that counts as the edge's line
+
   const std::vector<Eigen::Vector3d>& vertices_;
   EdgeTable& edges_;
+  std::unordered_map<std::uint64_t, std::int32_t> apex_;  // directed edge -> third vertex
   std::vector<Triangle>& out_;
   std::size_t& skipped_;
   std::int32_t max_gap_;

@@ -13,7 +13,11 @@
 //  2. per pair of boundary loops the rungs are made non-crossing (the longest sequence that is
 //     monotone along both loops), and the strip between consecutive rungs is triangulated by
 //     advancing along the loop whose new diagonal is shorter (one triangle per boundary edge);
-//  3. no edge may get a third triangle: a fill triangle that would create one is skipped;
+//  3. no edge may get a third triangle, and no fill triangle may fold back over its neighbour
+//     (more than 120 degrees) or lie along the boundary edge it stands on (its apex beyond the
+//     edge's end, within ~6 degrees of its line: where a seam meets the outline of an open
+//     model the nearest vertices of the other shell lie further along that outline); the strip
+//     stops there;
 //  0. before any of this the shells are oriented alike: along a common seam two shells must run
 //     opposite ways; every pair of shells votes with its rungs, and a maximum spanning tree of
 //     these votes (union-find with parity) decides which shells flip; a strip between shells
