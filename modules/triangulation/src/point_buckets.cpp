@@ -34,6 +34,14 @@ void PointBuckets::assign(const Triangulation& tri, const std::vector<BucketPoin
   for (std::size_t i = 0; i < points.size(); ++i) buckets_[owner[i]].push_back(points[i]);
 }
 
+void PointBuckets::prefetch(std::int32_t t) const {
+  if (static_cast<std::size_t>(t) >= buckets_.size()) return;
+  const auto& bucket = buckets_[t];
+  const char* bytes = reinterpret_cast<const char*>(bucket.data());
+  const std::size_t size = bucket.size() * sizeof(BucketPoint);
+  for (std::size_t offset = 0; offset < size; offset += 64) __builtin_prefetch(bytes + offset);
+}
+
 void PointBuckets::update(Triangulation& tri) {
   if (tri.touchedTriangles().empty()) return;
   const auto& touched = tri.touchedTriangles();
@@ -42,6 +50,9 @@ void PointBuckets::update(Triangulation& tri) {
   if (saved_stamp_.size() < buckets_.size()) saved_stamp_.resize(buckets_.size(), 0);
   pool_.clear();
   candidates_.clear();
+  // 0. The touched buckets lie anywhere in memory (a step goes to a random place): ask for all of
+  //    their cache lines at once, so the misses overlap instead of stalling one by one.
+  for (const std::int32_t t : touched) prefetch(t);
   // 1. Pool the points of every touched slot; the first time a slot is touched in this step its
   //    bucket is swapped out intact, for rollback().
   for (const std::int32_t t : touched) {

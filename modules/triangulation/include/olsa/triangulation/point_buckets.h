@@ -55,6 +55,9 @@ class PointBuckets {
   bool matchesBruteForce(const Triangulation& tri, std::string* why = nullptr) const;
 
  private:
+  /// Asks the memory system for every cache line of slot t's points (a hint, no effect on results).
+  void prefetch(std::int32_t t) const;
+
   std::vector<std::vector<BucketPoint>> buckets_;
   std::size_t point_count_ = 0;
   const std::vector<BucketPoint> empty_{};
