@@ -14,10 +14,13 @@
 
 namespace olsa::annealing {
 
-// Measured on the shared scans (docs/benchmarks.md): quality still improves past 2,000 steps per
-// vertex; 2,500 per vertex, at least 1M and at most 2M, keeps a run within seconds to ~15 s.
+// Measured on the seven shared height-field scans (docs/benchmarks.md, "Steps against quality"):
+// doubling 1M -> 2M steps at 400 vertices lowers E by 2-8 %, 2M -> 4M at 1,000 vertices by
+// 4-15 %, at twice the time. 5,000 per vertex, at least 2M and at most 4M: a 40k-point scan takes
+// ~15 s at 400 vertices, ~30 s from 800 vertices up, and 1M points / 10,000 vertices stays
+// well inside a minute.
 std::int64_t defaultIterations(std::int32_t vertices) {
-  return std::clamp<std::int64_t>(2500 * static_cast<std::int64_t>(vertices), 1000000, 2000000);
+  return std::clamp<std::int64_t>(5000 * static_cast<std::int64_t>(vertices), 2000000, 4000000);
 }
 
 namespace {
