@@ -134,10 +134,11 @@ int main(int argc, char** argv) {
     total.tic();
 
     // --- Load ---
-    std::vector<Eigen::Vector3d> points;
+    std::vector<Eigen::Vector3d> points, normals;
     olsa::io::LoadReport load_report;
     double load_cloud_ms = 0.0;
-    if (!olsa::tools::loadPointsVerbosely(s.cloud, points, load_report, s.quiet, load_cloud_ms)) return 1;
+    if (!olsa::tools::loadPointsVerbosely(s.cloud, points, load_report, s.quiet, load_cloud_ms, &normals)) return 1;
+    if (!normals.empty()) s.evaluation.point_normals = &normals;
     // The cloud's bounding-box diagonal (finite points, re-centred on the first): the scale that
     // relative distances are quoted against.
     double diagonal = 0.0;
@@ -222,6 +223,8 @@ int main(int argc, char** argv) {
           .add("mesh_to_cloud_max", ev.mesh_to_cloud.max)
           .add("mesh_to_cloud_p95", ev.mesh_to_cloud.p95)
           .add("hausdorff", ev.hausdorff)
+          .add("cloud_has_normals", !normals.empty())
+          .add("normal_agreement", ev.normal_agreement)
           .add("samples", ev.samples)
           .add("seed", static_cast<U>(s.evaluation.seed))
           .add("vertical_available", ev.vertical_available)
@@ -270,6 +273,9 @@ int main(int argc, char** argv) {
                   static_cast<long long>(ev.samples), ev.mesh_to_cloud.rms, ev.mesh_to_cloud.mean, ev.mesh_to_cloud.p95,
                   ev.mesh_to_cloud.max);
       std::printf("  Hausdorff distance: %.6g\n", ev.hausdorff);
+      if (ev.normal_agreement >= 0.0)
+        std::printf("  orientation: %.1f %% of the area faces like the nearest point's normal (the cloud's normals)\n",
+                    100.0 * ev.normal_agreement);
       if (ev.vertical_available) {
         std::printf("  vertical (%s plane, n = (%.6f, %.6f, %.6f)): SSE %.6g, RMS %.6g, max %.6g over %zu covered points, %zu not covered\n",
                     plane_source.c_str(), ev.plane[0] + 0.0, ev.plane[1] + 0.0, ev.plane[2] + 0.0, ev.sse_vertical,

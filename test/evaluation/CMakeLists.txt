@@ -8,6 +8,7 @@ include(GoogleTest)
 
 add_executable(test_evaluation test_point_triangle_distance.cpp test_mesh_evaluation.cpp)
 target_link_libraries(test_evaluation PRIVATE olsa::evaluation olsa::geometry GTest::gtest_main pcl_search pcl_kdtree)
-target_compile_definitions(test_evaluation PRIVATE OLSA_SHARE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../share")
+target_compile_definitions(test_evaluation PRIVATE OLSA_SHARE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../share"
+  OLSA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 olsa_target_warnings(test_evaluation)
 gtest_discover_tests(test_evaluation TEST_PREFIX "evaluation." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS evaluation)

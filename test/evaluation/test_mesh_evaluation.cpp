@@ -6,6 +6,7 @@
 #include <olsa/io/cloud_io.h>
 #include <olsa/io/mesh_io.h>
 #include <olsa/surface/height_field_reconstruction.h>
+#include <olsa/surface/scan_pipeline.h>
 
 #include <gtest/gtest.h>
 
@@ -486,3 +487,77 @@ TEST(MeshEvaluation, SamplingIsDeterministic) {
 }
 
 }  // namespace
+
+namespace {
+
+/// The unit octahedron, outward (counter-clockwise seen from outside), and points on its faces
+/// with their outward normals.
+struct Octahedron {
+  Points vertices{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::vector<Triangle> triangles{{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  Points points, normals;
+  Octahedron() {
+    for (const auto& t : triangles) {
+      const Eigen::Vector3d a = vertices[t[0]], b = vertices[t[1]], c = vertices[t[2]];
+      const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+      for (const auto& w : {Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(4, 1, 1), Eigen::Vector3d(1, 4, 1), Eigen::Vector3d(1, 1, 4)}) {
+        points.push_back((w.x() * a + w.y() * b + w.z() * c) / w.sum());
+        normals.push_back(n);
+      }
+    }
+  }
+};
+
+}  // namespace
+
+TEST(MeshEvaluation, NormalAgreementIsTheAreaShareFacingLikeThePointNormals) {
+  Octahedron o;
+  Options options;
+  options.point_normals = &o.normals;
+  const Evaluation outward = evaluateMesh(o.points, o.vertices, o.triangles, options);
+  EXPECT_DOUBLE_EQ(outward.normal_agreement, 1.0);
+  // Turned inside out as a whole: still consistent and closed, but facing against the data.
+  std::vector<Triangle> inside = o.triangles;
+  for (auto& t : inside) std::swap(t[1], t[2]);
+  const Evaluation inverted = evaluateMesh(o.points, o.vertices, inside, options);
+  EXPECT_EQ(inverted.validity.inconsistent_edges, 0u);
+  EXPECT_EQ(inverted.validity.boundary_edges, 0u);
+  EXPECT_DOUBLE_EQ(inverted.normal_agreement, 0.0);
+  // Two of eight equal faces reversed: a quarter of the area, within the sampling's spread.
+  std::vector<Triangle> two = o.triangles;
+  std::swap(two[0][1], two[0][2]);
+  std::swap(two[5][1], two[5][2]);
+  options.samples = 20000;
+  const Evaluation partly = evaluateMesh(o.points, o.vertices, two, options);
+  EXPECT_NEAR(partly.normal_agreement, 0.75, 0.02);
+  // Without normals (or with a mismatched count) there is no figure.
+  EXPECT_EQ(evaluateMesh(o.points, o.vertices, o.triangles).normal_agreement, -1.0);
+  Points short_normals(o.normals.begin(), o.normals.end() - 1);
+  options.point_normals = &short_normals;
+  EXPECT_EQ(evaluateMesh(o.points, o.vertices, o.triangles, options).normal_agreement, -1.0);
+}
+
+TEST(MeshEvaluation, StitchedSphereFacesOutwardLikeItsRadialNormals) {
+  // The whole pipeline on a closed surface whose outward normals are known: automatic cuts,
+  // optimized shells, stitching. Closed and consistent is not enough; the area must face out.
+  Points points;
+  std::string error;
+  ASSERT_TRUE(olsa::io::loadPoints(std::string(OLSA_TEST_DATA_DIR) + "/sphere_3000.xyz", points, nullptr, &error)) << error;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& p : points) centre += p;
+  centre /= static_cast<double>(points.size());
+  Points normals;
+  for (const auto& p : points) normals.push_back((p - centre).normalized());
+  olsa::surface::ScanOptions scan;
+  scan.cut_mode = olsa::surface::CutMode::Automatic;
+  scan.annealing.vertices = 2000;
+  scan.annealing.iterations = 20000;
+  scan.threads = 2;
+  const olsa::surface::ScanResult r = olsa::surface::reconstructScan(points, scan);
+  ASSERT_EQ(r.stitch.boundary_edges, 0u);
+  Options options;
+  options.point_normals = &normals;
+  const Evaluation ev = evaluateMesh(points, r.vertices, r.triangles, options);
+  EXPECT_EQ(ev.validity.inconsistent_edges, 0u);
+  EXPECT_GT(ev.normal_agreement, 0.9);  // measured 0.96: the fill triangles along the seams are the rest
+}

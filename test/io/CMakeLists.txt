@@ -11,6 +11,7 @@ add_executable(test_io test_cloud_io.cpp test_mesh_io.cpp test_projection.cpp te
 target_link_libraries(test_io PRIVATE olsa::io GTest::gtest_main)
 target_compile_definitions(test_io PRIVATE
   OLSA_SHARE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../share"
+  OLSA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
   OLSA_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 olsa_target_warnings(test_io)
 gtest_discover_tests(test_io DISCOVERY_TIMEOUT 60 PROPERTIES LABELS io)

@@ -50,6 +50,38 @@ TEST(CloudIo, LoadsStanfordRangeScanPly) {
   EXPECT_NEAR(hi.y(), 0.1876, 1e-4);
 }
 
+TEST(CloudIo, NormalsComeWithTheirPointsFromPlyAndPcd) {
+  // PLY: nx ny nz (float) after double x y z; the NaN point goes, and its normal with it; a NaN
+  // normal becomes zero (unknown), its point stays.
+  const std::string dir = scratchDir();
+  const std::string ply = writeFile(dir + "/normals.ply",
+                                    "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
+                                    "property double z\nproperty float nx\nproperty float ny\nproperty float nz\nend_header\n"
+                                    "0 0 0 0 0 1\nnan 1 1 1 0 0\n2 2 2 0 1 0\n3 3 3 nan 0 0\n");
+  std::vector<Eigen::Vector3d> points, normals;
+  LoadReport report;
+  std::string error;
+  ASSERT_TRUE(loadPointsWithNormals(ply, points, &normals, &report, &error)) << error;
+  ASSERT_EQ(points.size(), 3u);
+  ASSERT_EQ(normals.size(), 3u);
+  EXPECT_EQ(report.nonfinite_skipped, 1u);
+  EXPECT_EQ(points[1], Eigen::Vector3d(2, 2, 2));
+  EXPECT_EQ(normals[0], Eigen::Vector3d(0, 0, 1));
+  EXPECT_EQ(normals[1], Eigen::Vector3d(0, 1, 0));
+  EXPECT_EQ(normals[2], Eigen::Vector3d::Zero());
+  // PCD: PCL's normal_x, normal_y, normal_z fields (the chef scan, binary_compressed).
+  ASSERT_TRUE(loadPointsWithNormals(std::string(OLSA_TEST_DATA_DIR) + "/chef.pcd", points, &normals, &report, &error)) << error;
+  EXPECT_EQ(points.size(), normals.size());
+  EXPECT_GT(points.size(), 0u);
+  std::size_t unit = 0;
+  for (const auto& n : normals) unit += std::abs(n.norm() - 1.0) < 1e-3 ? 1 : 0;
+  EXPECT_GT(unit, normals.size() * 9 / 10);
+  // Without normal fields the list stays empty; the points load as before.
+  ASSERT_TRUE(loadPointsWithNormals(shareFile("bun045.ply"), points, &normals, &report, &error)) << error;
+  EXPECT_EQ(points.size(), 40097u);
+  EXPECT_TRUE(normals.empty());
+}
+
 TEST(CloudIo, LoadsStanfordRangeScanIntoPclCloud) {
   pcl::PointCloud<pcl::PointXYZ> cloud;
   LoadReport report;

@@ -13,8 +13,9 @@
 namespace olsa::tools {
 
 /// False (after printing the error) when the file cannot be loaded; `ms` gets the time taken.
+/// With `normals`, also the points' normals if the file has them (see io::loadPointsWithNormals).
 inline bool loadPointsVerbosely(const std::string& path, std::vector<Eigen::Vector3d>& points, io::LoadReport& report,
-                                bool quiet, double& ms) {
+                                bool quiet, double& ms, std::vector<Eigen::Vector3d>* normals = nullptr) {
   using pcl::console::print_error;
   using pcl::console::print_highlight;
   using pcl::console::print_info;
@@ -22,7 +23,7 @@ inline bool loadPointsVerbosely(const std::string& path, std::vector<Eigen::Vect
   pcl::console::TicToc tt;
   tt.tic();
   std::string error;
-  if (!io::loadPoints(path, points, &report, &error)) {
+  if (!io::loadPointsWithNormals(path, points, normals, &report, &error)) {
     print_error("Error loading %s\n", error.c_str());
     return false;
   }
@@ -36,7 +37,7 @@ inline bool loadPointsVerbosely(const std::string& path, std::vector<Eigen::Vect
     print_value("%zu", points.size());
     print_info(" points (%s), ", report.format.c_str());
     print_value("%zu", report.nonfinite_skipped);
-    print_info(" non-finite skipped]\n");
+    print_info(" non-finite skipped%s]\n", normals && !normals->empty() ? ", with normals" : "");
   }
   return true;
 }

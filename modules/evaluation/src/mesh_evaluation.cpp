@@ -505,6 +505,8 @@ Evaluation evaluateMesh(const std::vector<Eigen::Vector3d>& points, const std::v
     }
     const std::int64_t want = options.samples >= 0 ? options.samples : defaultSamples(points.size());
     std::vector<double> sample_dist;
+    const bool with_normals = options.point_normals != nullptr && options.point_normals->size() == points.size();
+    std::size_t agreeing = 0, judged = 0;
     if (total > 0.0 && std::isfinite(total) && want > 0) {
       sample_dist.reserve(static_cast<std::size_t>(want));
       std::uint64_t state = options.seed;
@@ -522,8 +524,24 @@ Evaluation evaluateMesh(const std::vector<Eigen::Vector3d>& points, const std::v
         const Vec3& c = mesh.v[tri[2]];
         const Vec3 q{wa * a[0] + wb * b[0] + wc * c[0], wa * a[1] + wb * b[1] + wc * c[1], wa * a[2] + wb * b[2] + wc * c[2]};
         sample_dist.push_back(nearest(q));
+        if (with_normals) {
+          // The nearest point in float32 is near enough for a sign.
+          pcl::Indices one;
+          std::vector<float> one_sq;
+          if (tree.nearestKSearch(toFloat(q), 1, one, one_sq) == 1) {
+            const Eigen::Vector3d& m = (*options.point_normals)[static_cast<std::size_t>(one[0])];
+            const Vec3 ab{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, ac{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+            const double nx = ab[1] * ac[2] - ab[2] * ac[1], ny = ab[2] * ac[0] - ab[0] * ac[2], nz = ab[0] * ac[1] - ab[1] * ac[0];
+            const double dot = nx * m.x() + ny * m.y() + nz * m.z();
+            if (dot != 0.0) {
+              ++judged;
+              agreeing += dot > 0.0 ? 1 : 0;
+            }
+          }
+        }
       }
       ev.samples = want;
+      if (with_normals && judged > 0) ev.normal_agreement = static_cast<double>(agreeing) / static_cast<double>(judged);
     }
     const double vertex_max = vertex_dist.empty() ? 0.0 : *std::max_element(vertex_dist.begin(), vertex_dist.end());
     ev.mesh_to_cloud = distanceStatistics(sample_dist.empty() ? vertex_dist : sample_dist);

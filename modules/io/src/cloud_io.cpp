@@ -20,11 +20,24 @@ namespace {
 using detail::fail;
 
 // Drops non-finite points, counting them.
-void dropNonFinite(std::vector<Eigen::Vector3d>& points, LoadReport& report) {
+/// Drops the non-finite points (and their normals, when `normals` has one per point).
+void dropNonFinite(std::vector<Eigen::Vector3d>& points, LoadReport& report, std::vector<Eigen::Vector3d>* normals = nullptr) {
   report.points_read = points.size();
-  const auto end = std::remove_if(points.begin(), points.end(), [](const Eigen::Vector3d& p) { return !p.allFinite(); });
-  report.nonfinite_skipped = static_cast<std::size_t>(points.end() - end);
-  points.erase(end, points.end());
+  const bool paired = normals && normals->size() == points.size();
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) continue;
+    points[kept] = points[i];
+    if (paired) (*normals)[kept] = (*normals)[i];
+    ++kept;
+  }
+  report.nonfinite_skipped = points.size() - kept;
+  points.resize(kept);
+  if (paired) {
+    normals->resize(kept);
+    for (auto& n : *normals)
+      if (!n.allFinite()) n.setZero();  // a point without a usable normal
+  }
 }
 
 bool loadText(const std::string& path, std::vector<Eigen::Vector3d>& out, std::string* error) {
@@ -308,7 +321,8 @@ bool validatePcdHeader(const std::string& path, std::string* error) {
   return true;
 }
 
-bool loadPcd(const std::string& path, std::vector<Eigen::Vector3d>& out, std::string* error) {
+bool loadPcd(const std::string& path, std::vector<Eigen::Vector3d>& out, std::string* error,
+             std::vector<Eigen::Vector3d>* normals = nullptr) {
   if (!validatePcdHeader(path, error)) return false;
   pcl::PCLPointCloud2 cloud;
   pcl::PCDReader reader;
@@ -330,12 +344,24 @@ bool loadPcd(const std::string& path, std::vector<Eigen::Vector3d>& out, std::st
   const std::size_t count = static_cast<std::size_t>(cloud.width) * cloud.height;
   if (count == 0) return fail(error, path, "PCD file has no points");
   if (cloud.data.size() < count * cloud.point_step) return fail(error, path, "PCD data is shorter than its header says");
+  const pcl::PCLPointField* normal_fields[3] = {nullptr, nullptr, nullptr};
+  for (const auto& f : cloud.fields)
+    for (int k = 0; k < 3; ++k)
+      if (f.name == "normal_" + std::string(1, static_cast<char>('x' + k)) && fieldSize(f.datatype) != 0 &&
+          f.offset + fieldSize(f.datatype) <= cloud.point_step)
+        normal_fields[k] = &f;
+  const bool with_normals = normals && normal_fields[0] && normal_fields[1] && normal_fields[2];
   out.reserve(count);
+  if (with_normals) normals->reserve(count);
   for (std::size_t i = 0; i < count; ++i) {
     const std::uint8_t* point = cloud.data.data() + i * cloud.point_step;
     out.emplace_back(readField(point + fields[0]->offset, fields[0]->datatype),
                      readField(point + fields[1]->offset, fields[1]->datatype),
                      readField(point + fields[2]->offset, fields[2]->datatype));
+    if (with_normals)
+      normals->emplace_back(readField(point + normal_fields[0]->offset, normal_fields[0]->datatype),
+                            readField(point + normal_fields[1]->offset, normal_fields[1]->datatype),
+                            readField(point + normal_fields[2]->offset, normal_fields[2]->datatype));
   }
   return true;
 }
@@ -352,18 +378,25 @@ std::string extensionOf(const std::string& path) {
 }
 
 bool loadPoints(const std::string& path, std::vector<Eigen::Vector3d>& out, LoadReport* report, std::string* error) {
+  return loadPointsWithNormals(path, out, nullptr, report, error);
+}
+
+bool loadPointsWithNormals(const std::string& path, std::vector<Eigen::Vector3d>& out, std::vector<Eigen::Vector3d>* normals,
+                LoadReport* report, std::string* error) {
   out.clear();
+  if (normals) normals->clear();
   LoadReport local;
   const std::string ext = extensionOf(path);
   bool ok = false;
   if (ext == ".pcd") {
     local.format = "pcd";
-    ok = loadPcd(path, out, error);
+    ok = loadPcd(path, out, error, normals);
   } else if (ext == ".ply") {
     detail::PlyData ply;
     ok = detail::readPly(path, false, ply, error);
     local.format = "ply-" + ply.format;
     out = std::move(ply.vertices);
+    if (normals) *normals = std::move(ply.normals);
     if (ok && out.empty()) ok = fail(error, path, "PLY file has no vertices");
   } else if (ext == ".xyz" || ext == ".txt") {
     local.format = "xyz";
@@ -373,12 +406,13 @@ bool loadPoints(const std::string& path, std::vector<Eigen::Vector3d>& out, Load
               "unsupported extension '" + ext + "' (expected .pcd, .ply, .xyz or .txt)");
   }
   if (ok) {
-    dropNonFinite(out, local);
+    dropNonFinite(out, local, normals);
     if (out.empty()) {
       ok = fail(error, path, "no finite point (" + std::to_string(local.nonfinite_skipped) + " NaN/Inf points)");
     }
   }
   if (!ok) out.clear();
+  if (normals && (!ok || normals->size() != out.size())) normals->clear();
   if (report) *report = local;
   return ok;
 }

@@ -274,6 +274,7 @@ bool readPly(const std::string& path, bool want_faces, PlyData& out, std::string
   int vertex_element = -1;
   int face_element = -1;
   int xyz[3] = {-1, -1, -1};
+  int nxyz[3] = {-1, -1, -1};
   int face_list = -1;
   for (std::size_t e = 0; e < elements.size(); ++e) {
     if (elements[e].name == "vertex" && vertex_element < 0) {
@@ -285,6 +286,8 @@ bool readPly(const std::string& path, bool want_faces, PlyData& out, std::string
             xyz[k] = static_cast<int>(p);
             if (property.type == Type::Float64) out.float64 = true;
           }
+          const std::string axis(1, static_cast<char>('x' + k));
+          if ((property.name == "n" + axis || property.name == "normal_" + axis) && !property.is_list) nxyz[k] = static_cast<int>(p);
         }
       }
     } else if (elements[e].name == "face" && face_element < 0) {
@@ -321,6 +324,8 @@ bool readPly(const std::string& path, bool want_faces, PlyData& out, std::string
   }
   const std::uint64_t vertex_count = elements[static_cast<std::size_t>(vertex_element)].count;
   out.vertices.reserve(static_cast<std::size_t>(vertex_count));
+  const bool normals = nxyz[0] >= 0 && nxyz[1] >= 0 && nxyz[2] >= 0;
+  if (normals) out.normals.reserve(static_cast<std::size_t>(vertex_count));
   std::string problem;
   for (std::size_t e = 0; e < elements.size(); ++e) {
     const Element& element = elements[e];
@@ -328,7 +333,7 @@ bool readPly(const std::string& path, bool want_faces, PlyData& out, std::string
     const bool is_face = want_faces && static_cast<int>(e) == face_element;
     if (is_face) out.faces.reserve(static_cast<std::size_t>(element.count));
     for (std::uint64_t r = 0; r < element.count; ++r) {
-      Eigen::Vector3d position = Eigen::Vector3d::Zero();
+      Eigen::Vector3d position = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
       std::vector<std::int32_t> face;
       for (std::size_t p = 0; p < element.properties.size(); ++p) {
         const Property& property = element.properties[p];
@@ -343,6 +348,7 @@ bool readPly(const std::string& path, bool want_faces, PlyData& out, std::string
           if (is_vertex) {
             for (int k = 0; k < 3; ++k) {
               if (xyz[k] == static_cast<int>(p)) position[k] = value;
+              if (nxyz[k] == static_cast<int>(p)) normal[k] = value;
             }
           }
           continue;
@@ -370,6 +376,7 @@ bool readPly(const std::string& path, bool want_faces, PlyData& out, std::string
         }
       }
       if (is_vertex) out.vertices.push_back(position);
+      if (is_vertex && normals) out.normals.push_back(normal);
       if (is_face) out.faces.push_back(std::move(face));
     }
   }

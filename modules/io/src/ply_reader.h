@@ -16,6 +16,7 @@ struct PlyData {
   std::string format;                  ///< "ascii", "binary_little_endian" or "binary_big_endian"
   bool float64 = false;                ///< x, y or z is stored as double
   std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3d> normals;  ///< per vertex when it has scalar nx, ny, nz (or normal_x, ...), else empty
   std::vector<std::vector<std::int32_t>> faces;  ///< only filled when faces are requested
 };
 

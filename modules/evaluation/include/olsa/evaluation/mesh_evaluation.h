@@ -22,6 +22,8 @@
 //    mesh's extent plus Options::vertex_precision: float32 vertices move hull edges by rounding,
 //    and the points on the hull must stay covered); where several projected
 //    triangles cover a site (folds, overlaps), the residual of smallest magnitude counts.
+//  * orientation against the data (when the points carry oriented normals): at each area sample,
+//    the sign of the triangle's normal against the nearest point's normal;
 //  * validity: degenerate triangles (a repeated vertex, or three exactly collinear vertices:
 //    exact orient2d on the three coordinate planes), non-manifold edges (> 2 triangles),
 //    inconsistently oriented edges (a directed edge in two triangles), boundary edges (in one
@@ -79,6 +81,9 @@ struct Options {
   /// Reference mode for tests: loops over every triangle (and every cloud point) instead of the
   /// kd-trees. The results are identical; only the time differs.
   bool brute_force = false;
+  /// Oriented normals of the points (one per point, zero = unknown), or null: the mesh's
+  /// orientation is then checked against them (Evaluation::normal_agreement).
+  const std::vector<Eigen::Vector3d>* point_normals = nullptr;
   /// Absolute uncertainty of the vertex coordinates (e.g. float32 rounding), added to the coverage
   /// tolerance (1e-9 of the projected mesh's extent). The PolygonMesh overload sets it for float32
   /// coordinates when it is 0: 2^-23 times the largest coordinate magnitude.
@@ -121,6 +126,11 @@ struct Evaluation {
   DistanceStatistics cloud_to_mesh;  ///< over the points
   DistanceStatistics mesh_to_cloud;  ///< rms, mean, p95 over the area samples (the vertices if none); max also over the vertices
   double hausdorff = 0.0;            ///< max(cloud_to_mesh.max, mesh_to_cloud.max)
+  /// With Options::point_normals: the share of the area samples whose triangle faces the same
+  /// side as the normal of the nearest cloud point (its normal . triangle normal > 0), i.e. the
+  /// share of the mesh's area oriented like the data; -1 without normals or samples. A closed
+  /// model with shells turned inside out scores well below 1 however consistent its edges are.
+  double normal_agreement = -1.0;
 
   bool vertical_available = false;  ///< false when the cloud cannot define a frame (< 3 points, ...)
   std::size_t covered_points = 0;

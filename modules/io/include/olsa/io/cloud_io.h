@@ -30,6 +30,12 @@ struct LoadReport {
 bool loadPoints(const std::string& path, std::vector<Eigen::Vector3d>& out, LoadReport* report = nullptr,
                 std::string* error = nullptr);
 
+/// Same, and the points' normals when the file has them (PCD fields normal_x, normal_y,
+/// normal_z; PLY vertex properties nx, ny, nz or normal_x, normal_y, normal_z): `normals` gets
+/// one per kept point (a non-finite normal becomes zero), or stays empty without such fields.
+bool loadPointsWithNormals(const std::string& path, std::vector<Eigen::Vector3d>& out, std::vector<Eigen::Vector3d>* normals,
+                LoadReport* report = nullptr, std::string* error = nullptr);
+
 /// Same as loadPoints, into a PCL cloud (float32: UTM-sized coordinates lose precision).
 bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& out, LoadReport* report = nullptr,
                std::string* error = nullptr);
