@@ -461,6 +461,7 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
         .add("strip_triangles", static_cast<std::uint64_t>(result.stitch.strip_triangles))
         .add("gap_triangles", static_cast<std::uint64_t>(result.stitch.hole_triangles))
         .add("skipped_fill_triangles", static_cast<std::uint64_t>(result.stitch.skipped_triangles))
+        .add("open_sheet", result.open_sheet)
         .add("boundary_edges", static_cast<std::uint64_t>(result.stitch.boundary_edges))
         .add("non_manifold_edges", static_cast<std::uint64_t>(result.stitch.non_manifold_edges))
         .add("non_manifold_vertices", static_cast<std::uint64_t>(result.stitch.non_manifold_vertices))

@@ -310,6 +310,52 @@ TEST(ScanReconstruction, GivenCutThroughTheCentreGivesAClosedOutwardSphere) {
   EXPECT_EQ(result.shells[1].vertices, 1000);
 }
 
+TEST(ScanReconstruction, AnOpenSheetCutInTwoFacesOneWayEverywhere) {
+  // A terrain (one height field over z) cut by a tilted plane through its middle: both pieces are
+  // open, and both must face up like the sheet. The remainder's rule for closed models (facing
+  // away from the cloud's centre) turns it down here: the remainder lies below the centre.
+  std::vector<Eigen::Vector3d> points;  // a level terrain with gentle relief, no overall slope
+  for (int i = 0; i < 50; ++i)
+    for (int j = 0; j < 50; ++j) {
+      const double x = 0.2 * i + 0.05 * ((i * 7 + j * 3) % 5), y = 0.16 * j + 0.04 * ((i * 3 + j * 11) % 5);
+      points.emplace_back(x, y, 0.3 * std::sin(1.3 * x) * std::cos(0.9 * y));
+    }
+  HalfSpace cut;
+  cut.normal = Eigen::Vector3d(0.3, 0.0, 0.954).normalized();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& p : points) centre += p;
+  centre /= static_cast<double>(points.size());
+  cut.offset = -cut.normal.dot(centre);
+  olsa::surface::ScanOptions options;
+  options.cut_mode = CutMode::Given;
+  options.cuts = {cut};
+  options.annealing.vertices = 300;
+  options.annealing.iterations = 5000;
+  options.threads = 2;
+  const olsa::surface::ScanResult r = olsa::surface::reconstructScan(points, options);
+  EXPECT_TRUE(r.open_sheet);
+  ASSERT_EQ(r.shells.size(), 2u);
+  for (const auto& shell : r.shells) EXPECT_GT(shell.normal.z(), 0.9);
+  // The shells' area faces up: at least 95 % (measured 98.8 %: near-vertical skirt triangles of
+  // the cap along the cut, projected along its tilted plane, face down; a turned shell puts
+  // half the area there, measured 51 %).
+  double up = 0.0, down = 0.0;
+  for (std::size_t t = 0; t < r.stitch.shell_triangles; ++t) {
+    const auto& tr = r.triangles[t];
+    const Eigen::Vector3d n = (r.vertices[tr[1]] - r.vertices[tr[0]]).cross(r.vertices[tr[2]] - r.vertices[tr[0]]);
+    (n.z() > 0.0 ? up : down) += 0.5 * n.norm();
+  }
+  EXPECT_GT(up, 19.0 * down) << "area facing up " << up << ", down " << down;
+  EXPECT_GT(r.stitch.boundary_edges, 0u);  // open, not glued into a bag
+  EXPECT_EQ(r.stitch.orientation_conflicts, 0u);
+  EXPECT_EQ(r.stitch.non_manifold_edges, 0u);
+  // A closed model is no sheet: the sphere's remainder still faces away from the centre.
+  olsa::surface::ScanOptions sphere = options;
+  sphere.cuts = equatorCut();
+  sphere.annealing.vertices = 400;
+  EXPECT_FALSE(olsa::surface::reconstructScan(spherePoints(), sphere).open_sheet);
+}
+
 TEST(ScanReconstruction, ErrorsGiveAnEmptyMeshAndAPclError) {
   using Cloud = pcl::PointCloud<pcl::PointXYZ>;
   const auto sphere = toCloud<pcl::PointXYZ>(spherePoints());

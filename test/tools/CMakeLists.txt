@@ -505,15 +505,13 @@ if(TARGET olsa_reconstruct)
   olsa_reconstruct_case(cuts_file_open_terrain_stays_one_open_sheet ok "${c}/terrain.ply" "${c}/terrain.json"
     CUTS COMPONENTS 1 EULER 1 VERTICES 300 MIN_CUTS 1 MAX_CUTS 1
     ARGS "${share}/samp54.txt" "${c}/terrain.ply" -cuts "${c}/terrain_cut.txt" -vertices 300 -iterations 5000 -threads 2 -quiet)
-  # Known bug: the two halves are glued into a closed bag (0 boundary edges, Euler 2). The unit
-  # cases of open shells (topology.StitchShells.TwoFlatSquaresSideBySide..., ThreeFlatSectors...)
-  # pass since the strips stop at slivers along the outline and at fold-overs; what remains here:
-  # the remainder's projection normal points away from the cloud's centroid, i.e. down for half a
-  # terrain, and the seam votes keep it so, because the two convex hulls overlap far beyond the
-  # seam (120 of 190 m in x) and the rungs pair boundary pieces that run side by side. With the
-  # shells facing opposite ways the outline's lid is small, so the gap closing fills it. Turning
-  # the remainder by vertex-normal votes instead left two open, unjoined halves (no strip can be
-  # tiled between overlapping hulls). Re-enable when fixed.
+  # Known limit: the two halves come out open and facing up (the cloud is one height field, so
+  # every piece faces its up and the stitching keeps that: surface.ScanReconstruction.
+  # AnOpenSheetCutInTwoFacesOneWayEverywhere), but not joined: 2 components, 29 boundary edges.
+  # The two convex hulls overlap far beyond the seam (120 of 190 m in x), so the boundaries that
+  # the rungs pair run the same way and no strip can be tiled. Before 2026-12-14 the halves faced
+  # opposite ways and the gap closing glued the outline into a closed bag (Euler 2). Re-enable
+  # when shells end where their data ends.
   set_tests_properties(tools.olsa_reconstruct.cuts_file_open_terrain_stays_one_open_sheet PROPERTIES DISABLED TRUE)
   # -cuts auto on an open range scan: no cut at all (it passes the single-scan fold limit), one
   # connected mesh, no non-manifold edge.

@@ -187,6 +187,19 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
     mergeStragglers(local, selections, std::max<std::size_t>(options.auto_cuts.min_points, local.size() / 200));
   }
   const Eigen::Vector3d centre = io::centroid(local);
+  // An open sheet (the whole cloud is one height field over its least-squares plane, as a single
+  // scan is) has one "up": every sub-domain faces it, and the stitching keeps that orientation.
+  // A closed model has none: the remainder faces away from the centre, the seams orient the rest.
+  Eigen::Vector3d sheet_up = Eigen::Vector3d::Zero();
+  if (selections.size() > 1) {
+    std::vector<std::size_t> everything(local.size());
+    std::iota(everything.begin(), everything.end(), std::size_t{0});
+    topology::AutoCutOptions single_scan = options.auto_cuts;
+    single_scan.max_folded_share = single_scan.scan_folded_share;
+    if (topology::isHeightFieldAlong(local, everything, Eigen::Vector3d::Zero(), single_scan))
+      sheet_up = projectHeightField(local, PlaneChoice::leastSquares()).local_frame.n;
+  }
+  out.open_sheet = sheet_up.squaredNorm() > 0.0;
 
   // 2. Project every sub-domain; refuse folds unless forced.
   for (std::size_t s = 0; s < selections.size(); ++s) {
@@ -201,14 +214,16 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
     }
     PlaneChoice plane = options.plane;
     if (options.cut_mode != CutMode::None) {
+      Eigen::Vector3d n;
       if (sel.has_plane) {
-        plane = PlaneChoice::fromNormal(sel.normal);
+        n = sel.normal;
       } else {
         // The remainder: its least-squares normal, pointing away from the cloud's centre.
         const io::ProjectionFrame f = io::fitLeastSquaresPlane(subset);
-        const Eigen::Vector3d n = f.n.dot(f.origin - centre) >= 0.0 ? f.n : Eigen::Vector3d(-f.n);
-        plane = PlaneChoice::fromNormal(n);
+        n = f.n.dot(f.origin - centre) >= 0.0 ? f.n : Eigen::Vector3d(-f.n);
       }
+      if (n.dot(sheet_up) < 0.0) n = -n;  // an open sheet: every piece faces its up
+      plane = PlaneChoice::fromNormal(n);
     }
     HeightFieldProblem problem = projectHeightField(subset, plane);
     problem.pivot += pivot;
@@ -278,8 +293,10 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
     out.stitch.boundary_edges = topology::countEdges(out.triangles).boundary;
   } else {
     const BoundaryIndex index(out.vertices, owner, shells);
+    topology::StitchOptions stitch = options.stitch;
+    stitch.keep_orientation = stitch.keep_orientation || out.open_sheet;
     out.stitch = topology::stitchShells(
-        out.vertices, shells, [&index](std::int32_t v, std::int32_t s) { return index.nearest(v, s); }, options.stitch);
+        out.vertices, shells, [&index](std::int32_t v, std::int32_t s) { return index.nearest(v, s); }, stitch);
     out.triangles = std::move(out.stitch.triangles);
     out.stitch.triangles.clear();
   }

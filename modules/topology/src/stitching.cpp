@@ -619,7 +619,7 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
   //    first (a maximum spanning tree of the shell graph, with parity).
   std::vector<std::vector<Triangle>> shells = input;
   std::vector<char> flipped_shell(shells.size(), 0);
-  {
+  if (!options.keep_orientation) {
     const Seams seams(vertices, shells, owner, nearest, options.max_rung_factor);
     std::map<std::pair<std::int32_t, std::int32_t>, std::pair<double, double>> votes;  // (keep, flip)
     for (const auto& [key, rungs] : seams.strips) {
@@ -712,6 +712,7 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
     const auto& rungs = facing.at(best);
     const auto [same, opposite] = stripDirection(vertices, loops[best.first].vertices, loops[best.second].vertices, rungs);
     if (same > opposite) {
+      if (options.keep_orientation) break;  // the caller oriented the shells: nothing is turned
       // Turn the smaller piece round; the next round tiles.
       const std::size_t a = piece_of[loops[best.first].vertices[0]], b = piece_of[loops[best.second].vertices[0]];
       const std::size_t turn = piece_size[a] <= piece_size[b] ? a : b;
@@ -857,7 +858,7 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
           vote += flipped_shell[static_cast<std::size_t>(owner[result.triangles[t][0]])] ? -a : a;
         }
       }
-      const bool flip = vote < 0.0;
+      const bool flip = vote < 0.0 && !(options.keep_orientation && !closed);
       for (const std::int32_t t : list) {
         if (flip) std::swap(result.triangles[t][1], result.triangles[t][2]);
         const bool is_shell = static_cast<std::size_t>(t) < result.shell_triangles;

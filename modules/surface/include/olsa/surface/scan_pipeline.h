@@ -72,6 +72,10 @@ struct ScanResult {
   std::vector<ShellSummary> shells;
   topology::StitchResult stitch;               ///< statistics (its triangle list is moved into `triangles`)
   std::size_t skipped_points = 0;              ///< non-finite input points
+  /// The whole cloud is one height field over its least-squares plane (an open sheet, e.g. a
+  /// terrain cut by a given plane): every sub-domain faces that plane's normal and the stitching
+  /// keeps the orientation (StitchOptions::keep_orientation).
+  bool open_sheet = false;
   double seconds_cutting = 0.0, seconds_optimizing = 0.0, seconds_stitching = 0.0;
   /// Sum over the shells (vertical error, each in its own frame).
   double initialError() const;

@@ -69,6 +69,9 @@ struct StitchOptions {
   std::int32_t max_notch_edges = 8;  ///< loops this short are closed even inside one shell's boundary
   std::int32_t max_rung_gap = 12;    ///< boundary edges between two consecutive rungs of one strip
   double max_rung_factor = 3.0;      ///< a rung may be this many times the longer boundary edge at its end
+  /// The shells come oriented alike already (pieces of one open sheet, all facing its up): no
+  /// seam votes, no pieces turned, open components keep it.
+  bool keep_orientation = false;
 };
 
 struct StitchResult {
