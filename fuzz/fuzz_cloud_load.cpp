@@ -63,6 +63,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const bool cloud_ok = olsa::io::loadCloud(path, cloud, nullptr, &cloud_error);
     check(cloud_ok == ok, "loadCloud and loadPoints disagree");
     if (cloud_ok) check(cloud.size() == points.size(), "loadCloud and loadPoints differ in size");
+    // With normals: the same points, and either no normals or one finite normal per point.
+    std::vector<Eigen::Vector3d> with, normals;
+    std::string normals_error;
+    const bool normals_ok = olsa::io::loadPointsWithNormals(path, with, &normals, nullptr, &normals_error);
+    check(normals_ok == ok, "loadPointsWithNormals and loadPoints disagree");
+    if (normals_ok) {
+      check(with == points, "loadPointsWithNormals returned other points");
+      check(normals.empty() || normals.size() == with.size(), "normals are neither absent nor one per point");
+      for (const auto& n : normals) check(n.allFinite(), "a non-finite normal");
+    } else {
+      check(normals.empty(), "loadPointsWithNormals failed but left normals");
+    }
     std::remove(path.c_str());
   }
   return 0;
