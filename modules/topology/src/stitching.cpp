@@ -25,6 +25,17 @@ std::uint64_t directedKey(std::int32_t a, std::int32_t b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
 }
 
+using EdgeUsers = std::unordered_map<std::uint64_t, std::vector<std::int32_t>>;
+
+/// Undirected edge -> the triangles (indices) that use it.
+EdgeUsers edgeUsers(const std::vector<Triangle>& triangles) {
+  EdgeUsers users;
+  users.reserve(triangles.size() * 2);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(static_cast<std::int32_t>(t));
+  return users;
+}
+
 /// Undirected edge -> number of triangles.
 class EdgeTable {
  public:
@@ -393,11 +404,7 @@ EdgeCounts countEdges(const std::vector<Triangle>& triangles) {
 }
 
 std::vector<std::vector<std::int32_t>> boundaryLoops(const std::vector<Triangle>& triangles) {
-  // Undirected edge -> the triangles using it.
-  std::unordered_map<std::uint64_t, std::vector<std::int32_t>> users;
-  users.reserve(triangles.size() * 2);
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(static_cast<std::int32_t>(t));
+  EdgeUsers users = edgeUsers(triangles);
   // Boundary edges in triangle order (directed as in their triangle), by their start vertex.
   struct Edge {
     std::int32_t from, to, triangle;
@@ -487,11 +494,7 @@ std::size_t orientConsistently(const std::vector<Eigen::Vector3d>& vertices, std
                                const std::vector<double>& keep_weight, std::size_t* conflicts, std::size_t* components) {
   const std::size_t n = triangles.size();
   const std::vector<Triangle> original = triangles;
-  // Edge -> the triangles that use it (only edges with exactly two matter).
-  std::unordered_map<std::uint64_t, std::vector<std::int32_t>> users;
-  users.reserve(n * 2);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) users[edgeKey(triangles[i][k], triangles[i][(k + 1) % 3])].push_back(static_cast<std::int32_t>(i));
+  EdgeUsers users = edgeUsers(triangles);  // only edges with exactly two triangles matter
   auto hasDirected = [&](const Triangle& t, std::int32_t a, std::int32_t b) {
     for (int k = 0; k < 3; ++k)
       if (t[k] == a && t[(k + 1) % 3] == b) return true;
@@ -661,10 +664,7 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
   //     if their boundaries run the same way, then tile the strip between them (a few rounds).
   for (int round = 0; round < 8; ++round) {
     const std::size_t n = result.triangles.size();
-    std::unordered_map<std::uint64_t, std::vector<std::int32_t>> users;
-    for (std::size_t t = 0; t < n; ++t)
-      for (int k = 0; k < 3; ++k)
-        users[edgeKey(result.triangles[t][k], result.triangles[t][(k + 1) % 3])].push_back(static_cast<std::int32_t>(t));
+    const EdgeUsers users = edgeUsers(result.triangles);
     ParityUnionFind pieces(n);
     for (const auto& [key, list] : users)
       if (list.size() == 2) pieces.join(static_cast<std::size_t>(list[0]), static_cast<std::size_t>(list[1]), 0);
@@ -825,10 +825,7 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
   //    one by its signed volume, an open one as the larger part of its shells' area came in.
   {
     const std::size_t n = result.triangles.size();
-    std::unordered_map<std::uint64_t, std::vector<std::int32_t>> users;
-    for (std::size_t i = 0; i < n; ++i)
-      for (int k = 0; k < 3; ++k)
-        users[edgeKey(result.triangles[i][k], result.triangles[i][(k + 1) % 3])].push_back(static_cast<std::int32_t>(i));
+    const EdgeUsers users = edgeUsers(result.triangles);
     ParityUnionFind components(n);
     std::vector<char> open(n, 0);
     for (const auto& [key, list] : users) {
