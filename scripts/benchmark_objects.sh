@@ -7,34 +7,22 @@
 #
 # Usage: scripts/benchmark_objects.sh [-vertices "2000"] [-seed S] [extra olsa_reconstruct options] [-- cloud ...]
 # Clouds default to the synthetic sphere (test/data) and the full objects in ../shared/data.
-# Environment: OLSA_BUILD_DIR (default build-rel; built in Release if missing).
+# Environment: OLSA_BUILD_DIR (default build-rel; configured in Release if new, always brought up
+# to date).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 build_dir="${OLSA_BUILD_DIR:-build-rel}"
-vertices="2000"
-seed=1
-extra=()
-clouds=()
-while [ $# -gt 0 ]; do
-  case "$1" in
-    -vertices) vertices="$2"; shift 2 ;;
-    -seed) seed="$2"; shift 2 ;;
-    --) shift; clouds=("$@"); break ;;
-    *) extra+=("$1"); shift ;;
-  esac
-done
-if [ ${#clouds[@]} -eq 0 ]; then
+. scripts/bench_common.sh
+bench_parse_args "2000" "$@"
+clouds=("${inputs[@]}")
+if [ ${#inputs[@]} -eq 0 ]; then
   data="$root/../shared/data"
   clouds=("$root/test/data/sphere_3000.xyz" "$data/chef.pcd" "$data/dragon_vrip_res3.ply")
 fi
 
-./scripts/setup.sh --bench
-if [ ! -x "$build_dir/tools/olsa_reconstruct" ] || [ ! -x "$build_dir/tools/olsa_evaluate" ]; then
-  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DOLSA_BUILD_TESTS=OFF >/dev/null
-  cmake --build "$build_dir" -j "${OLSA_JOBS:-2}" --target olsa_reconstruct olsa_evaluate >/dev/null
-fi
+bench_build olsa_reconstruct olsa_evaluate
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 

@@ -7,35 +7,23 @@
 #
 # Usage: scripts/benchmark_scans.sh [-vertices "400 1000"] [-seed S] [extra olsa_reconstruct options] [-- scan ...]
 # Scans default to the height-field scans in ../shared/data (range scans and airborne LiDAR).
-# Environment: OLSA_BUILD_DIR (default build-rel; built in Release if missing).
+# Environment: OLSA_BUILD_DIR (default build-rel; configured in Release if new, always brought up
+# to date).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 build_dir="${OLSA_BUILD_DIR:-build-rel}"
-vertices="400 1000"
-seed=1
-extra=()
-scans=()
-while [ $# -gt 0 ]; do
-  case "$1" in
-    -vertices) vertices="$2"; shift 2 ;;
-    -seed) seed="$2"; shift 2 ;;
-    --) shift; scans=("$@"); break ;;
-    *) extra+=("$1"); shift ;;
-  esac
-done
-if [ ${#scans[@]} -eq 0 ]; then
+. scripts/bench_common.sh
+bench_parse_args "400 1000" "$@"
+scans=("${inputs[@]}")
+if [ ${#inputs[@]} -eq 0 ]; then
   data="$root/../shared/data"
   scans=("$data/bun045.ply" "$data/top2.ply" "$data/dragonStandRight_48.ply" "$data/happyStandRight_264.ply"
          "$data/samp11.txt" "$data/samp54.txt" "$data/FSite8_red1-utm.pcd")
 fi
 
-./scripts/setup.sh --bench
-if [ ! -x "$build_dir/tools/olsa_reconstruct" ]; then
-  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DOLSA_BUILD_TESTS=OFF >/dev/null
-  cmake --build "$build_dir" -j "${OLSA_JOBS:-2}" --target olsa_reconstruct >/dev/null
-fi
+bench_build olsa_reconstruct
 tool="$build_dir/tools/olsa_reconstruct"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
