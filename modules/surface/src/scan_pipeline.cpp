@@ -139,6 +139,7 @@ struct Prepared {
 };
 
 Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
   Prepared prepared;
   ScanResult& out = prepared.out;
   std::vector<HeightFieldProblem>& problems = prepared.problems;
@@ -190,14 +191,15 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
   // An open sheet (the whole cloud is one height field over its least-squares plane, as a single
   // scan is) has one "up": every sub-domain faces it, and the stitching keeps that orientation.
   // A closed model has none: the remainder faces away from the centre, the seams orient the rest.
+  // Only given cuts need the check: automatic cutting makes no cut in a cloud that passes it.
   Eigen::Vector3d sheet_up = Eigen::Vector3d::Zero();
-  if (selections.size() > 1) {
+  if (options.cut_mode == CutMode::Given && selections.size() > 1) {
     std::vector<std::size_t> everything(local.size());
     std::iota(everything.begin(), everything.end(), std::size_t{0});
     topology::AutoCutOptions single_scan = options.auto_cuts;
     single_scan.max_folded_share = single_scan.scan_folded_share;
     if (topology::isHeightFieldAlong(local, everything, Eigen::Vector3d::Zero(), single_scan))
-      sheet_up = projectHeightField(local, PlaneChoice::leastSquares()).local_frame.n;
+      sheet_up = io::fitLeastSquaresPlane(local).n;  // the frame a single-field run would use
   }
   out.open_sheet = sheet_up.squaredNorm() > 0.0;
 
@@ -245,6 +247,7 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
     problems.push_back(std::move(problem));
     out.shells.push_back(summary);
   }
+  out.seconds_cutting = secondsSince(start);
   return prepared;
 }
 
@@ -307,7 +310,6 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
 }  // namespace
 
 ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
   Prepared prepared = prepare(points, options);
   // 3. Budgets (each at most its sub-domain's distinct sites); optimize in parallel.
   const auto optimize = std::chrono::steady_clock::now();
@@ -315,7 +317,6 @@ ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const Sca
       annealing::splitBudget(prepared.domains, options.annealing.vertices, options.budget_rule);
   std::vector<annealing::Result> results =
       annealing::approximateAll(prepared.domains, options.annealing, budgets, options.threads);
-  prepared.out.seconds_cutting = std::chrono::duration<double>(optimize - start).count();
   prepared.out.seconds_optimizing = secondsSince(optimize);
   return assemble(prepared, std::move(results), options);
 }
@@ -326,7 +327,6 @@ std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>
     if (levels[k] < 3 || (k > 0 && levels[k] <= levels[k - 1]))
       throw std::invalid_argument("olsa: levels must be strictly increasing vertex counts >= 3");
   if (levels.empty()) return {};
-  const auto start = std::chrono::steady_clock::now();
   Prepared prepared = prepare(points, options);
   const auto optimize = std::chrono::steady_clock::now();
   const std::size_t n = prepared.domains.size();
@@ -358,7 +358,6 @@ std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>
       if (own[i].empty() || budget[k][i] > own[i].back()) own[i].push_back(budget[k][i]);
   const std::vector<std::vector<annealing::Result>> hierarchies =
       annealing::approximateAllLevels(prepared.domains, options.annealing, own, options.threads);
-  prepared.out.seconds_cutting = std::chrono::duration<double>(optimize - start).count();
   prepared.out.seconds_optimizing = secondsSince(optimize);
   std::vector<ScanResult> out;
   for (std::size_t k = 0; k < levels.size(); ++k) {
@@ -374,12 +373,10 @@ std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>
 
 ScanResult reconstructScanToError(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
                                   double max_error, annealing::ErrorNorm norm) {
-  const auto start = std::chrono::steady_clock::now();
   Prepared prepared = prepare(points, options);
   const auto optimize = std::chrono::steady_clock::now();
   std::vector<annealing::Result> results =
       annealing::approximateAllToError(prepared.domains, options.annealing, max_error, norm, options.threads);
-  prepared.out.seconds_cutting = std::chrono::duration<double>(optimize - start).count();
   prepared.out.seconds_optimizing = secondsSince(optimize);
   return assemble(prepared, std::move(results), options);
 }
