@@ -89,16 +89,8 @@ double overhangShare(const annealing::SubDomain& d) {
     if (d.heights[i] <= lo_h + 2.0 * spacing) rim.push_back(d.sites[i]);
   const std::vector<std::int32_t> hull = triangulation::strictConvexHull(rim);
   if (hull.size() < 3) return 1.0;
-  std::vector<geometry::Point2> h;
+  std::vector<geometry::Point2> h;  // counter-clockwise (strictConvexHull's order)
   for (const std::int32_t i : hull) h.push_back(rim[static_cast<std::size_t>(i)]);
-  // Counter-clockwise for the wedge search.
-  double area = 0.0;
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    const auto& a = h[i];
-    const auto& b = h[(i + 1) % h.size()];
-    area += a.x * b.y - a.y * b.x;
-  }
-  if (area < 0.0) std::reverse(h.begin(), h.end());
   // Point in convex polygon: the wedge at h[0] by bisection, then the edge across it.
   auto inside = [&](const geometry::Point2& p) {
     const std::size_t m = h.size();
