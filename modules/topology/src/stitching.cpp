@@ -56,6 +56,7 @@ class EdgeTable {
       if (count(t[k], t[(k + 1) % 3]) >= 2) return false;
     return true;
   }
+
  private:
   std::unordered_map<std::uint64_t, int> counts_;
 };
@@ -561,29 +562,49 @@ std::size_t orientConsistently(const std::vector<Eigen::Vector3d>& vertices, std
 namespace {
 
 /// Boundary loops of every shell, where each boundary vertex sits, and the rungs per loop pair.
+/// Boundary loops and the rungs between them: every boundary vertex joined to its nearest
+/// boundary vertex of another shell, kept when it links two different groups (shells, or pieces
+/// of the model), grouped by pair of loops (an ordered map: deterministic order), each rung once.
 struct Seams {
   std::vector<Loop> loops;
   std::unordered_map<std::int32_t, std::pair<std::int32_t, std::int32_t>> where;  // vertex -> (loop, position)
   std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::pair<std::int32_t, std::int32_t>>> strips;
 
+  /// Each shell's own boundary loops; rungs between different shells.
   Seams(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::vector<Triangle>>& shells,
         const std::vector<std::int32_t>& owner, const NearestBoundaryVertex& nearest, double max_rung_factor) {
     for (std::size_t s = 0; s < shells.size(); ++s)
-      for (auto& l : boundaryLoops(shells[s])) {
-        const auto id = static_cast<std::int32_t>(loops.size());
-        for (std::size_t p = 0; p < l.size(); ++p) where[l[p]] = {id, static_cast<std::int32_t>(p)};
-        loops.push_back({std::move(l), static_cast<std::int32_t>(s)});
-      }
-    // Every boundary vertex to its nearest boundary vertex on another shell, grouped by pair of
-    // loops (an ordered map: deterministic order), each rung once.
+      for (auto& l : boundaryLoops(shells[s])) addLoop(std::move(l), static_cast<std::int32_t>(s));
+    connect(vertices, owner, nearest, max_rung_factor, [&](std::int32_t v) { return static_cast<std::int64_t>(owner[v]); });
+  }
+
+  /// Given loops (of the whole model, shell -1); rungs between vertices of different `group`s.
+  template <class Group>
+  Seams(const std::vector<Eigen::Vector3d>& vertices, std::vector<std::vector<std::int32_t>> given,
+        const std::vector<std::int32_t>& owner, const NearestBoundaryVertex& nearest, double max_rung_factor,
+        const Group& group) {
+    for (auto& l : given) addLoop(std::move(l), -1);
+    connect(vertices, owner, nearest, max_rung_factor, group);
+  }
+
+ private:
+  void addLoop(std::vector<std::int32_t> l, std::int32_t shell) {
+    const auto id = static_cast<std::int32_t>(loops.size());
+    for (std::size_t p = 0; p < l.size(); ++p) where[l[p]] = {id, static_cast<std::int32_t>(p)};
+    loops.push_back({std::move(l), shell});
+  }
+
+  template <class Group>
+  void connect(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::int32_t>& owner,
+               const NearestBoundaryVertex& nearest, double max_rung_factor, const Group& group) {
     // A rung much longer than the boundary edges beside it crosses the model, not a gap.
     for (const auto& loop : loops)
       for (std::size_t p = 0; p < loop.vertices.size(); ++p) {
         const std::size_t m = loop.vertices.size();
         const std::int32_t v = loop.vertices[p];
-        const std::int32_t w = nearest(v, loop.shell);
+        const std::int32_t w = nearest(v, owner[v]);
         const auto it = where.find(w);
-        if (w < 0 || it == where.end() || owner[w] == loop.shell) continue;
+        if (w < 0 || it == where.end() || group(w) == group(v)) continue;
         const double side = std::max(length(vertices, v, loop.vertices[(p + 1) % m]), length(vertices, v, loop.vertices[(p + m - 1) % m]));
         if (length(vertices, v, w) > max_rung_factor * side) continue;
         auto pv = where[v], pw = it->second;
@@ -677,39 +698,18 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
     }
     if (piece_size.size() < 2) break;
     // The model's boundary loops, and rungs between loops of different pieces.
-    std::vector<Loop> loops;
-    std::unordered_map<std::int32_t, std::pair<std::int32_t, std::int32_t>> where;
-    for (auto& l : boundaryLoops(result.triangles)) {
-      const auto id = static_cast<std::int32_t>(loops.size());
-      for (std::size_t q = 0; q < l.size(); ++q) where[l[q]] = {id, static_cast<std::int32_t>(q)};
-      loops.push_back({std::move(l), -1});
-    }
-    std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::pair<std::int32_t, std::int32_t>>> facing;
-    for (const auto& loop : loops)
-      for (std::size_t q = 0; q < loop.vertices.size(); ++q) {
-        const std::size_t m = loop.vertices.size();
-        const std::int32_t v = loop.vertices[q];
-        const std::int32_t w = nearest(v, owner[v]);
-        const auto it = where.find(w);
-        if (w < 0 || it == where.end() || piece_of[w] == piece_of[v]) continue;
-        const double side = std::max(length(vertices, v, loop.vertices[(q + 1) % m]), length(vertices, v, loop.vertices[(q + m - 1) % m]));
-        if (length(vertices, v, w) > options.max_rung_factor * side) continue;
-        auto pv = where[v], pw = it->second;
-        if (pv.first > pw.first) std::swap(pv, pw);
-        facing[{pv.first, pw.first}].push_back({pv.second, pw.second});
-      }
+    const Seams facing(vertices, boundaryLoops(result.triangles), owner, nearest, options.max_rung_factor,
+                       [&](std::int32_t v) { return static_cast<std::int64_t>(piece_of[v]); });
+    const auto& loops = facing.loops;
     std::pair<std::int32_t, std::int32_t> best{-1, -1};
     std::size_t best_count = 0;
-    for (auto& [key, rungs] : facing) {
-      std::sort(rungs.begin(), rungs.end());
-      rungs.erase(std::unique(rungs.begin(), rungs.end()), rungs.end());
+    for (const auto& [key, rungs] : facing.strips)
       if (rungs.size() > best_count) {
         best_count = rungs.size();
         best = key;
       }
-    }
     if (best_count < 2) break;
-    const auto& rungs = facing.at(best);
+    const auto& rungs = facing.strips.at(best);
     const auto [same, opposite] = stripDirection(vertices, loops[best.first].vertices, loops[best.second].vertices, rungs);
     if (same > opposite) {
       if (options.keep_orientation) break;  // the caller oriented the shells: nothing is turned
