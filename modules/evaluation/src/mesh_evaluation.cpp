@@ -450,38 +450,42 @@ Evaluation evaluateMesh(const std::vector<Eigen::Vector3d>& points, const std::v
     pcl::Indices items;
     std::vector<float> sq;
     // Exact (double) nearest cloud point: the float32 nearest, then every point within its
-    // distance plus slack.
-    auto nearest = [&](const Vec3& q) {
-      if (options.brute_force) {
-        double best = kInf;
-        for (const Vec3& c : cloud_local) {
-          const double dx = q[0] - c[0], dy = q[1] - c[1], dz = q[2] - c[2];
-          best = std::min(best, dx * dx + dy * dy + dz * dz);
+    // distance plus slack. `index`, if given, receives the nearest point.
+    auto nearest = [&](const Vec3& q, std::size_t* index = nullptr) {
+      double best = kInf;
+      std::size_t best_index = 0;
+      auto consider = [&](std::size_t i) {
+        const Vec3& c = cloud_local[i];
+        const double dx = q[0] - c[0], dy = q[1] - c[1], dz = q[2] - c[2];
+        const double d = dx * dx + dy * dy + dz * dz;
+        if (d < best) {
+          best = d;
+          best_index = i;
         }
+      };
+      auto done = [&] {
+        if (index) *index = best_index;
         return std::sqrt(best);
+      };
+      if (options.brute_force) {
+        for (std::size_t i = 0; i < cloud_local.size(); ++i) consider(i);
+        return done();
       }
       const pcl::PointXYZ qf = toFloat(q);
       const double margin = kTreeSlack * (maxAbs(q) + cloud_scale) + 1e-300;
-      auto exact = [&] {
-        double best = kInf;
-        for (const auto i : items) {
-          const Vec3& c = cloud_local[static_cast<std::size_t>(i)];
-          const double dx = q[0] - c[0], dy = q[1] - c[1], dz = q[2] - c[2];
-          best = std::min(best, dx * dx + dy * dy + dz * dz);
-        }
-        return std::sqrt(best);
-      };
       // The 4 nearest in float32; when the farthest of them is clearly beyond the best exact
       // distance, no other point can be nearer. Otherwise every point within that distance.
       const int k = static_cast<int>(std::min<std::size_t>(4, cloud_local.size()));
       tree.nearestKSearch(qf, k, items, sq);
-      const double best = exact();
+      for (const auto i : items) consider(static_cast<std::size_t>(i));
+      const double first = std::sqrt(best);
       if (items.size() == cloud_local.size() ||
-          std::sqrt(static_cast<double>(*std::max_element(sq.begin(), sq.end()))) > best * (1.0 + kTreeSlack) + margin) {
-        return best;
+          std::sqrt(static_cast<double>(*std::max_element(sq.begin(), sq.end()))) > first * (1.0 + kTreeSlack) + margin) {
+        return done();
       }
-      tree.radiusSearch(qf, best * (1.0 + kTreeSlack) + margin, items, sq);
-      return std::min(best, exact());
+      tree.radiusSearch(qf, first * (1.0 + kTreeSlack) + margin, items, sq);
+      for (const auto i : items) consider(static_cast<std::size_t>(i));
+      return done();
     };
 
     std::vector<char> referenced(vertices.size(), 0);
@@ -493,14 +497,15 @@ Evaluation evaluateMesh(const std::vector<Eigen::Vector3d>& points, const std::v
     }
 
     std::vector<double> cumulative(triangles.size());
+    std::vector<Vec3> normal(triangles.size());  // area vectors (x 2), for the orientation check
     double total = 0.0;
     for (std::size_t t = 0; t < triangles.size(); ++t) {
       const Vec3& a = mesh.v[triangles[t][0]];
       const Vec3& b = mesh.v[triangles[t][1]];
       const Vec3& c = mesh.v[triangles[t][2]];
       const Vec3 ab{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, ac{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-      const Vec3 n{ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2], ab[0] * ac[1] - ab[1] * ac[0]};
-      total += 0.5 * norm3(n);
+      normal[t] = {ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2], ab[0] * ac[1] - ab[1] * ac[0]};
+      total += 0.5 * norm3(normal[t]);
       cumulative[t] = total;
     }
     const std::int64_t want = options.samples >= 0 ? options.samples : defaultSamples(points.size());
@@ -515,7 +520,8 @@ Evaluation evaluateMesh(const std::vector<Eigen::Vector3d>& points, const std::v
         auto it = std::upper_bound(cumulative.begin(), cumulative.end(), u);
         if (it == cumulative.end()) --it;
         // cumulative[t - 1] <= u < cumulative[t]: triangle t, never one of zero area.
-        const auto& tri = triangles[static_cast<std::size_t>(it - cumulative.begin())];
+        const auto drawn = static_cast<std::size_t>(it - cumulative.begin());
+        const auto& tri = triangles[drawn];
         const double s = std::sqrt(uniform01(state));
         const double r2 = uniform01(state);
         const double wa = 1.0 - s, wb = s * (1.0 - r2), wc = s * r2;
@@ -523,20 +529,14 @@ Evaluation evaluateMesh(const std::vector<Eigen::Vector3d>& points, const std::v
         const Vec3& b = mesh.v[tri[1]];
         const Vec3& c = mesh.v[tri[2]];
         const Vec3 q{wa * a[0] + wb * b[0] + wc * c[0], wa * a[1] + wb * b[1] + wc * c[1], wa * a[2] + wb * b[2] + wc * c[2]};
-        sample_dist.push_back(nearest(q));
+        std::size_t at = 0;
+        sample_dist.push_back(nearest(q, &at));
         if (with_normals) {
-          // The nearest point in float32 is near enough for a sign.
-          pcl::Indices one;
-          std::vector<float> one_sq;
-          if (tree.nearestKSearch(toFloat(q), 1, one, one_sq) == 1) {
-            const Eigen::Vector3d& m = (*options.point_normals)[static_cast<std::size_t>(one[0])];
-            const Vec3 ab{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, ac{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-            const double nx = ab[1] * ac[2] - ab[2] * ac[1], ny = ab[2] * ac[0] - ab[0] * ac[2], nz = ab[0] * ac[1] - ab[1] * ac[0];
-            const double dot = nx * m.x() + ny * m.y() + nz * m.z();
-            if (dot != 0.0) {
-              ++judged;
-              agreeing += dot > 0.0 ? 1 : 0;
-            }
+          const Eigen::Vector3d& m = (*options.point_normals)[at];
+          const double dot = normal[drawn][0] * m.x() + normal[drawn][1] * m.y() + normal[drawn][2] * m.z();
+          if (dot != 0.0) {
+            ++judged;
+            agreeing += dot > 0.0 ? 1 : 0;
           }
         }
       }
