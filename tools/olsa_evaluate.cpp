@@ -139,20 +139,14 @@ int main(int argc, char** argv) {
     double load_cloud_ms = 0.0;
     if (!olsa::tools::loadPointsVerbosely(s.cloud, points, load_report, s.quiet, load_cloud_ms, &normals)) return 1;
     if (!normals.empty()) s.evaluation.point_normals = &normals;
-    // The cloud's bounding-box diagonal (finite points, re-centred on the first): the scale that
-    // relative distances are quoted against.
+    // The cloud's bounding-box diagonal (re-centred on the first point; the loader kept finite
+    // points only, at least one): the scale that relative distances are quoted against.
     double diagonal = 0.0;
     {
-      bool any = false;
-      Eigen::Vector3d pivot = Eigen::Vector3d::Zero(), lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+      Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
       for (const auto& p : points) {
-        if (!p.allFinite()) continue;
-        if (!any) {
-          pivot = p;
-          any = true;
-        }
-        lo = lo.cwiseMin(p - pivot);
-        hi = hi.cwiseMax(p - pivot);
+        lo = lo.cwiseMin(p - points.front());
+        hi = hi.cwiseMax(p - points.front());
       }
       diagonal = (hi - lo).norm();
     }
