@@ -16,9 +16,8 @@ namespace olsa::annealing {
 
 // Measured on the seven shared height-field scans (docs/benchmarks.md, "Steps against quality"):
 // doubling 1M -> 2M steps at 400 vertices lowers E by 2-8 %, 2M -> 4M at 1,000 vertices by
-// 4-15 %, at twice the time. 5,000 per vertex, at least 2M and at most 4M: a 40k-point scan takes
-// ~15 s at 400 vertices, ~30 s from 800 vertices up, and 1M points / 10,000 vertices stays
-// well inside a minute.
+// 4-15 %, at twice the time. 5,000 per vertex, at least 2M and at most 4M: the shared scans
+// take 5-20 s at 400 vertices and 9-24 s at 1,000 (docs table), 1M points / 10,000 vertices 29 s.
 std::int64_t defaultIterations(std::int32_t vertices) {
   return std::clamp<std::int64_t>(5000 * static_cast<std::int64_t>(vertices), 2000000, 4000000);
 }
