@@ -5,7 +5,8 @@
 #   of the area facing like the cloud's own normals (clouds that carry normals; "-" otherwise),
 #   seconds, peak memory.
 #
-# Usage: scripts/benchmark_objects.sh [-vertices "2000"] [-seed S] [extra olsa_reconstruct options] [-- cloud ...]
+# Usage: scripts/benchmark_objects.sh [-vertices "2000"] [-seed S] [-cuts auto|patches] [extra olsa_reconstruct options]
+#        [-- cloud ...]
 # Clouds default to the synthetic sphere (test/data) and the full objects in ../shared/data.
 # Environment: OLSA_BUILD_DIR (default build-rel; configured in Release if new, always brought up
 # to date).
@@ -15,7 +16,16 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 build_dir="${OLSA_BUILD_DIR:-build-rel}"
 . scripts/bench_common.sh
-bench_parse_args "2000" "$@"
+cuts=auto
+args=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -cuts) cuts="$2"; shift 2 ;;
+    --) args+=("$@"); break ;;
+    *) args+=("$1"); shift ;;
+  esac
+done
+bench_parse_args "2000" "${args[@]}"
 clouds=("${inputs[@]}")
 if [ ${#inputs[@]} -eq 0 ]; then
   data="$root/../shared/data"
@@ -31,7 +41,7 @@ printf "%-24s %5s %4s %6s %9s %22s %10s %21s %8s %7s %5s %7s %8s %7s\n" cloud V 
 for cloud in "${clouds[@]}"; do
   name="$(basename "$cloud")"
   for V in $vertices; do
-    /usr/bin/time -f "%M" -o "$work/rss" "$build_dir/tools/olsa_reconstruct" "$cloud" "$work/mesh.ply" -cuts auto \
+    /usr/bin/time -f "%M" -o "$work/rss" "$build_dir/tools/olsa_reconstruct" "$cloud" "$work/mesh.ply" -cuts "$cuts" \
       -vertices "$V" -seed "$seed" "${extra[@]}" -quiet -report "$work/r.json" >/dev/null
     "$build_dir/tools/olsa_evaluate" "$cloud" "$work/mesh.ply" -quiet -report "$work/e.json" >/dev/null
     diag=$(jq -r '.cloud_diagonal' "$work/e.json")

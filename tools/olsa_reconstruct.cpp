@@ -89,6 +89,7 @@ struct Settings {
   std::string input, output, report;
   std::string svg, plot;  // pictures (empty: none)
   bool quiet = false, binary = true, viewpoint = false, have_plane = false, force = false;
+  bool estimate_normals = false;  // -estimate_normals: patches ignore the cloud's own normals
   double max_error = -1.0;  // error-bounded mode when >= 0: -vertices is ignored
   std::vector<std::int32_t> levels;  // hierarchy: one mesh per vertex count, <stem>_<V><ext>
   olsa::annealing::ErrorNorm max_error_norm = olsa::annealing::ErrorNorm::Rms;
@@ -97,6 +98,7 @@ struct Settings {
   std::string cuts;  // "": one height field; "auto": automatic cutting; else a cut file
   olsa::annealing::BudgetRule budget = olsa::annealing::BudgetRule::Points;
   bool have_budget = false;
+  double trim = -1.0;  // -trim: < 0 the default, 0 never, > 0 the coverage share below which a hull triangle goes
   unsigned threads = 0;
 };
 
@@ -211,7 +213,7 @@ bool readSettings(const Options& options, Settings& s, std::string& error) {
   }
   if (options.has("-cuts")) {
     s.cuts = options.valueOf("-cuts");
-    if (s.cuts.empty() || s.cuts.front() == '-') return bad("-cuts", "needs auto or a cut file");
+    if (s.cuts.empty() || s.cuts.front() == '-') return bad("-cuts", "needs auto, patches or a cut file");
     for (const char* other : {"-plane", "-viewpoint", "-svg", "-plot"})
       if (options.has(other)) {
         error = std::string("-cuts cannot be combined with ") + other + " (yet)";
@@ -225,6 +227,22 @@ bool readSettings(const Options& options, Settings& s, std::string& error) {
     else return bad("-budget", "needs points or area");
     if (!options.has("-cuts")) {
       error = "-budget splits the vertices over the sub-domains of -cuts: give -cuts too";
+      return false;
+    }
+  }
+  s.estimate_normals = options.has("-estimate_normals");
+  if (s.estimate_normals && s.cuts != "patches") {
+    error = "-estimate_normals is for -cuts patches";
+    return false;
+  }
+  if (options.has("-trim")) {
+    const std::string& v = options.valueOf("-trim");
+    double share = 0.0;
+    if (v == "off") s.trim = 0.0;
+    else if (Options::parseDouble(v, share) && share > 0.0 && share <= 1.0) s.trim = share;
+    else return bad("-trim", "needs off or a coverage share in (0, 1]");
+    if (!options.has("-cuts")) {
+      error = "-trim trims the shells of -cuts: give -cuts too";
       return false;
     }
   }
@@ -281,16 +299,25 @@ std::string saveCoarseLevels(const Settings& s, const std::vector<Level>& hierar
 
 /// The whole pipeline with -cuts (auto or a cut file): cut, optimize the sub-domains in parallel,
 /// stitch; one mesh, a report with every shell and the stitching counts.
-int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, const olsa::io::LoadReport& load_report,
-                   double load_ms, pcl::console::TicToc& total) {
+int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d> normals,
+                   const olsa::io::LoadReport& load_report, double load_ms, pcl::console::TicToc& total) {
   olsa::surface::ScanOptions options;
   options.annealing = s.annealing;
   options.budget_rule = s.budget;
+  if (s.trim == 0.0) options.trim = olsa::surface::ScanOptions::Trim::Never;
+  if (s.trim > 0.0) {
+    options.trim = olsa::surface::ScanOptions::Trim::Always;
+    options.trim_options.min_coverage = s.trim;
+  }
   options.force = s.force;
   options.threads = s.threads;
   std::string cut_source = "auto";
   if (s.cuts == "auto") {
     options.cut_mode = olsa::surface::CutMode::Automatic;
+  } else if (s.cuts == "patches") {
+    options.cut_mode = olsa::surface::CutMode::Patches;
+    options.normals = std::move(normals);
+    cut_source = options.normals.empty() ? "patches (estimated normals)" : "patches (the cloud's normals)";
   } else {
     std::ifstream in(s.cuts, std::ios::binary);
     std::stringstream buffer;
@@ -311,7 +338,9 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
   }
   if (!s.quiet) {
     print_highlight("Reconstructing ");
-    const char* kind = options.cut_mode == olsa::surface::CutMode::Automatic ? "automatic" : "the given";
+    const char* kind = options.cut_mode == olsa::surface::CutMode::Automatic ? "automatic"
+                       : options.cut_mode == olsa::surface::CutMode::Patches ? "surface-patch"
+                                                                              : "the given";
     if (s.max_error >= 0.0)
       print_info("each sub-domain of %s cuts with the fewest vertices whose %s vertical error is at most %g, seed %llu\n",
                  kind, s.max_error_norm == olsa::annealing::ErrorNorm::Rms ? "RMS" : "max", s.max_error,
@@ -341,7 +370,11 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, cons
   const double reconstruct_ms = tt.toc();
   if (!s.quiet) {
     print_highlight("Cutting ");
-    print_info("%zu cuts -> %zu sub-domains [done, ", result.cuts.size(), result.shells.size());
+    if (options.cut_mode == olsa::surface::CutMode::Patches)
+      print_info("%zu surface patches from %s normals [done, ", result.shells.size(),
+                 options.normals.empty() ? "estimated" : "the cloud's");
+    else
+      print_info("%zu cuts -> %zu sub-domains [done, ", result.cuts.size(), result.shells.size());
     print_value("%g", result.seconds_cutting * 1000.0);
     print_info(" ms]\n");
     for (std::size_t i = 0; i < result.shells.size(); ++i) {
@@ -553,12 +586,20 @@ int main(int argc, char** argv) {
                 "project onto the plane a*x+b*y+c*z+d=0, the mesh faces (a,b,c) (default: least-squares plane)");
   options.flag("-viewpoint",
                "project along the .pcd VIEWPOINT orientation*(0,0,1), mesh facing the sensor (default: off)");
-  options.value("-cuts", "auto|file",
+  options.value("-cuts", "auto|patches|file",
                 "cut the cloud into height-field sub-domains with half-spaces, optimize each, stitch the shells into one "
                 "mesh: 'auto' chooses the cuts, a file gives one per line as 'a b c d' (a*x+b*y+c*z+d >= 0) or "
-                "'px py pz nx ny nz' (default: none, one height field)");
+                "'px py pz nx ny nz'; 'patches' splits it into connected patches facing one of six directions, "
+                "from the cloud's normals if it has them (default: none, one height field)");
+  options.flag("-estimate_normals",
+               "with -cuts patches: estimate the normals (PCA of 12 neighbours, oriented by propagation) even if the "
+               "cloud has its own (default: use the cloud's)");
   options.value("-budget", "points|area",
                 "with -cuts: split -vertices over the sub-domains by point count or hull area (default points)");
+  options.value("-trim", "off|share",
+                "with -cuts: remove the hull triangles of a shell, from its outline inwards, that the data covers less "
+                "than this share of (webbing over concavities of its projection) (default 0.5 for patches, off for "
+                "half-space cuts)");
   options.value("-threads", "N", "with -cuts: sub-domains optimized in parallel, 0 = all cores (default 0)");
   options.flag("-ascii", "write ASCII PLY (default: binary little-endian PLY; ignored for .obj/.vtk)");
   options.value("-report", "file.json", "write the statistics as JSON, atomically (default: no report)");
@@ -662,8 +703,11 @@ int main(int argc, char** argv) {
     std::vector<Eigen::Vector3d> points;
     olsa::io::LoadReport load_report;
     double load_ms = 0.0;
-    if (!olsa::tools::loadPointsVerbosely(s.input, points, load_report, s.quiet, load_ms)) return 1;
-    if (!s.cuts.empty()) return runCutPipeline(s, points, load_report, load_ms, total);
+    std::vector<Eigen::Vector3d> normals;  // surface patches start from the scan's own normals
+    const bool want_normals = s.cuts == "patches" && !s.estimate_normals;
+    if (!olsa::tools::loadPointsVerbosely(s.input, points, load_report, s.quiet, load_ms, want_normals ? &normals : nullptr))
+      return 1;
+    if (!s.cuts.empty()) return runCutPipeline(s, points, std::move(normals), load_report, load_ms, total);
 
     // --- Project ---
     tt.tic();

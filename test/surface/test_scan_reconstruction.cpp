@@ -281,6 +281,82 @@ TEST(ScanReconstruction, AutomaticCutsGiveAClosedOutwardChefScan) {
   EXPECT_GE(scan.getResult().shells.size(), 2u);
 }
 
+TEST(ScanReconstruction, SurfacePatchesGiveAClosedSphereFacingOutwardEverywhere) {
+  // Estimated normals (PointXYZ has none): six patches of a cube's faces, each a gentle height
+  // field, trimmed to its data and stitched with the orientation of its normals.
+  const auto& points = spherePoints();
+  ScanReconstruction<pcl::PointXYZ> scan;
+  configure(scan, 2000, 200000);
+  scan.setSurfacePatches(true);
+  EXPECT_EQ(scan.getCutMode(), CutMode::Patches);
+  EXPECT_TRUE(scan.getSurfacePatches());
+  scan.setInputCloud(toCloud<pcl::PointXYZ>(points));
+  pcl::PolygonMesh mesh;
+  scan.reconstruct(mesh);
+  expectClosedOutwardMesh(scan, mesh, points, 2000);
+  const auto& result = scan.getResult();
+  EXPECT_TRUE(result.cuts.empty());
+  EXPECT_GE(result.shells.size(), 6u);
+  std::size_t shell_points = 0;
+  for (const auto& s : result.shells) {
+    shell_points += s.points;
+    EXPECT_EQ(s.cut, -1);
+  }
+  EXPECT_EQ(shell_points, points.size());
+  // Unlike a hemisphere cap (AutomaticCutsGiveAClosedOutwardSphere: up to 10 % of the vertex
+  // normals inward), no shell has a steep rim: every triangle faces away from the centre.
+  double area = 0.0, inward = 0.0;
+  for (const auto& t : result.triangles) {
+    const Eigen::Vector3d& a = result.vertices[t[0]];
+    const Eigen::Vector3d n = (result.vertices[t[1]] - a).cross(result.vertices[t[2]] - a);
+    area += n.norm();
+    if (n.dot(a + result.vertices[t[1]] + result.vertices[t[2]]) <= 0.0) inward += n.norm();
+  }
+  EXPECT_LT(inward, 0.01 * area) << inward / area;
+}
+
+TEST(ScanReconstruction, SurfacePatchesFollowTheInputNormals) {
+  // pcl::PointNormal input: its normals decide which way the patches face. Inward normals give
+  // shells that face the centre (the closed model is still turned outward as a whole).
+  const auto& points = spherePoints();
+  pcl::PointCloud<pcl::PointNormal>::Ptr cloud = toCloud<pcl::PointNormal>(points);
+  for (auto& p : *cloud) {
+    const Eigen::Vector3f inward = -p.getVector3fMap().normalized();
+    p.normal_x = inward.x();
+    p.normal_y = inward.y();
+    p.normal_z = inward.z();
+  }
+  ScanReconstruction<pcl::PointNormal> scan;
+  configure(scan, 600, 50000);
+  scan.setSurfacePatches(true);
+  scan.setInputCloud(cloud);
+  pcl::PolygonMesh mesh;
+  scan.reconstruct(mesh);
+  ASSERT_TRUE(scan.getLastError().empty()) << scan.getLastError();
+  const auto& world = scan.getWorldVertices();
+  std::size_t first = 0;
+  for (const auto& s : scan.getResult().shells) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (std::size_t i = first; i < first + static_cast<std::size_t>(s.vertices); ++i) centre += world[i];
+    EXPECT_LT(s.normal.dot(centre), 0.0);
+    first += static_cast<std::size_t>(s.vertices);
+  }
+  // Without them (setUseInputNormals(false)) the estimated normals face outward.
+  scan.setUseInputNormals(false);
+  EXPECT_FALSE(scan.getUseInputNormals());
+  scan.reconstruct(mesh);
+  ASSERT_TRUE(scan.getLastError().empty()) << scan.getLastError();
+  first = 0;
+  for (const auto& s : scan.getResult().shells) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (std::size_t i = first; i < first + static_cast<std::size_t>(s.vertices); ++i) centre += scan.getWorldVertices()[i];
+    EXPECT_GT(s.normal.dot(centre), 0.0);
+    first += static_cast<std::size_t>(s.vertices);
+  }
+  scan.setSurfacePatches(false);
+  EXPECT_EQ(scan.getCutMode(), CutMode::None);
+}
+
 TEST(ScanReconstruction, GivenCutThroughTheCentreGivesAClosedOutwardSphere) {
   const auto& points = spherePoints();
   ScanReconstruction<pcl::PointXYZ> scan;

@@ -524,6 +524,12 @@ if(TARGET olsa_reconstruct)
   set_tests_properties(tools.olsa_reconstruct.cuts_auto_bunny_scan_is_manifold PROPERTIES
     FIXTURES_REQUIRED reconstruct_cuts_bunny LABELS tools)
 
+  # -cuts patches: the sphere (no normals in the file: estimated and oriented) comes out closed,
+  # outward and enclosing its volume.
+  olsa_reconstruct_case(cuts_patches_sphere_is_closed ok "${c}/sphere_patches.ply" "${c}/sphere_patches.json"
+    CUTS CLOSED COMPONENTS 1 VERTICES 600 MAX_CUTS 0 VOLUME_MIN 3.9 VOLUME_MAX 4.3 MESSAGE "surface patches from estimated normals"
+    ARGS "${sphere}" "${c}/sphere_patches.ply" -cuts patches -vertices 600 -iterations 20000 -threads 2)
+
   # Deterministic, whatever the thread count: byte-identical meshes with -threads 1 and 2.
   foreach(threads 1 2)
     olsa_reconstruct_case(cuts_threads_${threads} ok "${c}/threads_${threads}.ply" "" CUTS
@@ -582,6 +588,18 @@ if(TARGET olsa_reconstruct)
   olsa_reconstruct_case(budget_unknown_is_refused fail "${c}/f_budget_bogus.ply" "${c}/f_budget_bogus.json"
     MESSAGE "-budget needs points or area"
     ARGS "${sphere}" "${c}/f_budget_bogus.ply" -cuts auto -budget bogus)
+  # -trim needs -cuts and off or a share in (0, 1]; -estimate_normals needs -cuts patches.
+  olsa_reconstruct_case(trim_without_cuts_is_refused fail "${c}/f_trim.ply" "${c}/f_trim.json"
+    MESSAGE "give -cuts too"
+    ARGS "${share}/bun0.pcd" "${c}/f_trim.ply" -trim 0.5)
+  foreach(value 0 1.5 x)
+    olsa_reconstruct_case(trim_${value}_is_refused fail "${c}/f_trim_${value}.ply" "${c}/f_trim_${value}.json"
+      MESSAGE "-trim needs off or a coverage share"
+      ARGS "${sphere}" "${c}/f_trim_${value}.ply" -cuts auto -trim ${value})
+  endforeach()
+  olsa_reconstruct_case(estimate_normals_without_patches_is_refused fail "${c}/f_estimate.ply" "${c}/f_estimate.json"
+    MESSAGE "-estimate_normals is for -cuts patches"
+    ARGS "${sphere}" "${c}/f_estimate.ply" -cuts auto -estimate_normals)
   foreach(spec "negative|-1" "malformed|x" "overflow|4294967296")
     string(REPLACE "|" ";" spec "${spec}")
     list(GET spec 0 name)

@@ -136,6 +136,7 @@ struct Prepared {
   ScanResult out;
   std::vector<HeightFieldProblem> problems;
   std::vector<annealing::SubDomain> domains;
+  bool patches = false;  ///< the sub-domains are surface patches (CutMode::Patches)
 };
 
 Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
@@ -146,16 +147,22 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
   std::vector<annealing::SubDomain>& domains = prepared.domains;
 
   // Re-centre on the first finite point, in double precision.
-  std::vector<Eigen::Vector3d> local;
+  std::vector<Eigen::Vector3d> local, local_normals;
   local.reserve(points.size());
+  const bool given_normals = options.cut_mode == CutMode::Patches && !options.normals.empty();
+  if (given_normals && options.normals.size() != points.size())
+    throw std::invalid_argument("olsa: " + std::to_string(options.normals.size()) + " normals for " +
+                                std::to_string(points.size()) + " points");
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
-  for (const auto& p : points) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d& p = points[i];
     if (!p.allFinite()) {
       ++out.skipped_points;
       continue;
     }
     if (local.empty()) pivot = p;
     local.push_back(p - pivot);
+    if (given_normals) local_normals.push_back(options.normals[i].allFinite() ? options.normals[i] : Eigen::Vector3d::Zero());
   }
   if (local.size() < 3)
     throw std::invalid_argument("olsa: need at least 3 usable points, got " + std::to_string(local.size()));
@@ -178,7 +185,13 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
     out.cuts.push_back(c);
   }
   std::vector<topology::SubDomainSelection> selections;
-  if (options.cut_mode == CutMode::None) {
+  if (options.cut_mode == CutMode::Patches) {
+    topology::PatchResult chosen = topology::choosePatches(local, local_normals, options.patches);
+    if (!chosen.complete && !options.force)
+      throw std::invalid_argument("olsa: surface patches: " + chosen.message + " (-force optimizes anyway)");
+    selections = std::move(chosen.patches);
+    prepared.patches = true;
+  } else if (options.cut_mode == CutMode::None) {
     topology::SubDomainSelection all;
     all.indices.resize(local.size());
     std::iota(all.indices.begin(), all.indices.end(), std::size_t{0});
@@ -259,7 +272,7 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
   const auto& domains = prepared.domains;
   auto start = std::chrono::steady_clock::now();
   // 4. Trim the webbing of every shell.
-  const bool trim = options.trim == ScanOptions::Trim::Always;
+  const bool trim = options.trim == ScanOptions::Trim::Always || (options.trim == ScanOptions::Trim::Default && prepared.patches);
   if (trim)
     for (std::size_t s = 0; s < results.size(); ++s) {
       auto& r = results[s];
@@ -297,7 +310,8 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
   } else {
     const BoundaryIndex index(out.vertices, owner, shells);
     topology::StitchOptions stitch = options.stitch;
-    stitch.keep_orientation = stitch.keep_orientation || out.open_sheet;
+    // Patches face their points' oriented normals: the orientation is known, not voted.
+    stitch.keep_orientation = stitch.keep_orientation || out.open_sheet || prepared.patches;
     out.stitch = topology::stitchShells(
         out.vertices, shells, [&index](std::int32_t v, std::int32_t s) { return index.nearest(v, s); }, stitch);
     out.triangles = std::move(out.stitch.triangles);

@@ -112,8 +112,14 @@ double overhangShare(const annealing::SubDomain& d) {
 bool isHeightFieldAlong(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices,
                         const Eigen::Vector3d& normal, const AutoCutOptions& options) {
   if (indices.size() < 3) return false;
+  return foldedShareAlong(points, indices, normal, options.spread_cells) <= options.max_folded_share;
+}
+
+double foldedShareAlong(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices,
+                        const Eigen::Vector3d& normal, double spread_cells) {
+  if (indices.size() < 3) return 1.0;
   const Eigen::Vector3d n = normal.squaredNorm() > 0 ? normal.normalized() : Eigen::Vector3d(principalAxes(points, indices).col(2));
-  return passes(project(points, indices, indices.size(), n, centroidOf(points, indices)), options);
+  return checkHeightField(project(points, indices, indices.size(), n, centroidOf(points, indices)), spread_cells).foldedShare();
 }
 
 AutoCutResult chooseCuts(const std::vector<Eigen::Vector3d>& points, const AutoCutOptions& options) {

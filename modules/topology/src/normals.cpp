@@ -5,14 +5,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <queue>
+#include <tuple>
 #include <unordered_map>
 
 namespace olsa::topology {
 
-std::vector<Eigen::Vector3d> estimateNormals(const std::vector<Eigen::Vector3d>& points, int k) {
+std::vector<std::int32_t> nearestNeighbours(const std::vector<Eigen::Vector3d>& points, int k) {
   const std::size_t n = points.size();
-  std::vector<Eigen::Vector3d> normals(n, Eigen::Vector3d::Zero());
-  if (n < 3) return normals;
+  const auto width = static_cast<std::size_t>(std::max(k, 0));
+  std::vector<std::int32_t> rows(n * width, -1);
+  if (n < 2 || width == 0) return rows;
   Eigen::Vector3d lo = points[0], hi = points[0];
   for (const auto& p : points) {
     lo = lo.cwiseMin(p);
@@ -36,6 +39,7 @@ std::vector<Eigen::Vector3d> estimateNormals(const std::vector<Eigen::Vector3d>&
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid;
   for (std::size_t i = 0; i < n; ++i) grid[key(cellOf(points[i]))].push_back(i);
 
+  const std::size_t want = std::min(width, n - 1);
   std::vector<std::pair<double, std::size_t>> candidates;
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3i c = cellOf(points[i]);
@@ -47,22 +51,44 @@ std::vector<Eigen::Vector3d> estimateNormals(const std::vector<Eigen::Vector3d>&
           for (int d = -r; d <= r; ++d) {
             const auto it = grid.find(key(c + Eigen::Vector3i(a, b, d)));
             if (it == grid.end()) continue;
-            for (const std::size_t j : it->second) candidates.push_back({(points[j] - points[i]).squaredNorm(), j});
+            for (const std::size_t j : it->second)
+              if (j != i) candidates.push_back({(points[j] - points[i]).squaredNorm(), j});
           }
-      const std::size_t want = std::min<std::size_t>(static_cast<std::size_t>(k) + 1, n);
       if (candidates.size() < want) continue;
       std::nth_element(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(want - 1), candidates.end());
       const double radius = static_cast<double>(r) * cell;
       if (candidates[want - 1].first > radius * radius && r < 63) continue;
-      candidates.resize(want);
       break;
     }
-    if (candidates.size() < 3) continue;
+    const std::size_t take = std::min(want, candidates.size());
+    std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(take), candidates.end());
+    for (std::size_t m = 0; m < take; ++m) rows[i * width + m] = static_cast<std::int32_t>(candidates[m].second);
+  }
+  return rows;
+}
+
+std::vector<Eigen::Vector3d> estimateNormals(const std::vector<Eigen::Vector3d>& points, int k) {
+  return estimateNormals(points, nearestNeighbours(points, k), k);
+}
+
+std::vector<Eigen::Vector3d> estimateNormals(const std::vector<Eigen::Vector3d>& points,
+                                             const std::vector<std::int32_t>& neighbours, int k) {
+  const std::size_t n = points.size();
+  const auto width = static_cast<std::size_t>(std::max(k, 0));
+  std::vector<Eigen::Vector3d> normals(n, Eigen::Vector3d::Zero());
+  if (n < 3 || neighbours.size() != n * width) return normals;
+  std::vector<std::size_t> near;
+  for (std::size_t i = 0; i < n; ++i) {
+    // The point itself and its neighbours (as before: k + 1 points).
+    near.assign(1, i);
+    for (std::size_t m = 0; m < width; ++m)
+      if (neighbours[i * width + m] >= 0) near.push_back(static_cast<std::size_t>(neighbours[i * width + m]));
+    if (near.size() < 3) continue;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& [d, j] : candidates) mean += points[j];
-    mean /= static_cast<double>(candidates.size());
+    for (const std::size_t j : near) mean += points[j];
+    mean /= static_cast<double>(near.size());
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const auto& [d, j] : candidates) {
+    for (const std::size_t j : near) {
       const Eigen::Vector3d q = points[j] - mean;
       cov += q * q.transpose();
     }
@@ -76,6 +102,77 @@ std::vector<Eigen::Vector3d> estimateNormals(const std::vector<Eigen::Vector3d>&
     normals[i] = nrm;
   }
   return normals;
+}
+
+NeighbourGraph symmetricGraph(const std::vector<std::int32_t>& neighbours, std::size_t n, int k) {
+  const auto width = static_cast<std::size_t>(std::max(k, 0));
+  NeighbourGraph graph;
+  graph.offsets.assign(n + 1, 0);
+  if (neighbours.size() != n * width) return graph;
+  std::vector<std::size_t>& degree = graph.offsets;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t m = 0; m < width; ++m)
+      if (const std::int32_t j = neighbours[i * width + m]; j >= 0) {
+        ++degree[i + 1];
+        ++degree[static_cast<std::size_t>(j) + 1];
+      }
+  for (std::size_t i = 0; i < n; ++i) degree[i + 1] += degree[i];
+  graph.adjacent.resize(degree[n]);
+  std::vector<std::size_t> fill(degree.begin(), degree.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t m = 0; m < width; ++m)
+      if (const std::int32_t j = neighbours[i * width + m]; j >= 0) {
+        graph.adjacent[fill[i]++] = j;
+        graph.adjacent[fill[static_cast<std::size_t>(j)]++] = static_cast<std::int32_t>(i);
+      }
+  return graph;
+}
+
+void orientNormals(const std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& normals,
+                   const std::vector<std::int32_t>& neighbours, int k) {
+  const std::size_t n = points.size();
+  const auto width = static_cast<std::size_t>(std::max(k, 0));
+  if (n == 0 || normals.size() != n || neighbours.size() != n * width) return;
+  const NeighbourGraph graph = symmetricGraph(neighbours, n, k);
+  const std::vector<std::size_t>& degree = graph.offsets;
+  const std::vector<std::int32_t>& adjacent = graph.adjacent;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& p : points) centre += p;
+  centre /= static_cast<double>(n);
+  // Seeds in order of distance from the centre, farthest first (ties by index).
+  std::vector<std::size_t> seeds(n);
+  for (std::size_t i = 0; i < n; ++i) seeds[i] = i;
+  std::stable_sort(seeds.begin(), seeds.end(), [&](std::size_t a, std::size_t b) {
+    return (points[a] - centre).squaredNorm() > (points[b] - centre).squaredNorm();
+  });
+  std::vector<char> done(n, 0);
+  // Prim's algorithm on weights |n_i . n_j| (largest first): the sign crosses the most reliable
+  // edges, so it goes round sharp edges and thin parts last.
+  std::priority_queue<std::tuple<double, std::int64_t, std::int32_t, std::int32_t>> heap;  // (|dot|, -order, to, from)
+  std::int64_t order = 0;
+  for (const std::size_t seed : seeds) {
+    if (done[seed] || normals[seed].squaredNorm() == 0.0) continue;
+    if (normals[seed].dot(points[seed] - centre) < 0.0) normals[seed] = -normals[seed];
+    done[seed] = 1;
+    auto push = [&](std::size_t from) {
+      for (std::size_t a = degree[from]; a < degree[from + 1]; ++a) {
+        const auto to = static_cast<std::size_t>(adjacent[a]);
+        if (done[to] || normals[to].squaredNorm() == 0.0) continue;
+        heap.push({std::abs(normals[from].dot(normals[to])), -(order++), static_cast<std::int32_t>(to),
+                   static_cast<std::int32_t>(from)});
+      }
+    };
+    push(seed);
+    while (!heap.empty()) {
+      const auto [weight, stamp, to, from] = heap.top();
+      heap.pop();
+      const auto t = static_cast<std::size_t>(to);
+      if (done[t]) continue;
+      if (normals[t].dot(normals[static_cast<std::size_t>(from)]) < 0.0) normals[t] = -normals[t];
+      done[t] = 1;
+      push(t);
+    }
+  }
 }
 
 }  // namespace olsa::topology

@@ -29,7 +29,53 @@ class PointGrid {
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
 };
 
+/// Cells of about one spacing that hold a point or touch one that does: the data's footprint.
+class Footprint {
+ public:
+  Footprint(const std::vector<geometry::Point2>& points, double spacing) : cell_(1.5 * spacing) {
+    for (const auto& p : points) {
+      const std::int64_t i = cellOf(p.x), j = cellOf(p.y);
+      for (std::int64_t a = i - 1; a <= i + 1; ++a)
+        for (std::int64_t b = j - 1; b <= j + 1; ++b) cells_.emplace(PointGrid::key(a, b), 1);
+    }
+  }
+  std::int64_t cellOf(double x) const { return static_cast<std::int64_t>(std::floor(x / cell_)); }
+  bool covers(double x, double y) const { return cells_.count(PointGrid::key(cellOf(x), cellOf(y))) != 0; }
+  double cell() const { return cell_; }
+
+  /// Covered share of triangle (a, b, c): samples at the centres of an n x n subdivision of it
+  /// (n^2 small triangles, half a cell apart, 8 <= n <= 64).
+  double coverage(const geometry::Point2& a, const geometry::Point2& b, const geometry::Point2& c) const {
+    const double longest = std::sqrt(std::max({(b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y),
+                                               (c.x - b.x) * (c.x - b.x) + (c.y - b.y) * (c.y - b.y),
+                                               (a.x - c.x) * (a.x - c.x) + (a.y - c.y) * (a.y - c.y)}));
+    const int n = static_cast<int>(std::clamp(std::ceil(2.0 * longest / cell_), 8.0, 64.0));
+    const double ux = (b.x - a.x) / n, uy = (b.y - a.y) / n, vx = (c.x - a.x) / n, vy = (c.y - a.y) / n;
+    std::int64_t covered = 0, total = 0;
+    auto sample = [&](double i, double j) {
+      ++total;
+      covered += covers(a.x + ux * i + vx * j, a.y + uy * i + vy * j) ? 1 : 0;
+    };
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; i + j < n; ++j) {
+        sample(i + 1.0 / 3.0, j + 1.0 / 3.0);                    // the small triangle pointing like (a, b, c)
+        if (i + j < n - 1) sample(i + 2.0 / 3.0, j + 2.0 / 3.0);  // and the one beside it, turned round
+      }
+    return static_cast<double>(covered) / static_cast<double>(total);
+  }
+
+ private:
+  double cell_;
+  std::unordered_map<std::uint64_t, char> cells_;
+};
+
 }  // namespace
+
+double dataCoverage(const geometry::Point2& a, const geometry::Point2& b, const geometry::Point2& c,
+                    const std::vector<geometry::Point2>& points, double spacing) {
+  if (!(spacing > 0.0)) return points.empty() ? 0.0 : 1.0;
+  return Footprint(points, spacing).coverage(a, b, c);
+}
 
 double medianSpacing(const std::vector<geometry::Point2>& points, std::size_t sample) {
   const std::size_t n = points.size();
@@ -84,7 +130,9 @@ std::vector<char> keepSupportedTriangles(const std::vector<geometry::Point2>& ve
   const double min_area = options.min_area * spacing * spacing;
   const double cell = 2.0 * spacing;
   const PointGrid grid(points, cell);
-  // Candidates: large triangles without a point.
+  const bool by_coverage = options.min_coverage > 0.0;
+  const Footprint footprint = by_coverage ? Footprint(points, spacing) : Footprint({}, spacing);
+  // Candidates: large triangles without a point, or (by_coverage) mostly off the data.
   std::vector<char> empty(triangles.size(), 0);
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     const auto& a = vertices[triangles[t][0]];
@@ -92,6 +140,10 @@ std::vector<char> keepSupportedTriangles(const std::vector<geometry::Point2>& ve
     const auto& c = vertices[triangles[t][2]];
     const double area = 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
     if (area <= min_area) continue;
+    if (by_coverage) {
+      empty[t] = footprint.coverage(a, b, c) < options.min_coverage ? 1 : 0;
+      continue;
+    }
     // Is any point in the closed triangle? Cells of its bounding box, exact tests.
     const std::int64_t i0 = grid.cellOf(std::min({a.x, b.x, c.x})), i1 = grid.cellOf(std::max({a.x, b.x, c.x}));
     const std::int64_t j0 = grid.cellOf(std::min({a.y, b.y, c.y})), j1 = grid.cellOf(std::max({a.y, b.y, c.y}));

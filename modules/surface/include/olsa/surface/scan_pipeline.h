@@ -11,8 +11,8 @@
 //   budget: the vertex budget split over the sub-domains (annealing::splitBudget), each share
 //         capped at its distinct sites;
 //   optimize: annealing::approximateAll, sub-domain i with seed + i (thread count free);
-//   trim (optional): each shell loses the hull triangles that hold no point (webbing over
-//         concavities of its projection; E does not change);
+//   trim (patches; optional otherwise): each shell loses the hull triangles its data does not
+//         cover (webbing over concavities of its projection);
 //   stitch: topology::stitchShells, nearest boundary vertices by a FLANN kd-tree.
 //
 // Precision: points are re-centred on the first finite point before anything else.
@@ -22,6 +22,7 @@
 #include <olsa/surface/height_field_reconstruction.h>
 #include <olsa/topology/automatic_cuts.h>
 #include <olsa/topology/half_space_cuts.h>
+#include <olsa/topology/patches.h>
 #include <olsa/topology/shell_trimming.h>
 #include <olsa/topology/stitching.h>
 
@@ -33,21 +34,28 @@
 
 namespace olsa::surface {
 
-enum class CutMode : std::uint8_t { None, Given, Automatic };
+/// How the cloud is split: not at all, by given half-spaces, by half-spaces chosen automatically
+/// (topology::chooseCuts), or into surface patches grown from the normals (topology::choosePatches).
+enum class CutMode : std::uint8_t { None, Given, Automatic, Patches };
 
 struct ScanOptions {
   annealing::Options annealing;                 ///< annealing.vertices is the whole model's budget
   CutMode cut_mode = CutMode::None;
   std::vector<topology::HalfSpace> cuts;        ///< CutMode::Given, world coordinates
   topology::AutoCutOptions auto_cuts;           ///< CutMode::Automatic
+  topology::PatchOptions patches;               ///< CutMode::Patches
+  /// CutMode::Patches: the scan's own normals, one per input point (oriented consistently,
+  /// outward on a closed object); empty: estimated and oriented by propagation.
+  std::vector<Eigen::Vector3d> normals;
   PlaneChoice plane = PlaneChoice::leastSquares();  ///< CutMode::None
   annealing::BudgetRule budget_rule = annealing::BudgetRule::Points;
   topology::StitchOptions stitch;
-  /// Remove each shell's empty hull triangles before stitching (topology::keepSupportedTriangles).
-  /// Off by default: measured on the sphere, chef and dragon at 2,000 vertices it removed 0-8
-  /// triangles (the skirts of a cap hold points: they span steep walls, not empty space) and
-  /// once opened a seam the stitching could then not close (docs/benchmarks.md).
-  enum class Trim : std::uint8_t { Never, Always } trim = Trim::Never;
+  /// Remove the hull triangles of each shell that its data does not cover, from the outline
+  /// inwards (topology::keepSupportedTriangles), before stitching. Default: for surface patches
+  /// only. Caps of automatic cuts keep their hulls: their skirts hold points (they span steep
+  /// walls, not empty space), and trimming them opened seams the stitching could not close
+  /// (docs/benchmarks.md).
+  enum class Trim : std::uint8_t { Default, Never, Always } trim = Trim::Default;
   topology::TrimOptions trim_options;
   bool force = false;       ///< optimize sub-domains that fail the height-field check
   unsigned threads = 0;     ///< 0: hardware concurrency

@@ -157,7 +157,26 @@ class ScanReconstruction : public ReconstructionBase<PointInT> {
     }
   }
   bool getAutomaticCuts() const { return options_.cut_mode == CutMode::Automatic; }
-  /// None (default: one height field), Given (setCuts) or Automatic (setAutomaticCuts).
+  /// Split into surface patches instead of half-spaces (topology::choosePatches: connected parts
+  /// facing one of six directions; CutMode::Patches). false: back to no cuts, if it was patches.
+  /// For a point type with normals (pcl::PointNormal) the input's own normals are used (see
+  /// setUseInputNormals); otherwise they are estimated and oriented by propagation.
+  void setSurfacePatches(bool patches) {
+    if (patches) {
+      options_.cut_mode = CutMode::Patches;
+    } else if (options_.cut_mode == CutMode::Patches) {
+      options_.cut_mode = CutMode::None;
+    }
+  }
+  bool getSurfacePatches() const { return options_.cut_mode == CutMode::Patches; }
+  /// Whether surface patches start from the input's normals when PointInT has them (default
+  /// true; they must be oriented consistently, outward on a closed object).
+  void setUseInputNormals(bool use) { use_input_normals_ = use; }
+  bool getUseInputNormals() const { return use_input_normals_; }
+  void setPatchOptions(const topology::PatchOptions& options) { options_.patches = options; }
+  const topology::PatchOptions& getPatchOptions() const { return options_.patches; }
+  /// None (default: one height field), Given (setCuts), Automatic (setAutomaticCuts) or Patches
+  /// (setSurfacePatches).
   CutMode getCutMode() const { return options_.cut_mode; }
   /// Parameters of the automatic cuts (folded share allowed per cap, minimum cap size, ...).
   void setAutoCutOptions(const topology::AutoCutOptions& options) { options_.auto_cuts = options; }
@@ -205,6 +224,7 @@ class ScanReconstruction : public ReconstructionBase<PointInT> {
   void resetResults() override;
 
   surface::ScanOptions options_;
+  bool use_input_normals_ = true;
 
   Result result_;
 };

@@ -62,4 +62,9 @@ AutoCutResult chooseCuts(const std::vector<Eigen::Vector3d>& points, const AutoC
 bool isHeightFieldAlong(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices,
                         const Eigen::Vector3d& normal, const AutoCutOptions& options);
 
+/// checkHeightField's folded share of the points with these indices projected along `normal`
+/// (least-squares plane if zero); 1 for fewer than 3 points.
+double foldedShareAlong(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices,
+                        const Eigen::Vector3d& normal, double spread_cells = 5.0);
+
 }  // namespace olsa::topology

@@ -40,7 +40,23 @@ bool ScanReconstruction<PointInT>::compute(pcl::PointCloud<PointInT>& points, st
 
   Result result;
   try {
-    result = surface::reconstructScan(xyz, options_);
+    if constexpr (pcl::traits::has_normal_v<PointInT>) {
+      if (options_.cut_mode == CutMode::Patches && use_input_normals_) {
+        // The input's normals, in the order of the selected points.
+        surface::ScanOptions with_normals = options_;
+        with_normals.normals.clear();
+        with_normals.normals.reserve(xyz.size());
+        for (const auto index : *indices_) {
+          const PointInT& p = (*input_)[static_cast<std::size_t>(index)];
+          with_normals.normals.emplace_back(p.normal_x, p.normal_y, p.normal_z);
+        }
+        result = surface::reconstructScan(xyz, with_normals);
+      } else {
+        result = surface::reconstructScan(xyz, options_);
+      }
+    } else {
+      result = surface::reconstructScan(xyz, options_);
+    }
   } catch (const std::exception& e) {
     fail("reconstruct", e.what());
     return false;
