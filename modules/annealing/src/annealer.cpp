@@ -18,8 +18,9 @@ namespace olsa::annealing {
 // doubling 1M -> 2M steps at 400 vertices lowers E by 2-8 %, 2M -> 4M at 1,000 vertices by
 // 4-15 %, at twice the time. 5,000 per vertex, at least 2M and at most 4M: the shared scans
 // take 5-20 s at 400 vertices and 9-24 s at 1,000 (docs table), 1M points / 10,000 vertices 29 s.
-std::int64_t defaultIterations(std::int32_t vertices) {
-  return std::clamp<std::int64_t>(5000 * static_cast<std::int64_t>(vertices), 2000000, 4000000);
+std::int64_t defaultIterations(std::int32_t vertices, std::int64_t min_iterations) {
+  const std::int64_t floor = std::max<std::int64_t>(min_iterations, 0);
+  return std::clamp<std::int64_t>(5000 * static_cast<std::int64_t>(vertices), floor, std::max<std::int64_t>(floor, 4000000));
 }
 
 namespace {
@@ -252,7 +253,7 @@ Result approximate(const SubDomain& domain, const Options& options) {
   stats.initial_rms = std::sqrt(stats.initial_error / n);
   Result initial = extract(*model);
 
-  const std::int64_t iterations = options.iterations >= 0 ? options.iterations : defaultIterations(V);
+  const std::int64_t iterations = options.iterations >= 0 ? options.iterations : defaultIterations(V, options.min_iterations);
   const std::int64_t per_level =
       options.steps_per_temperature > 0 ? options.steps_per_temperature : std::max<std::int64_t>(1, iterations / 100);
   const double local_factor = options.local_factor >= 0.0 ? options.local_factor : 1.0 / V;

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -77,6 +78,58 @@ class BoundaryIndex {
   pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
 };
 
+/// The cloud in a kd-tree: is a fill triangle on the scanned surface? Its centre and the
+/// midpoints of its edges must each lie within 2 point spacings (plus a tenth of its longest
+/// edge, for the curvature of a chord) of a point.
+class CloudIndex {
+ public:
+  CloudIndex(const std::vector<Eigen::Vector3d>& local, const Eigen::Vector3d& pivot) : pivot_(pivot) {
+    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    cloud->reserve(local.size());
+    for (const auto& p : local)
+      cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+    if (cloud->size() < 2) return;
+    tree_.setInputCloud(cloud);
+    // The median distance from a point to its nearest other point, over up to 2,000 points.
+    std::vector<double> nearest;
+    std::vector<int> found(2);
+    std::vector<float> distances(2);
+    const std::size_t step = std::max<std::size_t>(1, cloud->size() / 2000);
+    for (std::size_t i = 0; i < cloud->size(); i += step)
+      if (tree_.nearestKSearch((*cloud)[i], 2, found, distances) == 2) nearest.push_back(std::sqrt(static_cast<double>(distances[1])));
+    if (nearest.empty()) return;
+    std::nth_element(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(nearest.size() / 2), nearest.end());
+    spacing_ = nearest[nearest.size() / 2];
+    ready_ = spacing_ > 0.0;
+  }
+
+  bool onSurface(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) const {
+    if (!ready_) return true;
+    const double longest = std::max({(a - b).norm(), (b - c).norm(), (c - a).norm()});
+    const double reach = 2.0 * spacing_ + 0.1 * longest;
+    for (const Eigen::Vector3d& q : {Eigen::Vector3d((a + b + c) / 3.0), Eigen::Vector3d(0.5 * (a + b)),
+                                     Eigen::Vector3d(0.5 * (b + c)), Eigen::Vector3d(0.5 * (c + a))})
+      if (distance(q) > reach) return false;
+    return true;
+  }
+
+ private:
+  double distance(const Eigen::Vector3d& world) const {
+    const Eigen::Vector3d p = world - pivot_;
+    std::vector<int> found(1);
+    std::vector<float> distances(1);
+    if (tree_.nearestKSearch(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())), 1, found,
+                             distances) != 1)
+      return std::numeric_limits<double>::infinity();
+    return std::sqrt(static_cast<double>(distances[0]));
+  }
+
+  Eigen::Vector3d pivot_;
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
+  double spacing_ = 0.0;
+  bool ready_ = false;
+};
+
 /// A remainder of a few points (what no automatic cap took: points between caps, noise) would be
 /// a shell of its own spanning across the model; each of them joins the sub-domain of its
 /// nearest other point instead.
@@ -137,6 +190,8 @@ struct Prepared {
   std::vector<HeightFieldProblem> problems;
   std::vector<annealing::SubDomain> domains;
   bool patches = false;  ///< the sub-domains are surface patches (CutMode::Patches)
+  std::vector<Eigen::Vector3d> local;  ///< the finite points, minus `pivot`
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
 };
 
 Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
@@ -261,6 +316,8 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
     out.shells.push_back(summary);
   }
   out.seconds_cutting = secondsSince(start);
+  prepared.local = std::move(local);
+  prepared.pivot = pivot;
   return prepared;
 }
 
@@ -312,6 +369,16 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
     topology::StitchOptions stitch = options.stitch;
     // Patches face their points' oriented normals: the orientation is known, not voted.
     stitch.keep_orientation = stitch.keep_orientation || out.open_sheet || prepared.patches;
+    stitch.front_fill = options.front_fill == ScanOptions::FrontFill::Always ||
+                        (options.front_fill == ScanOptions::FrontFill::Default && prepared.patches);
+    std::unique_ptr<CloudIndex> cloud_index;
+    if (stitch.front_fill && !stitch.front.on_surface) {
+      cloud_index = std::make_unique<CloudIndex>(prepared.local, prepared.pivot);
+      const CloudIndex* index_ptr = cloud_index.get();
+      stitch.front.on_surface = [index_ptr](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+        return index_ptr->onSurface(a, b, c);
+      };
+    }
     out.stitch = topology::stitchShells(
         out.vertices, shells, [&index](std::int32_t v, std::int32_t s) { return index.nearest(v, s); }, stitch);
     out.triangles = std::move(out.stitch.triangles);
@@ -319,6 +386,13 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
   }
   out.seconds_stitching = secondsSince(start);
   return out;
+}
+
+/// The annealing options of the sub-domains: a part of a model gets its own floor of steps.
+annealing::Options subDomainAnnealing(const Prepared& prepared, const ScanOptions& options) {
+  annealing::Options a = options.annealing;
+  if (prepared.domains.size() > 1) a.min_iterations = options.sub_domain_min_iterations;
+  return a;
 }
 
 }  // namespace
@@ -330,7 +404,7 @@ ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const Sca
   const std::vector<std::int32_t> budgets =
       annealing::splitBudget(prepared.domains, options.annealing.vertices, options.budget_rule);
   std::vector<annealing::Result> results =
-      annealing::approximateAll(prepared.domains, options.annealing, budgets, options.threads);
+      annealing::approximateAll(prepared.domains, subDomainAnnealing(prepared, options), budgets, options.threads);
   prepared.out.seconds_optimizing = secondsSince(optimize);
   return assemble(prepared, std::move(results), options);
 }
@@ -371,7 +445,7 @@ std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>
     for (std::size_t k = 0; k < levels.size(); ++k)
       if (own[i].empty() || budget[k][i] > own[i].back()) own[i].push_back(budget[k][i]);
   const std::vector<std::vector<annealing::Result>> hierarchies =
-      annealing::approximateAllLevels(prepared.domains, options.annealing, own, options.threads);
+      annealing::approximateAllLevels(prepared.domains, subDomainAnnealing(prepared, options), own, options.threads);
   prepared.out.seconds_optimizing = secondsSince(optimize);
   std::vector<ScanResult> out;
   for (std::size_t k = 0; k < levels.size(); ++k) {
@@ -390,7 +464,7 @@ ScanResult reconstructScanToError(const std::vector<Eigen::Vector3d>& points, co
   Prepared prepared = prepare(points, options);
   const auto optimize = std::chrono::steady_clock::now();
   std::vector<annealing::Result> results =
-      annealing::approximateAllToError(prepared.domains, options.annealing, max_error, norm, options.threads);
+      annealing::approximateAllToError(prepared.domains, subDomainAnnealing(prepared, options), max_error, norm, options.threads);
   prepared.out.seconds_optimizing = secondsSince(optimize);
   return assemble(prepared, std::move(results), options);
 }

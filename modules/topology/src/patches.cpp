@@ -129,8 +129,37 @@ PatchResult choosePatches(const std::vector<Eigen::Vector3d>& points, const std:
       if (label[i] == label[j]) parts.join(i, j);
     }
 
-  // 4. Small parts join the neighbouring part they share most edges with, smallest first.
-  const std::size_t min_points = options.min_points > 0 ? options.min_points : std::max<std::size_t>(30, n / 200);
+  // Whether points pass the height-field check along their mean normal (or the principal
+  // direction closest to it, if that folds less).
+  auto direction = [&](const std::vector<std::size_t>& indices, Eigen::Vector3d& dir) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const std::size_t i : indices)
+      if (normals[i].allFinite()) mean += normals[i];
+    std::size_t nearest_axis = 0;
+    for (std::size_t d = 1; d < 6; ++d)
+      if (dirs[d].dot(mean) > dirs[nearest_axis].dot(mean)) nearest_axis = d;
+    const Eigen::Vector3d axis = dirs[nearest_axis];
+    dir = mean.norm() > 1e-9 * static_cast<double>(indices.size()) ? Eigen::Vector3d(mean.normalized()) : axis;
+    double share = foldedShareAlong(points, indices, dir, options.spread_cells);
+    if (share > options.max_folded_share) {
+      const double along_axis = foldedShareAlong(points, indices, axis, options.spread_cells);
+      if (along_axis < share) {
+        dir = axis;
+        share = along_axis;
+      }
+    }
+    return share;
+  };
+  auto passesAlongItsNormal = [&](const std::vector<std::size_t>& indices) {
+    Eigen::Vector3d dir;
+    return direction(indices, dir) <= options.max_folded_share;
+  };
+
+  // 4. Small parts join the neighbouring part they share most edges with, smallest first, if
+  //    the union stays a height field.
+  const std::size_t min_points =
+      options.min_points > 0 ? options.min_points
+                             : std::max<std::size_t>(30, static_cast<std::size_t>(options.min_share * static_cast<double>(n)));
   for (int round = 0; round < 64; ++round) {
     std::map<std::size_t, std::size_t> size;  // root -> points
     for (std::size_t i = 0; i < n; ++i) ++size[parts.find(i)];
@@ -152,20 +181,27 @@ PatchResult choosePatches(const std::vector<Eigen::Vector3d>& points, const std:
     bool merged = false;
     std::map<std::size_t, std::size_t> into;  // small root -> the root it joins
     std::vector<char> changed_root(n, 0);
+    std::map<std::size_t, std::vector<std::size_t>> members;
+    for (std::size_t i = 0; i < n; ++i) members[parts.find(i)].push_back(i);
     for (const auto& [count, root] : small) {
       if (changed_root[root]) continue;  // this round's merges changed its neighbours: next round
       const auto it = touching.find(root);
       if (it == touching.end()) continue;  // an isolated part: it stays a patch of its own
-      std::size_t best = root, best_edges = 0;
+      // Neighbours by shared edges, most first; the first whose union with it is still a
+      // height field takes it (a small part across a crease would fold its neighbour).
+      std::vector<std::pair<std::size_t, std::size_t>> candidates;  // (edges, root)
       for (const auto& [other, edges] : it->second)
-        if (!changed_root[other] && edges > best_edges) {
-          best = other;
-          best_edges = edges;
-        }
-      if (best == root) continue;
-      changed_root[root] = changed_root[best] = 1;
-      into[root] = best;
-      merged = true;
+        if (!changed_root[other]) candidates.push_back({edges, other});
+      std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+      for (const auto& [edges, other] : candidates) {
+        std::vector<std::size_t> together = members[other];
+        together.insert(together.end(), members[root].begin(), members[root].end());
+        if (!passesAlongItsNormal(together)) continue;
+        changed_root[root] = changed_root[other] = 1;
+        into[root] = other;
+        merged = true;
+        break;
+      }
     }
     std::vector<std::pair<std::size_t, int>> relabel;  // (point, label of the part it joins)
     for (std::size_t i = 0; i < n; ++i)
@@ -187,20 +223,10 @@ PatchResult choosePatches(const std::vector<Eigen::Vector3d>& points, const std:
     patch.indices = std::move(*list);
     patch.has_plane = true;
     patch.cut = -1;
-    // Project along the mean normal of the patch, or its label's direction if that folds less.
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const std::size_t i : patch.indices)
-      if (normals[i].allFinite()) mean += normals[i];
-    const Eigen::Vector3d axis = dirs[static_cast<std::size_t>(label[patch.indices.front()])];
-    Eigen::Vector3d dir = mean.norm() > 1e-9 * static_cast<double>(patch.indices.size()) ? Eigen::Vector3d(mean.normalized()) : axis;
-    double share = foldedShareAlong(points, patch.indices, dir, options.spread_cells);
-    if (share > options.max_folded_share) {
-      const double along_axis = foldedShareAlong(points, patch.indices, axis, options.spread_cells);
-      if (along_axis < share) {
-        dir = axis;
-        share = along_axis;
-      }
-    }
+    // Project along the mean normal of the patch, or the principal direction closest to it if
+    // that folds less.
+    Eigen::Vector3d dir;
+    const double share = direction(patch.indices, dir);
     patch.normal = dir;
     if (share > options.max_folded_share && result.complete) {
       result.complete = false;

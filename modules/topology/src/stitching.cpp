@@ -771,6 +771,10 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
       }
     }
   };
+  if (options.front_fill) {
+    result.hole_triangles += fillFront(vertices, result.triangles, options.front);
+    edges = EdgeTable(result.triangles);
+  }
   closeGaps();
   // A strip that starts at a vertex without sharing an edge there can leave two fans of
   // triangles touching at one vertex. Fans made of fill triangles only go, and the gap they

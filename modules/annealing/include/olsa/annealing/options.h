@@ -42,6 +42,9 @@ struct Progress {
 struct Options {
   std::int32_t vertices = 400;            ///< exact vertex count of the result
   std::int64_t iterations = -1;           ///< annealing steps; -1: automatic (see defaultIterations)
+  /// The least automatic step count. A sub-domain of a stitched model is a part of one job, and
+  /// the pipeline lowers this for it (surface::ScanOptions::sub_domain_min_iterations).
+  std::int64_t min_iterations = 2000000;
   std::uint64_t seed = 1;
   double move_vertex = 0.7;               ///< probability that a step moves a vertex (else: edge swap)
   double local_factor = -1.0;             ///< global move if platelet error < local_factor * E; -1: 1 / vertices
@@ -67,8 +70,9 @@ struct Options {
   std::function<void(const Progress&)> progress;  ///< called once per temperature level
 };
 
-/// Steps used when Options::iterations is -1.
-std::int64_t defaultIterations(std::int32_t vertices);
+/// Steps used when Options::iterations is -1: 5,000 per vertex, at least `min_iterations` and at
+/// most 4M (or `min_iterations`, if larger).
+std::int64_t defaultIterations(std::int32_t vertices, std::int64_t min_iterations = 2000000);
 
 struct Statistics {
   std::size_t points = 0;

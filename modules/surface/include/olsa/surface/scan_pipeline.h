@@ -13,7 +13,8 @@
 //   optimize: annealing::approximateAll, sub-domain i with seed + i (thread count free);
 //   trim (patches; optional otherwise): each shell loses the hull triangles its data does not
 //         cover (webbing over concavities of its projection);
-//   stitch: topology::stitchShells, nearest boundary vertices by a FLANN kd-tree.
+//   stitch: topology::stitchShells, nearest boundary vertices by a FLANN kd-tree (patches: with
+//         the front fill, whose triangles must lie within reach of the cloud, a second kd-tree).
 //
 // Precision: points are re-centred on the first finite point before anything else.
 
@@ -57,6 +58,15 @@ struct ScanOptions {
   /// (docs/benchmarks.md).
   enum class Trim : std::uint8_t { Default, Never, Always } trim = Trim::Default;
   topology::TrimOptions trim_options;
+  /// Grow fill triangles over the whole boundary before closing gaps loop by loop
+  /// (topology::fillFront, each triangle checked against a kd-tree of the cloud: it must lie on
+  /// the scanned surface). Default: for surface patches only (measured, docs/benchmarks.md: it
+  /// closes the dragon's patches, 222 boundary edges without it; on caps it left the chef open).
+  enum class FrontFill : std::uint8_t { Default, Never, Always } front_fill = FrontFill::Default;
+  /// With more than one sub-domain, each one's automatic step count is at least this (instead of
+  /// annealing.min_iterations): 5,000 steps per vertex of its share, so the whole model takes
+  /// about what one field of its size would, not 2M per part (34 surface patches of the dragon).
+  std::int64_t sub_domain_min_iterations = 200000;
   bool force = false;       ///< optimize sub-domains that fail the height-field check
   unsigned threads = 0;     ///< 0: hardware concurrency
 };

@@ -12,7 +12,8 @@
 //   label:   each point the direction of the 6 of the cloud's principal frame (+-e1, +-e2,
 //            +-e3) closest to its normal; labels smoothed by a majority of the neighbours;
 //   patches: connected parts of one label over the neighbour graph; parts smaller than
-//            min_points go to the neighbouring patch they touch most;
+//            min_points go to the neighbouring patch they touch most whose union with them
+//            still passes the height-field check;
 //   check:   each patch, projected along its direction, must pass the height-field check
 //            (AutoCutOptions::max_folded_share); a patch that fails is reported (its index and
 //            share), the caller refuses it unless forced.
@@ -31,7 +32,10 @@ namespace olsa::topology {
 struct PatchOptions {
   int neighbours = 12;              ///< k of the neighbour graph and the PCA normals
   int smoothing_rounds = 3;         ///< majority-vote rounds over the labels
-  std::size_t min_points = 0;       ///< smaller parts are merged; 0: max(30, 0.5 % of the points)
+  /// Parts smaller than this are merged into a neighbour (if the union stays a height field);
+  /// 0: max(30, min_share of the points).
+  std::size_t min_points = 0;
+  double min_share = 0.005;
   double max_folded_share = 0.02;   ///< checkHeightField's share, as for automatic caps
   double spread_cells = 5.0;        ///< checkHeightField's fold threshold
 };

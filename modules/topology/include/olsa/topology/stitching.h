@@ -36,6 +36,8 @@
 // The vertex positions are only read (distances, orientation); nothing moves: the optimized
 // shells stay exactly as annealed.
 
+#include <olsa/topology/front_fill.h>
+
 #include <Eigen/Core>
 
 #include <array>
@@ -72,6 +74,10 @@ struct StitchOptions {
   /// The shells come oriented alike already (pieces of one open sheet, all facing its up): no
   /// seam votes, no pieces turned, open components keep it.
   bool keep_orientation = false;
+  /// Before the gaps are closed loop by loop, grow fill triangles over the whole boundary
+  /// (topology::fillFront: short, consistently oriented continuations of the surface).
+  bool front_fill = false;
+  FrontFillOptions front;
 };
 
 struct StitchResult {
