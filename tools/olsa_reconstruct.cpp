@@ -380,7 +380,7 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, std:
     for (std::size_t i = 0; i < result.shells.size(); ++i) {
       const auto& sh = result.shells[i];
       std::printf("  sub-domain %zu: %zu points, %d vertices, cut %d, n = (%.3f, %.3f, %.3f), folded %.1f%%, E %.4g -> %.4g, "
-                  "%zu empty hull triangles trimmed\n", i, sh.points, sh.vertices, sh.cut, sh.normal.x() + 0.0,
+                  "%zu hull triangles trimmed\n", i, sh.points, sh.vertices, sh.cut, sh.normal.x() + 0.0,
                   sh.normal.y() + 0.0, sh.normal.z() + 0.0, 100.0 * sh.folded_share, sh.stats.initial_error,
                   sh.stats.final_error, sh.trimmed_triangles);
     }

@@ -76,7 +76,7 @@ struct ShellSummary {
   std::size_t points = 0;
   std::int32_t vertices = 0;
   std::size_t triangles = 0;          ///< after trimming
-  std::size_t trimmed_triangles = 0;  ///< empty hull triangles removed
+  std::size_t trimmed_triangles = 0;  ///< hull triangles removed (off the data)
   int cut = -1;                        ///< the cut that selected it, -1 for the remainder
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< projection normal (world)
   double folded_share = 0.0;           ///< height-field check of its projection

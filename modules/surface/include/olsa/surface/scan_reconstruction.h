@@ -6,17 +6,20 @@
 //
 //   olsa::ScanReconstruction<pcl::PointXYZ> scan;
 //   scan.setInputCloud(cloud);
-//   scan.setAutomaticCuts(true);      // or setCuts(half_spaces); default: no cuts
+//   scan.setSurfacePatches(true);     // or setAutomaticCuts(true), setCuts(half_spaces); default: none
 //   scan.setNumberOfVertices(2000);   // the whole model's budget
 //   pcl::PolygonMesh mesh;
 //   scan.reconstruct(mesh);           // empty mesh + PCL_ERROR on failure
 //   scan.getResult().stitch.boundary_edges;
 //
-// The input points (all of them, or those of setIndices) are cut in one of three ways
+// The input points (all of them, or those of setIndices) are cut in one of four ways
 // (getCutMode()): not at all (CutMode::None: one sub-domain projected onto the least-squares plane
 // of the input, exactly as olsa::LinearSplineApproximation does), by the given half-spaces
-// (setCuts: CutMode::Given), or by half-spaces chosen automatically (setAutomaticCuts(true):
-// CutMode::Automatic, topology::chooseCuts). Cuts are applied in order to what is left; each cut
+// (setCuts: CutMode::Given), by half-spaces chosen automatically (setAutomaticCuts(true):
+// CutMode::Automatic, topology::chooseCuts), or into surface patches (setSurfacePatches(true):
+// CutMode::Patches, topology::choosePatches: connected parts facing one of six directions, each
+// projected along its mean normal and trimmed to its data; for PointInT with normals the input's
+// own, see setUseInputNormals). Cuts are applied in order to what is left; each cut
 // selects the points in its half-space, projected along its normal, and the remainder is projected
 // onto its own least-squares plane (see olsa/topology/half_space_cuts.h). Every sub-domain must pass
 // the height-field check unless setForce(true). The vertex budget getNumberOfVertices() is split over
@@ -198,7 +201,7 @@ class ScanReconstruction : public ReconstructionBase<PointInT> {
   void setForce(bool force) { options_.force = force; }
   bool getForce() const { return options_.force; }
   /// Everything at once (cuts, cut mode, projection plane of CutMode::None, budget rule, stitching,
-  /// trimming of the shells' empty hull triangles, threads, force and the annealing parameters).
+  /// patches, trimming of the shells' hulls, front fill, threads, force and the annealing parameters).
   void setScanOptions(const surface::ScanOptions& options) { options_ = options; }
   const surface::ScanOptions& getScanOptions() const { return options_; }
 
