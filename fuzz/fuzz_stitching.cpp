@@ -44,11 +44,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int caps = 2 + data[8] % 7;
   const int per_cap = 8 + data[9] % 120;
   const double noise = (data[10] % 16) * 0.002;
+  // Bit 4 of byte 10: as for surface patches, the shells keep their (outward) orientation and the
+  // front fill grows over the boundary before the gaps are closed.
+  olsa::topology::StitchOptions options;
+  options.keep_orientation = options.front_fill = (data[10] & 0x10) != 0;
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::vector<Triangle>> shells;
   olsa::test::randomSphereCaps(seed, caps, per_cap, noise, vertices, shells);
   if (shells.size() < 2) return 0;
-  const auto result = olsa::topology::stitchShells(vertices, shells, olsa::topology::bruteForceNearest(vertices, shells));
+  const auto result = olsa::topology::stitchShells(vertices, shells, olsa::topology::bruteForceNearest(vertices, shells), options);
 
   // Indices in range, no repeated vertex in a triangle.
   for (const auto& t : result.triangles)

@@ -199,6 +199,21 @@ TEST(Annealing, BadInputIsRejectedWithAMessage) {
   expectRejects(SubDomain{{{0, 0}, {1, 1}}, {0, 0}}, quick(3, InitMode::Random, HeightMode::Data), "two points");
   expectRejects(SubDomain{{{0, 0}, {1, 1}, {2, 2}, {3, 3}}, {0, 1, 2, 3}}, quick(3, InitMode::Random, HeightMode::Data), "collinear");
   expectRejects(SubDomain{{{0, 0}, {0, 0}, {0, 0}}, {0, 1, 2}}, quick(3, InitMode::Random, HeightMode::Data), "identical");
+  {
+    // Collinear up to rounding (a 3D line projected onto a plane): exact predicates see a hull,
+    // a sliver 1e-14 wide; least squares over it has no solution.
+    SubDomain line;
+    for (int i = 0; i < 50; ++i) {
+      line.sites.push_back({0.01 * i, 0.02 * i + (i % 7 == 3 ? 1e-14 : 0.0)});
+      line.heights.push_back(0.03 * i);
+    }
+    try {
+      approximate(line, quick(10, InitMode::Greedy, HeightMode::LeastSquares));
+      ADD_FAILURE() << "accepted a line";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("collinear up to rounding"), std::string::npos) << e.what();
+    }
+  }
   expectRejects(d, quick(3, InitMode::Random, HeightMode::Data), "budget below the hull");
   expectRejects(d, quick(101, InitMode::Random, HeightMode::Data), "budget above the distinct sites");
   SubDomain nan = d;

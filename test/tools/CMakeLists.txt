@@ -11,6 +11,14 @@ file(MAKE_DIRECTORY "${out}")
 # Small bad inputs, generated here rather than stored.
 file(WRITE "${out}/corrupt.txt" "1 2 3\n4 five 6\n7 8 9\n")
 file(WRITE "${out}/collinear.xyz" "0 0 0\n1 1 1\n2 2 2\n3 3 3\n")
+# 100 points on a 3D line whose projection rounds off the line: collinear up to rounding.
+set(line_points "")
+foreach(i RANGE 0 99)
+  math(EXPR y "${i} * 2")
+  math(EXPR z "${i} * 3")
+  string(APPEND line_points "${i} ${y} ${z}\n")
+endforeach()
+file(WRITE "${out}/line3d.xyz" "${line_points}")
 file(WRITE "${out}/two_points.xyz" "0 0 0\n1 0 0\n")
 
 function(olsa_tool_case name mode output)
@@ -164,6 +172,12 @@ if(TARGET olsa_reconstruct)
     ARGS "${pcd}" "${r}/f.stl")
   olsa_reconstruct_case(collinear_input fail "${r}/f_collinear.ply" "${r}/f_collinear.json"
     ARGS "${out}/collinear.xyz" "${r}/f_collinear.ply")
+  olsa_reconstruct_case(line_in_3d_is_refused fail "${r}/f_line.ply" "${r}/f_line.json"
+    MESSAGE "collinear up to rounding" ARGS "${out}/line3d.xyz" "${r}/f_line.ply" -vertices 50)
+  foreach(cuts auto patches)
+    olsa_reconstruct_case(line_in_3d_is_refused_${cuts} fail "${r}/f_line_${cuts}.ply" "${r}/f_line_${cuts}.json"
+      MESSAGE "collinear up to rounding" ARGS "${out}/line3d.xyz" "${r}/f_line_${cuts}.ply" -vertices 50 -cuts ${cuts})
+  endforeach()
   olsa_reconstruct_case(too_few_points fail "${r}/f_two.ply" "${r}/f_two.json"
     ARGS "${out}/two_points.xyz" "${r}/f_two.ply")
 endif()

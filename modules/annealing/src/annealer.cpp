@@ -4,6 +4,7 @@
 #include <olsa/triangulation/location_hints.h>
 
 #include "initial_configuration.h"
+#include "flat_hull.h"
 #include "random.h"
 
 #include <algorithm>
@@ -206,6 +207,8 @@ Result approximate(const SubDomain& domain, const Options& options) {
   const std::vector<std::int32_t> hull = triangulation::strictConvexHull(domain.sites, &distinct);
   if (hull.empty())
     throw std::invalid_argument(distinct < 3 ? "olsa: fewer than 3 distinct sites" : "olsa: all sites are collinear");
+  if (detail::isFlatHull(domain.sites, hull))
+    throw std::invalid_argument("olsa: the sites are collinear up to rounding (the points span a line, not a surface)");
   const std::int32_t V = options.vertices;
   if (V < static_cast<std::int32_t>(hull.size()))
     throw std::invalid_argument("olsa: vertex budget " + std::to_string(V) + " is below the " +

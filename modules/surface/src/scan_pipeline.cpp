@@ -2,6 +2,7 @@
 #include <olsa/topology/height_field_check.h>
 #include <olsa/triangulation/triangulation.h>
 
+#include <Eigen/Eigenvalues>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -221,6 +222,17 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
   }
   if (local.size() < 3)
     throw std::invalid_argument("olsa: need at least 3 usable points, got " + std::to_string(local.size()));
+
+  // A line is no surface, whatever the cuts: the second principal spread vanishes next to the
+  // first (up to rounding; exact predicates would find the rounded projection non-collinear).
+  {
+    const Eigen::Vector3d c = io::centroid(local);
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const auto& p : local) cov.noalias() += (p - c) * (p - c).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    if (!(eig.eigenvalues()[1] > 1e-20 * eig.eigenvalues()[2]))
+      throw std::invalid_argument("olsa: the points are collinear up to rounding (they span a line, not a surface)");
+  }
 
   // 1. Cuts (pivot-relative: n . (q + pivot) + d = n . q + (d + n . pivot)).
   std::vector<topology::HalfSpace> cuts;
