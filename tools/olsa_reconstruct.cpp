@@ -551,7 +551,9 @@ int main(int argc, char** argv) {
                 "annealing steps (default: automatic, from the vertex count: " +
                     std::to_string(olsa::annealing::defaultIterations(100)) + " for 100, " +
                     std::to_string(olsa::annealing::defaultIterations(400)) + " for 400, " +
-                    std::to_string(olsa::annealing::defaultIterations(2000)) + " for 2000; with -cuts: per sub-domain, from its share)");
+                    std::to_string(olsa::annealing::defaultIterations(2000)) +
+                    " for 2000; with -cuts and several sub-domains: per sub-domain, 5000 per vertex of its share, at least " +
+                    std::to_string(olsa::surface::ScanOptions{}.sub_domain_min_iterations) + ")");
   options.value("-seed", "S", "random seed, the same seed gives the same mesh (default " + std::to_string(defaults.seed) + ")");
   options.value("-move_vertex", "P",
                 "probability that a step moves a vertex, else it swaps an edge (default " + num(defaults.move_vertex) + ")");

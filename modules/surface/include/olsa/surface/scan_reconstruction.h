@@ -96,7 +96,8 @@ class ScanReconstruction : public ReconstructionBase<PointInT> {
   void setNumberOfVertices(int vertices) { options_.annealing.vertices = vertices; }
   int getNumberOfVertices() const { return options_.annealing.vertices; }
   /// Annealing steps per sub-domain; -1 (default): automatic, annealing::defaultIterations of the
-  /// sub-domain's share of the vertices.
+  /// sub-domain's share of the vertices (with several sub-domains at least
+  /// ScanOptions::sub_domain_min_iterations each, not 2M).
   void setIterations(std::int64_t iterations) { options_.annealing.iterations = iterations; }
   std::int64_t getIterations() const { return options_.annealing.iterations; }
   /// Seed of the random generator (sub-domain i uses seed + i); the same seed gives the same mesh.
