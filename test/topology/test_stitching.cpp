@@ -15,6 +15,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -833,4 +834,28 @@ TEST(StitchShells, LoopsSharingAVertexGiveNoTriangleWithARepeatedVertex) {
   check(0x00710000ff000002ULL, 5, 8, 0.006);  // the fuzzer's input
   check(0x0300000310030003ULL, 4, 11, 0.0);     // and another: an open chain of boundary edges was filled
   for (std::uint64_t seed = 1; seed <= 40; ++seed) check(seed, 2 + static_cast<int>(seed % 7), 8 + static_cast<int>(seed % 13), 0.004);
+}
+
+TEST(StitchShells, NeverClosesALoneTriangleWithItsOwnTwin) {
+  using olsa::topology::Triangle;
+  // A shell of one triangle far from a flat square: its loop of three edges is a "notch" the gap
+  // closing would fill, and the only triangle that fills it is its own twin turned round, a
+  // pillow of no volume. No fill triangle may repeat an existing triangle's corners.
+  std::vector<Eigen::Vector3d> vertices = {{10, 0, 0}, {11, 0, 0}, {10, 1, 0}};
+  std::vector<std::vector<Triangle>> shells = {{{0, 1, 2}}, {}};
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i) vertices.emplace_back(0.25 * i, 0.25 * j, 0.0);
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const std::int32_t a = 3 + i + 5 * j;
+      shells[1].push_back({a, a + 1, a + 6});
+      shells[1].push_back({a, a + 6, a + 5});
+    }
+  const auto result = olsa::topology::stitchShells(vertices, shells, olsa::topology::bruteForceNearest(vertices, shells));
+  std::set<Triangle> corners;
+  for (Triangle t : result.triangles) {
+    std::sort(t.begin(), t.end());
+    EXPECT_TRUE(corners.insert(t).second) << "two triangles on corners " << t[0] << " " << t[1] << " " << t[2];
+  }
+  EXPECT_EQ(result.triangles.size(), 33u);  // the shells' own triangles, nothing to fill
 }

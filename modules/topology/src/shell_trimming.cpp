@@ -188,20 +188,28 @@ std::vector<char> keepSupportedTriangles(const std::vector<geometry::Point2>& ve
       for (const std::size_t u : users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])])
         if (u != t && keep[u] && empty[u]) queue.push_back(u);
   }
-  // Every vertex keeps a triangle: give back the first removed one it had.
+  // Every vertex keeps a triangle: give back a removed one it had, preferably one that shares an
+  // edge with what is kept (a lone triangle would touch the shell at a vertex only).
   std::vector<std::int32_t> uses(vertices.size(), 0);
   for (std::size_t t = 0; t < triangles.size(); ++t)
     if (keep[t])
       for (const std::int32_t v : triangles[t]) ++uses[static_cast<std::size_t>(v)];
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    if (keep[t]) continue;
-    for (const std::int32_t v : triangles[t])
-      if (uses[static_cast<std::size_t>(v)] == 0) {
-        keep[t] = 1;
-        for (const std::int32_t w : triangles[t]) ++uses[static_cast<std::size_t>(w)];
-        break;
-      }
-  }
+  auto sharesKeptEdge = [&](std::size_t t) {
+    for (int k = 0; k < 3; ++k)
+      for (const std::size_t u : users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])])
+        if (u != t && keep[u]) return true;
+    return false;
+  };
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      if (keep[t] || (pass == 0 && !sharesKeptEdge(t))) continue;
+      for (const std::int32_t v : triangles[t])
+        if (uses[static_cast<std::size_t>(v)] == 0) {
+          keep[t] = 1;
+          for (const std::int32_t w : triangles[t]) ++uses[static_cast<std::size_t>(w)];
+          break;
+        }
+    }
   return keep;
 }
 

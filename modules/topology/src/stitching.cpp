@@ -7,6 +7,7 @@
 #include <limits>
 #include <functional>
 #include <map>
+#include <set>
 #include <tuple>
 #include <stdexcept>
 #include <string>
@@ -297,7 +298,13 @@ class StripTiler {
 /// Closes one boundary loop by ear clipping: the shortest new diagonal first, never an edge that
 /// exists already. Returns the triangles added (none if the loop cannot be closed that way).
 std::vector<Triangle> clipEars(const std::vector<Eigen::Vector3d>& vertices, std::vector<std::int32_t> loop,
-                               EdgeTable& edges) {
+                               EdgeTable& edges, const std::set<Triangle>& existing) {
+  // A loop of three edges around a lone triangle would get that triangle's twin, turned round:
+  // a closed "pillow" of no volume. No ear may repeat an existing triangle's corners.
+  auto repeats = [&existing](Triangle t) {
+    std::sort(t.begin(), t.end());
+    return existing.count(t) != 0;
+  };
   std::vector<Triangle> added;
   // Only a closed loop of boundary edges (each in one triangle) can be filled without giving an
   // edge a third triangle; an open chain (orientation inconsistent around it) is left alone.
@@ -320,13 +327,14 @@ std::vector<Triangle> clipEars(const std::vector<Eigen::Vector3d>& vertices, std
     if (best == n) return {};
     const std::int32_t prev = loop[(best + n - 1) % n], next = loop[(best + 1) % n];
     const Triangle t{next, loop[best], prev};
+    if (repeats(t)) return {};
     local.add(t);
     added.push_back(t);
     loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(best));
   }
   if (loop.size() == 3) {
     const Triangle t{loop[2], loop[1], loop[0]};
-    if (loop[0] == loop[1] || loop[1] == loop[2] || loop[0] == loop[2]) return {};
+    if (loop[0] == loop[1] || loop[1] == loop[2] || loop[0] == loop[2] || repeats(t)) return {};
     for (int k = 0; k < 3; ++k)
       if (local.count(t[k], t[(k + 1) % 3]) != 1) return {};
     local.add(t);
@@ -736,6 +744,11 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
   //    loops follow the oriented boundary, so the new triangles agree with their neighbours (and
   //    an ear shares an edge with its neighbours at each of its corners: it never pinches).
   auto closeGaps = [&]() {
+    std::set<Triangle> existing;  // corner sets, sorted
+    for (Triangle t : result.triangles) {
+      std::sort(t.begin(), t.end());
+      existing.insert(t);
+    }
     for (const auto& loop : boundaryLoops(result.triangles)) {
       if (loop.size() < 3 || loop.size() > static_cast<std::size_t>(options.max_hole_edges)) continue;
       {
@@ -765,7 +778,11 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
       // A loop through a vertex twice (two gaps touching there) is closed as its simple parts.
       for (const auto& part : simpleLoops(loop)) {
         if (part.size() < 3) continue;
-        const auto added = clipEars(vertices, part, edges);
+        const auto added = clipEars(vertices, part, edges, existing);
+        for (Triangle t : added) {
+          std::sort(t.begin(), t.end());
+          existing.insert(t);
+        }
         result.hole_triangles += added.size();
         result.triangles.insert(result.triangles.end(), added.begin(), added.end());
       }
