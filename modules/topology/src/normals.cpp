@@ -148,8 +148,10 @@ void orientNormals(const std::vector<Eigen::Vector3d>& points, std::vector<Eigen
   std::vector<char> done(n, 0);
   // Prim's algorithm on weights |n_i . n_j| (largest first): the sign crosses the most reliable
   // edges, so it goes round sharp edges and thin parts last.
-  std::priority_queue<std::tuple<double, std::int64_t, std::int32_t, std::int32_t>> heap;  // (|dot|, -order, to, from)
-  std::int64_t order = 0;
+  // An edge is queued only when it beats the best edge queued so far to its vertex (Prim with
+  // lazy keys): a few entries per point, not one per edge (24M edges for 1M points).
+  std::priority_queue<std::tuple<double, std::int32_t, std::int32_t>> heap;  // (|dot|, to, from)
+  std::vector<double> queued(n, -1.0);
   for (const std::size_t seed : seeds) {
     if (done[seed] || normals[seed].squaredNorm() == 0.0) continue;
     if (normals[seed].dot(points[seed] - centre) < 0.0) normals[seed] = -normals[seed];
@@ -158,13 +160,15 @@ void orientNormals(const std::vector<Eigen::Vector3d>& points, std::vector<Eigen
       for (std::size_t a = degree[from]; a < degree[from + 1]; ++a) {
         const auto to = static_cast<std::size_t>(adjacent[a]);
         if (done[to] || normals[to].squaredNorm() == 0.0) continue;
-        heap.push({std::abs(normals[from].dot(normals[to])), -(order++), static_cast<std::int32_t>(to),
-                   static_cast<std::int32_t>(from)});
+        const double weight = std::abs(normals[from].dot(normals[to]));
+        if (!(weight > queued[to])) continue;
+        queued[to] = weight;
+        heap.push({weight, static_cast<std::int32_t>(to), static_cast<std::int32_t>(from)});
       }
     };
     push(seed);
     while (!heap.empty()) {
-      const auto [weight, stamp, to, from] = heap.top();
+      const auto [weight, to, from] = heap.top();
       heap.pop();
       const auto t = static_cast<std::size_t>(to);
       if (done[t]) continue;
