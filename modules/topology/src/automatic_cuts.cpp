@@ -28,27 +28,6 @@ Eigen::Vector3d centroidOf(const std::vector<Eigen::Vector3d>& points, const std
   return indices.empty() ? c : c / static_cast<double>(indices.size());
 }
 
-/// Principal axes (columns, largest variance first).
-Eigen::Matrix3d principalAxes(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices) {
-  const Eigen::Vector3d c = centroidOf(points, indices);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const std::size_t i : indices) {
-    const Eigen::Vector3d d = points[i] - c;
-    cov += d * d.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  Eigen::Matrix3d axes;
-  for (int k = 0; k < 3; ++k) {
-    Eigen::Vector3d a = eig.eigenvectors().col(2 - k);
-    // Deterministic sign: largest component positive.
-    int big = 0;
-    for (int j = 1; j < 3; ++j)
-      if (std::abs(a[j]) > std::abs(a[big])) big = j;
-    if (a[big] < 0) a = -a;
-    axes.col(k) = a;
-  }
-  return axes;
-}
 
 annealing::SubDomain project(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices,
                              std::size_t count, const Eigen::Vector3d& n, const Eigen::Vector3d& origin) {
@@ -108,6 +87,27 @@ double overhangShare(const annealing::SubDomain& d) {
 }
 
 }  // namespace
+
+Eigen::Matrix3d principalAxes(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices) {
+  const Eigen::Vector3d c = centroidOf(points, indices);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const std::size_t i : indices) {
+    const Eigen::Vector3d d = points[i] - c;
+    cov += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  Eigen::Matrix3d axes;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Vector3d a = eig.eigenvectors().col(2 - k);
+    // Deterministic sign: largest component positive.
+    int big = 0;
+    for (int j = 1; j < 3; ++j)
+      if (std::abs(a[j]) > std::abs(a[big])) big = j;
+    if (a[big] < 0) a = -a;
+    axes.col(k) = a;
+  }
+  return axes;
+}
 
 bool isHeightFieldAlong(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices,
                         const Eigen::Vector3d& normal, const AutoCutOptions& options) {

@@ -176,18 +176,8 @@ class Front {
           if (!loop_of_.emplace(directed(a, b), next_label).second) break;
           const auto it = out_.find(b);
           if (it == out_.end()) break;
-          std::int32_t q = *it->second.begin();
-          if (it->second.size() > 1) {
-            const Eigen::Vector3d n = tangentNormal(b);
-            double least = 4.0 * M_PI;
-            for (const std::int32_t c : it->second) {
-              const double t = c == a ? 2.0 * M_PI : turn(n, b, a, c);
-              if (t < least) {
-                least = t;
-                q = c;
-              }
-            }
-          }
+          const std::int32_t q =
+              it->second.size() > 1 ? firstTurn(tangentNormal(b), b, a, it->second, false).first : *it->second.begin();
           a = b;
           b = q;
         }
@@ -243,6 +233,23 @@ class Front {
     const double angle = std::atan2(n.dot(pa.cross(pb)), pa.dot(pb));
     return angle < 0.0 ? angle + 2.0 * M_PI : angle;
   }
+  /// Among `candidates` (neighbours of x), the one reached first turning counter-clockwise from
+  /// x -> from (to_from = false), or the one from which x -> from is reached first (to_from =
+  /// true); a candidate equal to `from` counts as a full turn. (-1, 4 pi) if there is none.
+  std::pair<std::int32_t, double> firstTurn(const Eigen::Vector3d& n, std::int32_t x, std::int32_t from,
+                                            const std::set<std::int32_t>& candidates, bool to_from) const {
+    std::int32_t best = -1;
+    double least = 4.0 * M_PI;
+    for (const std::int32_t c : candidates) {
+      const double t = c == from ? 2.0 * M_PI : to_from ? turn(n, x, c, from) : turn(n, x, from, c);
+      if (t < least) {
+        least = t;
+        best = c;
+      }
+    }
+    return {best, least};
+  }
+
   /// Whether the new triangle's corner at front vertex x, spanning counter-clockwise from x -> s
   /// to x -> e, lies in an open sector of x: between an incoming boundary edge p -> x and the
   /// outgoing one x -> q that follows it counter-clockwise (the existing triangles at x fill
@@ -256,15 +263,7 @@ class Front {
     constexpr double kTight = 1e-9;
     for (const std::int32_t q : out->second) {
       // The sector ending at q starts at the incoming edge closest clockwise from q.
-      std::int32_t start = -1;
-      double sweep = 4.0 * M_PI;
-      for (const std::int32_t p : in->second) {
-        const double a = p == q ? 2.0 * M_PI : turn(n, x, p, q);
-        if (a < sweep) {
-          sweep = a;
-          start = p;
-        }
-      }
+      const auto [start, sweep] = firstTurn(n, x, q, in->second, true);
       if (start < 0) continue;
       const double to_s = s == start ? 0.0 : turn(n, x, start, s);
       const double to_e = e == q ? sweep : turn(n, x, start, e);

@@ -16,24 +16,15 @@ namespace olsa::topology {
 
 namespace {
 
-/// The six directions +-e1, +-e2, +-e3 of the cloud's principal frame (largest variance first,
-/// signs deterministic: largest component positive).
+/// The six directions +-e1, +-e2, +-e3 of the cloud's principal frame.
 std::array<Eigen::Vector3d, 6> principalDirections(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const auto& p : points) c += p;
-  c /= static_cast<double>(points.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) cov += (p - c) * (p - c).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  std::vector<std::size_t> all(points.size());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  const Eigen::Matrix3d axes = principalAxes(points, all);
   std::array<Eigen::Vector3d, 6> dirs;
   for (int k = 0; k < 3; ++k) {
-    Eigen::Vector3d a = eig.eigenvectors().col(2 - k);
-    int big = 0;
-    for (int j = 1; j < 3; ++j)
-      if (std::abs(a[j]) > std::abs(a[big])) big = j;
-    if (a[big] < 0) a = -a;
-    dirs[2 * k] = a;
-    dirs[2 * k + 1] = -a;
+    dirs[static_cast<std::size_t>(2 * k)] = axes.col(k);
+    dirs[static_cast<std::size_t>(2 * k + 1)] = -axes.col(k);
   }
   return dirs;
 }

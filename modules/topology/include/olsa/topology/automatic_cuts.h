@@ -62,6 +62,10 @@ AutoCutResult chooseCuts(const std::vector<Eigen::Vector3d>& points, const AutoC
 bool isHeightFieldAlong(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices,
                         const Eigen::Vector3d& normal, const AutoCutOptions& options);
 
+/// Principal axes of the points with these indices (columns, largest variance first; signs
+/// deterministic: largest component positive).
+Eigen::Matrix3d principalAxes(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices);
+
 /// checkHeightField's folded share of the points with these indices projected along `normal`
 /// (least-squares plane if zero); 1 for fewer than 3 points.
 double foldedShareAlong(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices,
