@@ -67,6 +67,27 @@ TEST(NearestNeighbours, MatchBruteForce) {
   }
 }
 
+TEST(NearestNeighbours, LargeCloudsOnSeveralThreadsMatchBruteForce) {
+  // 30,000 points are searched on several threads (from 20,000 on): sampled rows against brute force.
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 30000; ++i) points.push_back({u(rng), u(rng), 0.05 * u(rng)});
+  const int k = 6;
+  const auto rows = olsa::topology::nearestNeighbours(points, k);
+  for (std::size_t i = 0; i < points.size(); i += 149) {
+    std::vector<double> d;
+    for (std::size_t j = 0; j < points.size(); ++j)
+      if (j != i) d.push_back((points[j] - points[i]).squaredNorm());
+    std::partial_sort(d.begin(), d.begin() + k, d.end());
+    for (int m = 0; m < k; ++m) {
+      const std::int32_t j = rows[i * k + m];
+      ASSERT_GE(j, 0);
+      EXPECT_DOUBLE_EQ((points[j] - points[i]).squaredNorm(), d[static_cast<std::size_t>(m)]) << i << " " << m;
+    }
+  }
+}
+
 TEST(NearestNeighbours, FewerPointsThanKFillWithMinusOne) {
   const std::vector<Eigen::Vector3d> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   const auto rows = olsa::topology::nearestNeighbours(points, 4);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <queue>
+#include <thread>
 #include <tuple>
 #include <unordered_map>
 
@@ -40,30 +41,40 @@ std::vector<std::int32_t> nearestNeighbours(const std::vector<Eigen::Vector3d>& 
   for (std::size_t i = 0; i < n; ++i) grid[key(cellOf(points[i]))].push_back(i);
 
   const std::size_t want = std::min(width, n - 1);
-  std::vector<std::pair<double, std::size_t>> candidates;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3i c = cellOf(points[i]);
-    // Grow the searched cube until it holds k neighbours within its inner radius.
-    for (int r = 1; r < 64; ++r) {
-      candidates.clear();
-      for (int a = -r; a <= r; ++a)
-        for (int b = -r; b <= r; ++b)
-          for (int d = -r; d <= r; ++d) {
-            const auto it = grid.find(key(c + Eigen::Vector3i(a, b, d)));
-            if (it == grid.end()) continue;
-            for (const std::size_t j : it->second)
-              if (j != i) candidates.push_back({(points[j] - points[i]).squaredNorm(), j});
-          }
-      if (candidates.size() < want) continue;
-      std::nth_element(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(want - 1), candidates.end());
-      const double radius = static_cast<double>(r) * cell;
-      if (candidates[want - 1].first > radius * radius && r < 63) continue;
-      break;
+  // Each point's row depends on nothing but the points: contiguous ranges on several threads
+  // give the same rows as one.
+  auto search = [&](std::size_t begin, std::size_t end) {
+    std::vector<std::pair<double, std::size_t>> candidates;
+    for (std::size_t i = begin; i < end; ++i) {
+      const Eigen::Vector3i c = cellOf(points[i]);
+      // Grow the searched cube until it holds k neighbours within its inner radius.
+      for (int r = 1; r < 64; ++r) {
+        candidates.clear();
+        for (int a = -r; a <= r; ++a)
+          for (int b = -r; b <= r; ++b)
+            for (int d = -r; d <= r; ++d) {
+              const auto it = grid.find(key(c + Eigen::Vector3i(a, b, d)));
+              if (it == grid.end()) continue;
+              for (const std::size_t j : it->second)
+                if (j != i) candidates.push_back({(points[j] - points[i]).squaredNorm(), j});
+            }
+        if (candidates.size() < want) continue;
+        std::nth_element(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(want - 1), candidates.end());
+        const double radius = static_cast<double>(r) * cell;
+        if (candidates[want - 1].first > radius * radius && r < 63) continue;
+        break;
+      }
+      const std::size_t take = std::min(want, candidates.size());
+      std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(take), candidates.end());
+      for (std::size_t m = 0; m < take; ++m) rows[i * width + m] = static_cast<std::int32_t>(candidates[m].second);
     }
-    const std::size_t take = std::min(want, candidates.size());
-    std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(take), candidates.end());
-    for (std::size_t m = 0; m < take; ++m) rows[i * width + m] = static_cast<std::int32_t>(candidates[m].second);
-  }
+  };
+  const std::size_t threads =
+      n < 20000 ? 1 : std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 16);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(search, n * t / threads, n * (t + 1) / threads);
+  search(0, n / threads);
+  for (auto& worker : pool) worker.join();
   return rows;
 }
 
