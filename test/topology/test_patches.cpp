@@ -45,21 +45,17 @@ Eigen::Vector3d torusNormal(const Eigen::Vector3d& p, double R) {
   return (p - centre).normalized();
 }
 
-TEST(NearestNeighbours, MatchBruteForce) {
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<Eigen::Vector3d> points;
-  for (int i = 0; i < 500; ++i) points.push_back({u(rng), u(rng), 0.1 * u(rng)});
-  const int k = 8;
+/// Rows i = 0, stride, 2 stride, ... of nearestNeighbours(points, k) against brute force.
+void expectNearestMatchBruteForce(const std::vector<Eigen::Vector3d>& points, int k, std::size_t stride) {
   const auto rows = olsa::topology::nearestNeighbours(points, k);
-  ASSERT_EQ(rows.size(), points.size() * k);
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  ASSERT_EQ(rows.size(), points.size() * static_cast<std::size_t>(k));
+  for (std::size_t i = 0; i < points.size(); i += stride) {
     std::vector<double> d;
     for (std::size_t j = 0; j < points.size(); ++j)
       if (j != i) d.push_back((points[j] - points[i]).squaredNorm());
-    std::sort(d.begin(), d.end());
+    std::partial_sort(d.begin(), d.begin() + k, d.end());
     for (int m = 0; m < k; ++m) {
-      const std::int32_t j = rows[i * k + m];
+      const std::int32_t j = rows[i * static_cast<std::size_t>(k) + static_cast<std::size_t>(m)];
       ASSERT_GE(j, 0);
       EXPECT_NE(static_cast<std::size_t>(j), i);
       EXPECT_DOUBLE_EQ((points[j] - points[i]).squaredNorm(), d[static_cast<std::size_t>(m)]) << i << " " << m;
@@ -67,25 +63,19 @@ TEST(NearestNeighbours, MatchBruteForce) {
   }
 }
 
-TEST(NearestNeighbours, LargeCloudsOnSeveralThreadsMatchBruteForce) {
-  // 30,000 points are searched on several threads (from 20,000 on): sampled rows against brute force.
-  std::mt19937_64 rng(9);
+std::vector<Eigen::Vector3d> randomSlab(int n, double thickness, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<Eigen::Vector3d> points;
-  for (int i = 0; i < 30000; ++i) points.push_back({u(rng), u(rng), 0.05 * u(rng)});
-  const int k = 6;
-  const auto rows = olsa::topology::nearestNeighbours(points, k);
-  for (std::size_t i = 0; i < points.size(); i += 149) {
-    std::vector<double> d;
-    for (std::size_t j = 0; j < points.size(); ++j)
-      if (j != i) d.push_back((points[j] - points[i]).squaredNorm());
-    std::partial_sort(d.begin(), d.begin() + k, d.end());
-    for (int m = 0; m < k; ++m) {
-      const std::int32_t j = rows[i * k + m];
-      ASSERT_GE(j, 0);
-      EXPECT_DOUBLE_EQ((points[j] - points[i]).squaredNorm(), d[static_cast<std::size_t>(m)]) << i << " " << m;
-    }
-  }
+  for (int i = 0; i < n; ++i) points.push_back({u(rng), u(rng), thickness * u(rng)});
+  return points;
+}
+
+TEST(NearestNeighbours, MatchBruteForce) { expectNearestMatchBruteForce(randomSlab(500, 0.1, 3), 8, 1); }
+
+TEST(NearestNeighbours, LargeCloudsOnSeveralThreadsMatchBruteForce) {
+  // 30,000 points are searched on several threads (from 20,000 on): sampled rows against brute force.
+  expectNearestMatchBruteForce(randomSlab(30000, 0.05, 9), 6, 149);
 }
 
 TEST(NearestNeighbours, FewerPointsThanKFillWithMinusOne) {

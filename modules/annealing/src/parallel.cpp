@@ -1,5 +1,4 @@
 #include <olsa/annealing/parallel.h>
-#include "flat_hull.h"
 #include <olsa/triangulation/triangulation.h>
 
 #include <algorithm>
@@ -35,9 +34,6 @@ std::vector<std::int32_t> splitBudget(const std::vector<SubDomain>& domains, std
     std::size_t distinct = 0;
     const auto hull = triangulation::strictConvexHull(domains[i].sites, &distinct);
     if (hull.empty()) throw std::invalid_argument("olsa: sub-domain " + std::to_string(i) + " has fewer than 3 non-collinear sites");
-    if (detail::isFlatHull(domains[i].sites, hull))
-      throw std::invalid_argument("olsa: sub-domain " + std::to_string(i) +
-                                  ": its sites are collinear up to rounding (its points span a line, not a surface)");
     budget[i] = static_cast<std::int32_t>(hull.size());
     cap[i] = static_cast<std::int32_t>(std::min<std::size_t>(distinct, std::numeric_limits<std::int32_t>::max()));
     corners += budget[i];

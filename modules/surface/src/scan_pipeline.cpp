@@ -191,8 +191,9 @@ struct Prepared {
   std::vector<HeightFieldProblem> problems;
   std::vector<annealing::SubDomain> domains;
   bool patches = false;  ///< the sub-domains are surface patches (CutMode::Patches)
-  std::vector<Eigen::Vector3d> local;  ///< the finite points, minus `pivot`
-  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
+  bool trim = false, front_fill = false;  ///< what assemble() does (ScanOptions::trim, front_fill)
+  std::vector<double> spacings;           ///< with trim: each sub-domain's median site spacing
+  std::shared_ptr<const CloudIndex> cloud;  ///< with front_fill: the cloud, for its surface test
 };
 
 Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
@@ -327,9 +328,15 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
     problems.push_back(std::move(problem));
     out.shells.push_back(summary);
   }
+  // What every assemble() (one per level of a hierarchy) needs of the points, made once.
+  prepared.trim = options.trim == ScanOptions::Trim::Always || (options.trim == ScanOptions::Trim::Default && prepared.patches);
+  prepared.front_fill = options.front_fill == ScanOptions::FrontFill::Always ||
+                        (options.front_fill == ScanOptions::FrontFill::Default && prepared.patches);
+  if (prepared.trim)
+    for (const auto& d : domains) prepared.spacings.push_back(topology::medianSpacing(d.sites));
+  if (prepared.front_fill && domains.size() > 1 && !options.stitch.front.on_surface)
+    prepared.cloud = std::make_shared<const CloudIndex>(local, pivot);
   out.seconds_cutting = secondsSince(start);
-  prepared.local = std::move(local);
-  prepared.pivot = pivot;
   return prepared;
 }
 
@@ -341,11 +348,10 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
   const auto& domains = prepared.domains;
   auto start = std::chrono::steady_clock::now();
   // 4. Trim the webbing of every shell.
-  const bool trim = options.trim == ScanOptions::Trim::Always || (options.trim == ScanOptions::Trim::Default && prepared.patches);
-  if (trim)
+  if (prepared.trim)
     for (std::size_t s = 0; s < results.size(); ++s) {
       auto& r = results[s];
-      const double spacing = topology::medianSpacing(domains[s].sites);
+      const double spacing = prepared.spacings[s];
       const std::vector<char> keep = topology::keepSupportedTriangles(r.sites, r.triangles, domains[s].sites, spacing,
                                                                       options.trim_options);
       std::size_t kept = 0;
@@ -381,16 +387,11 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
     topology::StitchOptions stitch = options.stitch;
     // Patches face their points' oriented normals: the orientation is known, not voted.
     stitch.keep_orientation = stitch.keep_orientation || out.open_sheet || prepared.patches;
-    stitch.front_fill = options.front_fill == ScanOptions::FrontFill::Always ||
-                        (options.front_fill == ScanOptions::FrontFill::Default && prepared.patches);
-    std::unique_ptr<CloudIndex> cloud_index;
-    if (stitch.front_fill && !stitch.front.on_surface) {
-      cloud_index = std::make_unique<CloudIndex>(prepared.local, prepared.pivot);
-      const CloudIndex* index_ptr = cloud_index.get();
-      stitch.front.on_surface = [index_ptr](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-        return index_ptr->onSurface(a, b, c);
+    stitch.front_fill = prepared.front_fill;
+    if (const CloudIndex* cloud = prepared.cloud.get())
+      stitch.front.on_surface = [cloud](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+        return cloud->onSurface(a, b, c);
       };
-    }
     out.stitch = topology::stitchShells(
         out.vertices, shells, [&index](std::int32_t v, std::int32_t s) { return index.nearest(v, s); }, stitch);
     out.triangles = std::move(out.stitch.triangles);

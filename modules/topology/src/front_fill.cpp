@@ -1,5 +1,7 @@
 #include <olsa/topology/front_fill.h>
 
+#include "edge_key.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -19,10 +21,8 @@ namespace {
 
 constexpr double kNever = std::numeric_limits<double>::infinity();
 
-std::uint64_t directed(std::int32_t a, std::int32_t b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
-std::uint64_t undirected(std::int32_t a, std::int32_t b) { return a < b ? directed(a, b) : directed(b, a); }
+constexpr auto directed = detail::directedKey;
+constexpr auto undirected = detail::edgeKey;
 
 /// The mesh as the front sees it: which triangle holds each directed edge, how many triangles
 /// each edge has, the boundary edges (directed as in their triangle) and a grid over the
@@ -53,10 +53,10 @@ class Front {
 
   std::size_t fill() {
     // (cost, u, v, w, and the versions of u, v, w when it was costed). An entry is taken as it
-    // was costed while none of its corners has changed (its cost depends on nothing else); else
-    // its edge is costed again. Versions, not a second evaluation compared with the first: the
-    // same floating-point expression may round differently where the compiler inlined it.
-    // One live entry per edge: pushing an edge again supersedes its older entries.
+    // was costed while none of its corners has changed (its cost depends on them only, apart from
+    // the handle test, which is repeated); else its edge is costed again. Comparing versions is
+    // cheaper than costing it twice. One live entry per edge: pushing an edge again supersedes
+    // its older entries.
     using Entry = std::tuple<double, std::int32_t, std::int32_t, std::int32_t, std::uint64_t, std::uint64_t>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
     std::unordered_map<std::uint64_t, std::uint64_t> live;  // directed edge -> id of its entry

@@ -152,18 +152,18 @@ PatchResult choosePatches(const std::vector<Eigen::Vector3d>& points, const std:
       options.min_points > 0 ? options.min_points
                              : std::max<std::size_t>(30, static_cast<std::size_t>(options.min_share * static_cast<double>(n)));
   for (int round = 0; round < 64; ++round) {
-    std::map<std::size_t, std::size_t> size;  // root -> points
-    for (std::size_t i = 0; i < n; ++i) ++size[parts.find(i)];
+    std::map<std::size_t, std::vector<std::size_t>> members;  // root -> its points
+    for (std::size_t i = 0; i < n; ++i) members[parts.find(i)].push_back(i);
     std::vector<std::pair<std::size_t, std::size_t>> small;  // (size, root)
-    for (const auto& [root, count] : size)
-      if (count < min_points) small.push_back({count, root});
-    if (small.empty() || size.size() == 1) break;
+    for (const auto& [root, list] : members)
+      if (list.size() < min_points) small.push_back({list.size(), root});
+    if (small.empty() || members.size() == 1) break;
     std::sort(small.begin(), small.end());
     // Edges from each small part to the others.
     std::map<std::size_t, std::map<std::size_t, std::size_t>> touching;
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t ri = parts.find(i);
-      if (size[ri] >= min_points) continue;
+      if (members[ri].size() >= min_points) continue;
       for (std::size_t a = graph.offsets[i]; a < graph.offsets[i + 1]; ++a) {
         const std::size_t rj = parts.find(static_cast<std::size_t>(graph.adjacent[a]));
         if (rj != ri) ++touching[ri][rj];
@@ -172,8 +172,6 @@ PatchResult choosePatches(const std::vector<Eigen::Vector3d>& points, const std:
     bool merged = false;
     std::map<std::size_t, std::size_t> into;  // small root -> the root it joins
     std::vector<char> changed_root(n, 0);
-    std::map<std::size_t, std::vector<std::size_t>> members;
-    for (std::size_t i = 0; i < n; ++i) members[parts.find(i)].push_back(i);
     for (const auto& [count, root] : small) {
       if (changed_root[root]) continue;  // this round's merges changed its neighbours: next round
       const auto it = touching.find(root);
@@ -194,10 +192,6 @@ PatchResult choosePatches(const std::vector<Eigen::Vector3d>& points, const std:
         break;
       }
     }
-    std::vector<std::pair<std::size_t, int>> relabel;  // (point, label of the part it joins)
-    for (std::size_t i = 0; i < n; ++i)
-      if (const auto it = into.find(parts.find(i)); it != into.end()) relabel.push_back({i, label[it->second]});
-    for (const auto& [i, l] : relabel) label[i] = l;
     for (const auto& [root, best] : into) parts.join(root, best);
     if (!merged) break;
   }

@@ -1,5 +1,7 @@
 #include <olsa/topology/shell_trimming.h>
 
+#include "edge_key.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -129,8 +131,8 @@ std::vector<char> keepSupportedTriangles(const std::vector<geometry::Point2>& ve
   if (!(spacing > 0.0) || points.empty()) return keep;
   const double min_area = options.min_area * spacing * spacing;
   const double cell = 2.0 * spacing;
-  const PointGrid grid(points, cell);
   const bool by_coverage = options.min_coverage > 0.0;
+  const PointGrid grid(by_coverage ? std::vector<geometry::Point2>{} : points, cell);  // the older rule's
   const Footprint footprint = by_coverage ? Footprint(points, spacing) : Footprint({}, spacing);
   // Candidates: large triangles without a point, or (by_coverage) mostly off the data.
   std::vector<char> empty(triangles.size(), 0);
@@ -163,10 +165,7 @@ std::vector<char> keepSupportedTriangles(const std::vector<geometry::Point2>& ve
   // Peel from the outer boundary inwards: an empty candidate goes once one of its edges is on
   // the boundary of what is kept. Enclosed empty triangles stay (no holes inside a shell).
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> users;
-  auto edgeKey = [](std::int32_t a, std::int32_t b) {
-    if (a > b) std::swap(a, b);
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-  };
+  using detail::edgeKey;
   for (std::size_t t = 0; t < triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(t);
   auto onBoundary = [&](std::size_t t) {

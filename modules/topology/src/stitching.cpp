@@ -1,5 +1,7 @@
 #include <olsa/topology/stitching.h>
 
+#include "edge_key.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -18,13 +20,8 @@ namespace olsa::topology {
 
 namespace {
 
-std::uint64_t edgeKey(std::int32_t a, std::int32_t b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
-std::uint64_t directedKey(std::int32_t a, std::int32_t b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
+using detail::directedKey;
+using detail::edgeKey;
 
 using EdgeUsers = std::unordered_map<std::uint64_t, std::vector<std::int32_t>>;
 
