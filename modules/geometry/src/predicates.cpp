@@ -140,9 +140,19 @@ inline bool zeroOrInRange(double x, double lo, double hi) {
   return x == 0.0 || (m >= lo && m <= hi);
 }
 
-// True when x is exactly a float (at most 24 significant bits, |x| < 2^128): the product of two
-// such doubles is exact in double (48 bits, far from underflow and overflow), no fma needed.
-inline bool fitsFloat(double x) { return static_cast<double>(static_cast<float>(x)) == x; }
+// True when x is zero or a normal float (at most 24 significant bits, 2^-126 <= |x| < 2^128):
+// the product of two such doubles is exact in double (48 bits, far from underflow and overflow),
+// no fma needed. Read off the bits, not as double(float(x)) == x: GCC 12's SLP vectorizer was
+// seen to drop such a round trip at -O2 (the stored value kept all 53 bits), and a test that the
+// optimizer may fold to "true" would make the products below inexact.
+inline bool fitsFloat(double x) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &x, sizeof bits);
+  const auto biased_exponent = static_cast<int>((bits >> 52) & 0x7FF);
+  if (biased_exponent == 0) return (bits << 1) == 0;  // +-0 fits; double subnormals do not
+  if (biased_exponent < 1023 - 126 || biased_exponent > 1023 + 127) return false;
+  return (bits & ((std::uint64_t{1} << 29) - 1)) == 0;  // the 29 low mantissa bits a float lacks
+}
 
 // The expansion x + y (|y| <= ulp(x)/2, as produced by two_sum / two_product), zero-eliminated.
 inline int pairExpansion(double x, double y, double* h) {
