@@ -70,6 +70,17 @@ const char* initName(olsa::annealing::InitMode m) {
   return "?";
 }
 
+const char* splitName(olsa::surface::CutMode m) {
+  switch (m) {
+    case olsa::surface::CutMode::None: return "one field";
+    case olsa::surface::CutMode::Given: return "given cuts";
+    case olsa::surface::CutMode::Automatic: return "halfspaces";
+    case olsa::surface::CutMode::Patches: return "patches";
+    case olsa::surface::CutMode::Best: return "auto";
+  }
+  return "?";
+}
+
 const char* heightsName(olsa::annealing::HeightMode m) {
   return m == olsa::annealing::HeightMode::Data ? "data" : "lsq";
 }
@@ -213,7 +224,7 @@ bool readSettings(const Options& options, Settings& s, std::string& error) {
   }
   if (options.has("-cuts")) {
     s.cuts = options.valueOf("-cuts");
-    if (s.cuts.empty() || s.cuts.front() == '-') return bad("-cuts", "needs auto, patches or a cut file");
+    if (s.cuts.empty() || s.cuts.front() == '-') return bad("-cuts", "needs auto, halfspaces, patches or a cut file");
     for (const char* other : {"-plane", "-viewpoint", "-svg", "-plot"})
       if (options.has(other)) {
         error = std::string("-cuts cannot be combined with ") + other + " (yet)";
@@ -231,8 +242,8 @@ bool readSettings(const Options& options, Settings& s, std::string& error) {
     }
   }
   s.estimate_normals = options.has("-estimate_normals");
-  if (s.estimate_normals && s.cuts != "patches") {
-    error = "-estimate_normals is for -cuts patches";
+  if (s.estimate_normals && s.cuts != "patches" && s.cuts != "auto") {
+    error = "-estimate_normals is for -cuts patches or auto";
     return false;
   }
   if (options.has("-trim")) {
@@ -313,7 +324,11 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, std:
   options.threads = s.threads;
   std::string cut_source = "auto";
   if (s.cuts == "auto") {
+    options.cut_mode = olsa::surface::CutMode::Best;
+    options.normals = std::move(normals);
+  } else if (s.cuts == "halfspaces") {
     options.cut_mode = olsa::surface::CutMode::Automatic;
+    cut_source = "halfspaces";
   } else if (s.cuts == "patches") {
     options.cut_mode = olsa::surface::CutMode::Patches;
     options.normals = std::move(normals);
@@ -338,9 +353,10 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, std:
   }
   if (!s.quiet) {
     print_highlight("Reconstructing ");
-    const char* kind = options.cut_mode == olsa::surface::CutMode::Automatic ? "automatic"
-                       : options.cut_mode == olsa::surface::CutMode::Patches ? "surface-patch"
-                                                                              : "the given";
+    const char* kind = options.cut_mode == olsa::surface::CutMode::Best        ? "automatic (half-space or surface-patch)"
+                       : options.cut_mode == olsa::surface::CutMode::Automatic ? "automatic half-space"
+                       : options.cut_mode == olsa::surface::CutMode::Patches   ? "surface-patch"
+                                                                                : "the given";
     if (s.max_error >= 0.0)
       print_info("each sub-domain of %s cuts with the fewest vertices whose %s vertical error is at most %g, seed %llu\n",
                  kind, s.max_error_norm == olsa::annealing::ErrorNorm::Rms ? "RMS" : "max", s.max_error,
@@ -369,8 +385,16 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, std:
   }
   const double reconstruct_ms = tt.toc();
   if (!s.quiet) {
+    for (const auto& trial : result.trials) {
+      print_highlight("Trying ");
+      if (trial.failed)
+        print_info("%s: refused (%s)\n", splitName(trial.mode), trial.message.c_str());
+      else
+        print_info("%s: %zu components, %zu boundary edges%s\n", splitName(trial.mode), trial.components,
+                   trial.boundary_edges, trial.kept ? " [kept]" : "");
+    }
     print_highlight("Cutting ");
-    if (options.cut_mode == olsa::surface::CutMode::Patches)
+    if (result.cut_mode == olsa::surface::CutMode::Patches)
       print_info("%zu surface patches from %s normals [done, ", result.shells.size(),
                  options.normals.empty() ? "estimated" : "the cloud's");
     else
@@ -452,6 +476,19 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, std:
       shells += (i ? ", " : "") + o.str();
     }
     shells += "]";
+    std::string trials = "[";
+    for (std::size_t i = 0; i < result.trials.size(); ++i) {
+      const auto& t = result.trials[i];
+      olsa::tools::JsonObject o;
+      o.add("split", splitName(t.mode))
+          .add("failed", t.failed)
+          .add("message", t.message)
+          .add("components", static_cast<std::uint64_t>(t.components))
+          .add("boundary_edges", static_cast<std::uint64_t>(t.boundary_edges))
+          .add("kept", t.kept);
+      trials += (i ? ", " : "") + o.str();
+    }
+    trials += "]";
     std::string cuts = "[";
     for (std::size_t i = 0; i < result.cuts.size(); ++i) {
       const auto& c = result.cuts[i];
@@ -483,6 +520,8 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, std:
         .add("height_prior", s.annealing.height_prior)
         .add("requested_iterations", s.annealing.iterations)  // per sub-domain; -1: automatic
         .add("cuts_source", cut_source)
+        .add("split", splitName(result.cut_mode))
+        .raw("split_trials", trials)
         .add("max_error", s.max_error)  // -1: off
         .add("max_error_norm", s.max_error_norm == olsa::annealing::ErrorNorm::Rms ? "rms" : "max")
         .add("budget", s.budget == olsa::annealing::BudgetRule::Points ? "points" : "area")
@@ -588,13 +627,15 @@ int main(int argc, char** argv) {
                 "project onto the plane a*x+b*y+c*z+d=0, the mesh faces (a,b,c) (default: least-squares plane)");
   options.flag("-viewpoint",
                "project along the .pcd VIEWPOINT orientation*(0,0,1), mesh facing the sensor (default: off)");
-  options.value("-cuts", "auto|patches|file",
-                "cut the cloud into height-field sub-domains with half-spaces, optimize each, stitch the shells into one "
-                "mesh: 'auto' chooses the cuts, a file gives one per line as 'a b c d' (a*x+b*y+c*z+d >= 0) or "
-                "'px py pz nx ny nz'; 'patches' splits it into connected patches facing one of six directions, "
-                "from the cloud's normals if it has them (default: none, one height field)");
+  options.value("-cuts", "auto|halfspaces|patches|file",
+                "cut the cloud into height-field sub-domains, optimize each, stitch the shells into one mesh: "
+                "'halfspaces' chooses half-space cuts; 'patches' splits it into connected patches facing one of six "
+                "directions, from the cloud's normals if it has them; 'auto' keeps one field if the cloud is one, "
+                "else runs both and keeps the model with fewer components, then fewer boundary edges (patches at a "
+                "tie; twice the time); a file gives one cut per line as 'a b c d' (a*x+b*y+c*z+d >= 0) or "
+                "'px py pz nx ny nz' (default: none, one height field)");
   options.flag("-estimate_normals",
-               "with -cuts patches: estimate the normals (PCA of 12 neighbours, oriented by propagation) even if the "
+               "with -cuts patches or auto: estimate the normals (PCA of 12 neighbours, oriented by propagation) even if the "
                "cloud has its own (default: use the cloud's)");
   options.value("-budget", "points|area",
                 "with -cuts: split -vertices over the sub-domains by point count or hull area (default points)");
@@ -706,7 +747,7 @@ int main(int argc, char** argv) {
     olsa::io::LoadReport load_report;
     double load_ms = 0.0;
     std::vector<Eigen::Vector3d> normals;  // surface patches start from the scan's own normals
-    const bool want_normals = s.cuts == "patches" && !s.estimate_normals;
+    const bool want_normals = (s.cuts == "patches" || s.cuts == "auto") && !s.estimate_normals;
     if (!olsa::tools::loadPointsVerbosely(s.input, points, load_report, s.quiet, load_ms, want_normals ? &normals : nullptr))
       return 1;
     if (!s.cuts.empty()) return runCutPipeline(s, points, std::move(normals), load_report, load_ms, total);

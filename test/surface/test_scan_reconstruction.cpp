@@ -315,6 +315,73 @@ TEST(ScanReconstruction, SurfacePatchesGiveAClosedSphereFacingOutwardEverywhere)
   EXPECT_LT(inward, 0.01 * area) << inward / area;
 }
 
+TEST(ScanReconstruction, BestSplitKeepsTheCleanerOfBothTrials) {
+  // CutMode::Best on a closed object: half-space cuts and surface patches both run, and the
+  // result is the trial with fewer components, then fewer boundary edges (patches at a tie).
+  const auto& points = spherePoints();
+  ScanReconstruction<pcl::PointXYZ> scan;
+  configure(scan, 600, 20000);
+  scan.setBestSplit(true);
+  EXPECT_EQ(scan.getCutMode(), CutMode::Best);
+  EXPECT_TRUE(scan.getBestSplit());
+  scan.setInputCloud(toCloud<pcl::PointXYZ>(points));
+  pcl::PolygonMesh mesh;
+  scan.reconstruct(mesh);
+  expectClosedOutwardMesh(scan, mesh, points, 600);
+  const auto& result = scan.getResult();
+  ASSERT_EQ(result.trials.size(), 2u);
+  EXPECT_EQ(result.trials[0].mode, CutMode::Automatic);
+  EXPECT_EQ(result.trials[1].mode, CutMode::Patches);
+  const auto& kept = result.trials[0].kept ? result.trials[0] : result.trials[1];
+  const auto& other = result.trials[0].kept ? result.trials[1] : result.trials[0];
+  EXPECT_NE(result.trials[0].kept, result.trials[1].kept);
+  EXPECT_FALSE(kept.failed);
+  EXPECT_EQ(result.cut_mode, kept.mode);
+  EXPECT_EQ(kept.components, result.stitch.components);
+  EXPECT_EQ(kept.boundary_edges, result.stitch.boundary_edges);
+  if (!other.failed) {
+    const auto k = std::make_pair(kept.components, kept.boundary_edges);
+    const auto o = std::make_pair(other.components, other.boundary_edges);
+    EXPECT_LE(k, o);
+    if (k == o) {
+      EXPECT_EQ(kept.mode, CutMode::Patches);
+    }
+  }
+  // The kept trial is exactly what that mode gives on its own.
+  ScanReconstruction<pcl::PointXYZ> alone;
+  configure(alone, 600, 20000);
+  if (kept.mode == CutMode::Patches) alone.setSurfacePatches(true);
+  else alone.setAutomaticCuts(true);
+  alone.setInputCloud(toCloud<pcl::PointXYZ>(points));
+  pcl::PolygonMesh alone_mesh;
+  alone.reconstruct(alone_mesh);
+  EXPECT_EQ(alone.getResult().vertices, result.vertices);
+  EXPECT_EQ(alone.getResult().triangles, result.triangles);
+  scan.setBestSplit(false);
+  EXPECT_EQ(scan.getCutMode(), CutMode::None);
+}
+
+TEST(ScanReconstruction, BestSplitLeavesAHeightFieldOneField) {
+  // A gentle terrain is one height field: the half-space cutting makes no cut, nothing else runs.
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j) points.emplace_back(i * 0.1, j * 0.1, 0.2 * std::sin(0.3 * i) * std::cos(0.2 * j));
+  ScanReconstruction<pcl::PointXYZ> scan;
+  configure(scan, 100, 5000);
+  scan.setBestSplit(true);
+  scan.setInputCloud(toCloud<pcl::PointXYZ>(points));
+  pcl::PolygonMesh mesh;
+  scan.reconstruct(mesh);
+  const auto& result = scan.getResult();
+  ASSERT_EQ(result.trials.size(), 1u);
+  EXPECT_TRUE(result.trials[0].kept);
+  EXPECT_EQ(result.cut_mode, CutMode::Automatic);
+  EXPECT_TRUE(result.cuts.empty());
+  EXPECT_EQ(result.shells.size(), 1u);
+  EXPECT_EQ(result.vertices.size(), 100u);
+  EXPECT_EQ(mesh.cloud.width * mesh.cloud.height, 100u);
+}
+
 TEST(ScanReconstruction, SurfacePatchesFollowTheInputNormals) {
   // pcl::PointNormal input: its normals decide which way the patches face. Inward normals give
   // shells that face the centre (the closed model is still turned outward as a whole).

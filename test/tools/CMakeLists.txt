@@ -68,10 +68,10 @@ if(TARGET olsa_reconstruct)
   # CUTS: a -cuts run (run_reconstruct.cmake checks the cut pipeline's report and the mesh with
   # check_mesh; CLOSED: a closed outward surface); MESSAGE: text the tool must print.
   function(olsa_reconstruct_case name mode output report)
-    cmake_parse_arguments(ARG "CUTS;CLOSED" "VERTICES;FLOAT64;MESSAGE;MIN_CUTS;MAX_CUTS;COMPONENTS;EULER;VOLUME_MIN;VOLUME_MAX"
+    cmake_parse_arguments(ARG "CUTS;CLOSED" "VERTICES;FLOAT64;MESSAGE;MIN_CUTS;MAX_CUTS;COMPONENTS;EULER;VOLUME_MIN;VOLUME_MAX;SPLIT;TRIALS"
       "ARGS" ${ARGN})
     set(extra "")
-    foreach(key IN ITEMS VERTICES FLOAT64 MESSAGE MIN_CUTS MAX_CUTS COMPONENTS EULER VOLUME_MIN VOLUME_MAX)
+    foreach(key IN ITEMS VERTICES FLOAT64 MESSAGE MIN_CUTS MAX_CUTS COMPONENTS EULER VOLUME_MIN VOLUME_MAX SPLIT TRIALS)
       if(DEFINED ARG_${key})
         list(APPEND extra "-D${key}=${ARG_${key}}")
       endif()
@@ -174,7 +174,7 @@ if(TARGET olsa_reconstruct)
     ARGS "${out}/collinear.xyz" "${r}/f_collinear.ply")
   olsa_reconstruct_case(line_in_3d_is_refused fail "${r}/f_line.ply" "${r}/f_line.json"
     MESSAGE "collinear up to rounding" ARGS "${out}/line3d.xyz" "${r}/f_line.ply" -vertices 50)
-  foreach(cuts auto patches)
+  foreach(cuts auto halfspaces patches)
     olsa_reconstruct_case(line_in_3d_is_refused_${cuts} fail "${r}/f_line_${cuts}.ply" "${r}/f_line_${cuts}.json"
       MESSAGE "collinear up to rounding" ARGS "${out}/line3d.xyz" "${r}/f_line_${cuts}.ply" -vertices 50 -cuts ${cuts})
   endforeach()
@@ -477,7 +477,7 @@ if(TARGET olsa_reconstruct)
     ARGS "${CMAKE_SOURCE_DIR}/share/bun045.ply" "${CMAKE_CURRENT_BINARY_DIR}/levels_v.ply" -levels 100,200 -vertices 300)
 endif()
 
-# --- olsa_reconstruct -cuts auto|file, -budget, -threads: cut, optimize each sub-domain, stitch -----
+# --- olsa_reconstruct -cuts auto|halfspaces|patches|file, -budget, -threads: cut, optimize, stitch ---
 # The sphere is closed: refused without -cuts (above), reconstructed with them. Each ok case checks
 # the cut pipeline's report (points, vertices, triangles, boundary_edges, non_manifold_edges,
 # components, cuts, shells) and the written mesh against it (check_mesh --stats / --closed).
@@ -495,14 +495,17 @@ if(TARGET olsa_reconstruct)
   file(WRITE "${c}/no_cuts.txt" "# no cut at all: the closed sphere stays one sub-domain\n\n")
   file(WRITE "${c}/cap_only.txt" "0 0 1 -0.5\n")  # the rest of the sphere folds
 
-  # -cuts auto on the closed sphere: exactly -vertices vertices, every report key, at least one cut.
-  olsa_reconstruct_case(cuts_auto_sphere ok "${c}/sphere_auto.ply" "${c}/sphere_auto.json" CUTS VERTICES 2000 MIN_CUTS 1
-    ARGS "${sphere}" "${c}/sphere_auto.ply" -cuts auto -vertices 2000 -iterations 100000 -threads 2)
-  # ... and the stitched result is one closed, outward surface enclosing the sphere's volume
-  # (4/3 pi = 4.19; overlapping shells would count twice).
+  # -cuts halfspaces on the closed sphere: exactly -vertices vertices, every report key, at least
+  # one cut, no split trials.
+  olsa_reconstruct_case(cuts_halfspaces_sphere ok "${c}/sphere_halfspaces.ply" "${c}/sphere_halfspaces.json" CUTS
+    VERTICES 2000 MIN_CUTS 1 SPLIT halfspaces TRIALS 0
+    ARGS "${sphere}" "${c}/sphere_halfspaces.ply" -cuts halfspaces -vertices 2000 -iterations 100000 -threads 2)
+  # -cuts auto runs both splits and keeps the cleaner model (checked against the other trial);
+  # the sphere's result is one closed, outward surface enclosing its volume (4/3 pi = 4.19;
+  # overlapping shells would count twice).
   olsa_reconstruct_case(cuts_auto_sphere_is_closed ok "${c}/sphere_auto_closed.ply" "${c}/sphere_auto_closed.json"
-    CUTS CLOSED COMPONENTS 1 VERTICES 600 VOLUME_MIN 3.9 VOLUME_MAX 4.3
-    ARGS "${sphere}" "${c}/sphere_auto_closed.ply" -cuts auto -vertices 600 -iterations 20000 -threads 2 -quiet)
+    CUTS CLOSED COMPONENTS 1 VERTICES 600 VOLUME_MIN 3.9 VOLUME_MAX 4.3 TRIALS 2 MESSAGE "Trying patches"
+    ARGS "${sphere}" "${c}/sphere_auto_closed.ply" -cuts auto -vertices 600 -iterations 20000 -threads 2)
   # A cut file: two hemispheres, closed after stitching; the same with CRLF and scaled planes.
   olsa_reconstruct_case(cuts_file_sphere ok "${c}/sphere_file.ply" "${c}/sphere_file.json"
     CUTS CLOSED COMPONENTS 1 VERTICES 600 MIN_CUTS 2 MAX_CUTS 2 VOLUME_MIN 3.9 VOLUME_MAX 4.3
@@ -530,6 +533,7 @@ if(TARGET olsa_reconstruct)
   # -cuts auto on an open range scan: no cut at all (it passes the single-scan fold limit), one
   # connected mesh, no non-manifold edge.
   olsa_reconstruct_case(cuts_auto_bunny_scan ok "${c}/bunny_auto.ply" "${c}/bunny_auto.json" CUTS COMPONENTS 1 VERTICES 300 MAX_CUTS 0
+    TRIALS 1
     ARGS "${share}/bun045.ply" "${c}/bunny_auto.ply" -cuts auto -vertices 300 -iterations 5000 -threads 2 -quiet)
   add_test(NAME tools.olsa_reconstruct.cuts_auto_bunny_scan_is_manifold
     COMMAND "${CMAKE_COMMAND}" "-DREPORT=${c}/bunny_auto.json" -DKEY=non_manifold_edges -DEXPECT_EQ=0
@@ -608,7 +612,7 @@ if(TARGET olsa_reconstruct)
   olsa_reconstruct_case(budget_unknown_is_refused fail "${c}/f_budget_bogus.ply" "${c}/f_budget_bogus.json"
     MESSAGE "-budget needs points or area"
     ARGS "${sphere}" "${c}/f_budget_bogus.ply" -cuts auto -budget bogus)
-  # -trim needs -cuts and off or a share in (0, 1]; -estimate_normals needs -cuts patches.
+  # -trim needs -cuts and off or a share in (0, 1]; -estimate_normals needs -cuts patches or auto.
   olsa_reconstruct_case(trim_without_cuts_is_refused fail "${c}/f_trim.ply" "${c}/f_trim.json"
     MESSAGE "give -cuts too"
     ARGS "${share}/bun0.pcd" "${c}/f_trim.ply" -trim 0.5)
@@ -618,8 +622,8 @@ if(TARGET olsa_reconstruct)
       ARGS "${sphere}" "${c}/f_trim_${value}.ply" -cuts auto -trim ${value})
   endforeach()
   olsa_reconstruct_case(estimate_normals_without_patches_is_refused fail "${c}/f_estimate.ply" "${c}/f_estimate.json"
-    MESSAGE "-estimate_normals is for -cuts patches"
-    ARGS "${sphere}" "${c}/f_estimate.ply" -cuts auto -estimate_normals)
+    MESSAGE "-estimate_normals is for -cuts patches or auto"
+    ARGS "${sphere}" "${c}/f_estimate.ply" -cuts halfspaces -estimate_normals)
   foreach(spec "negative|-1" "malformed|x" "overflow|4294967296")
     string(REPLACE "|" ";" spec "${spec}")
     list(GET spec 0 name)

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -200,6 +201,7 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
   const auto start = std::chrono::steady_clock::now();
   Prepared prepared;
   ScanResult& out = prepared.out;
+  out.cut_mode = options.cut_mode;
   std::vector<HeightFieldProblem>& problems = prepared.problems;
   std::vector<annealing::SubDomain>& domains = prepared.domains;
 
@@ -408,9 +410,7 @@ annealing::Options subDomainAnnealing(const Prepared& prepared, const ScanOption
   return a;
 }
 
-}  // namespace
-
-ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
+ScanResult reconstructOne(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
   Prepared prepared = prepare(points, options);
   // 3. Budgets (each at most its sub-domain's distinct sites); optimize in parallel.
   const auto optimize = std::chrono::steady_clock::now();
@@ -422,12 +422,8 @@ ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const Sca
   return assemble(prepared, std::move(results), options);
 }
 
-std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
-                                              const std::vector<std::int32_t>& levels) {
-  for (std::size_t k = 0; k < levels.size(); ++k)
-    if (levels[k] < 3 || (k > 0 && levels[k] <= levels[k - 1]))
-      throw std::invalid_argument("olsa: levels must be strictly increasing vertex counts >= 3");
-  if (levels.empty()) return {};
+std::vector<ScanResult> levelsOne(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
+                                  const std::vector<std::int32_t>& levels) {
   Prepared prepared = prepare(points, options);
   const auto optimize = std::chrono::steady_clock::now();
   const std::size_t n = prepared.domains.size();
@@ -472,14 +468,84 @@ std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>
   return out;
 }
 
-ScanResult reconstructScanToError(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
-                                  double max_error, annealing::ErrorNorm norm) {
+ScanResult toErrorOne(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options, double max_error,
+                      annealing::ErrorNorm norm) {
   Prepared prepared = prepare(points, options);
   const auto optimize = std::chrono::steady_clock::now();
   std::vector<annealing::Result> results =
       annealing::approximateAllToError(prepared.domains, subDomainAnnealing(prepared, options), max_error, norm, options.threads);
   prepared.out.seconds_optimizing = secondsSince(optimize);
   return assemble(prepared, std::move(results), options);
+}
+
+/// CutMode::Best: both splits (run(options) with Automatic, then with Patches), the one with
+/// fewer components, then fewer boundary edges, kept; see CutMode.
+std::vector<ScanResult> bestSplit(const ScanOptions& options,
+                                  const std::function<std::vector<ScanResult>(const ScanOptions&)>& run) {
+  std::vector<SplitTrial> trials;
+  std::vector<std::vector<ScanResult>> results;
+  for (const CutMode mode : {CutMode::Automatic, CutMode::Patches}) {
+    ScanOptions one = options;
+    one.cut_mode = mode;
+    SplitTrial trial;
+    trial.mode = mode;
+    std::vector<ScanResult> levels;
+    try {
+      levels = run(one);
+    } catch (const std::invalid_argument& e) {
+      trial.failed = true;
+      trial.message = e.what();
+    }
+    for (const ScanResult& r : levels) {
+      trial.components += r.stitch.components;
+      trial.boundary_edges += r.stitch.boundary_edges;
+    }
+    trials.push_back(trial);
+    results.push_back(std::move(levels));
+    // One height field: the half-space cutting made no cut, there is nothing to split.
+    if (mode == CutMode::Automatic && !trial.failed && !results[0].empty() && results[0].front().cuts.empty() &&
+        results[0].front().shells.size() == 1)
+      break;
+  }
+  std::size_t keep = trials.size() - 1;
+  if (trials.size() == 2) {
+    const SplitTrial &caps = trials[0], &patches = trials[1];
+    if (patches.failed && caps.failed) throw std::invalid_argument(caps.message);
+    const bool caps_cleaner = std::make_pair(caps.components, caps.boundary_edges) <
+                              std::make_pair(patches.components, patches.boundary_edges);
+    keep = patches.failed || (!caps.failed && caps_cleaner) ? 0 : 1;
+  } else if (trials[0].failed) {
+    throw std::invalid_argument(trials[0].message);
+  }
+  trials[keep].kept = true;
+  std::vector<ScanResult> out = std::move(results[keep]);
+  for (ScanResult& r : out) r.trials = trials;
+  return out;
+}
+
+}  // namespace
+
+ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
+  if (options.cut_mode != CutMode::Best) return reconstructOne(points, options);
+  return bestSplit(options, [&](const ScanOptions& one) { return std::vector<ScanResult>{reconstructOne(points, one)}; }).front();
+}
+
+std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
+                                              const std::vector<std::int32_t>& levels) {
+  for (std::size_t k = 0; k < levels.size(); ++k)
+    if (levels[k] < 3 || (k > 0 && levels[k] <= levels[k - 1]))
+      throw std::invalid_argument("olsa: levels must be strictly increasing vertex counts >= 3");
+  if (levels.empty()) return {};
+  if (options.cut_mode != CutMode::Best) return levelsOne(points, options, levels);
+  return bestSplit(options, [&](const ScanOptions& one) { return levelsOne(points, one, levels); });
+}
+
+ScanResult reconstructScanToError(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
+                                  double max_error, annealing::ErrorNorm norm) {
+  if (options.cut_mode != CutMode::Best) return toErrorOne(points, options, max_error, norm);
+  return bestSplit(options, [&](const ScanOptions& one) {
+           return std::vector<ScanResult>{toErrorOne(points, one, max_error, norm)};
+         }).front();
 }
 
 }  // namespace olsa::surface

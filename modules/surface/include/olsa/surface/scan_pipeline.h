@@ -3,8 +3,9 @@
 // in parallel (section 3), stitch the shells (section 4). PCL-free interface (Eigen points in
 // double precision); olsa::ScanReconstruction is the PCL face.
 //
-//   cuts: none (one sub-domain, the given plane choice), given half-spaces, or automatic
-//         (topology::chooseCuts);
+//   cuts: none (one sub-domain, the given plane choice), given half-spaces, automatic
+//         half-spaces (topology::chooseCuts), surface patches (topology::choosePatches), or the
+//         cleaner stitched model of the last two (CutMode::Best);
 //   each sub-domain: its points, projected along its cut's normal (the remainder: its
 //         least-squares plane, normal pointing away from the cloud's centroid), checked for
 //         fold-over unless `force`;
@@ -31,13 +32,31 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace olsa::surface {
 
 /// How the cloud is split: not at all, by given half-spaces, by half-spaces chosen automatically
-/// (topology::chooseCuts), or into surface patches grown from the normals (topology::choosePatches).
-enum class CutMode : std::uint8_t { None, Given, Automatic, Patches };
+/// (topology::chooseCuts), into surface patches grown from the normals (topology::choosePatches),
+/// or the better of the last two (Best):
+///   - a cloud that is one height field (chooseCuts makes no cut) stays one field;
+///   - otherwise both splits run to the end, and the one whose stitched model has fewer
+///     connected components, then fewer boundary edges (summed over the levels of a hierarchy),
+///     is kept. At a tie, or if the half-space cutting gives up, the patches are kept: they were
+///     closer to the data on every closed object measured (docs/benchmarks.md). The half-space
+///     caps win where small patches on thin parts close on their own (the dragon).
+///   Twice the time on a closed object; ScanResult::trials tells how each split did.
+enum class CutMode : std::uint8_t { None, Given, Automatic, Patches, Best };
+
+/// How one split of CutMode::Best did.
+struct SplitTrial {
+  CutMode mode = CutMode::Automatic;  ///< Automatic or Patches
+  bool failed = false;                ///< it refused the cloud (message says why)
+  std::string message;
+  std::size_t components = 0, boundary_edges = 0;  ///< summed over the levels
+  bool kept = false;
+};
 
 struct ScanOptions {
   annealing::Options annealing;                 ///< annealing.vertices is the whole model's budget
@@ -94,6 +113,9 @@ struct ScanResult {
   /// terrain cut by a given plane): every sub-domain faces that plane's normal and the stitching
   /// keeps the orientation (StitchOptions::keep_orientation).
   bool open_sheet = false;
+  /// The split actually used (CutMode::Best: Automatic or Patches) and, for Best, both trials.
+  CutMode cut_mode = CutMode::None;
+  std::vector<SplitTrial> trials;
   double seconds_cutting = 0.0, seconds_optimizing = 0.0, seconds_stitching = 0.0;
   /// Sum over the shells (vertical error, each in its own frame).
   double initialError() const;

@@ -6,20 +6,21 @@
 //
 //   olsa::ScanReconstruction<pcl::PointXYZ> scan;
 //   scan.setInputCloud(cloud);
-//   scan.setSurfacePatches(true);     // or setAutomaticCuts(true), setCuts(half_spaces); default: none
+//   scan.setBestSplit(true);          // or setSurfacePatches, setAutomaticCuts, setCuts; default: none
 //   scan.setNumberOfVertices(2000);   // the whole model's budget
 //   pcl::PolygonMesh mesh;
 //   scan.reconstruct(mesh);           // empty mesh + PCL_ERROR on failure
 //   scan.getResult().stitch.boundary_edges;
 //
-// The input points (all of them, or those of setIndices) are cut in one of four ways
+// The input points (all of them, or those of setIndices) are cut in one of five ways
 // (getCutMode()): not at all (CutMode::None: one sub-domain projected onto the least-squares plane
 // of the input, exactly as olsa::LinearSplineApproximation does), by the given half-spaces
 // (setCuts: CutMode::Given), by half-spaces chosen automatically (setAutomaticCuts(true):
 // CutMode::Automatic, topology::chooseCuts), or into surface patches (setSurfacePatches(true):
 // CutMode::Patches, topology::choosePatches: connected parts facing one of six directions, each
 // projected along its mean normal and trimmed to its data; for PointInT with normals the input's
-// own, see setUseInputNormals). Cuts are applied in order to what is left; each cut
+// own, see setUseInputNormals), or the better of the last two (setBestSplit(true): CutMode::Best,
+// see surface::CutMode). Cuts are applied in order to what is left; each cut
 // selects the points in its half-space, projected along its normal, and the remainder is projected
 // onto its own least-squares plane (see olsa/topology/half_space_cuts.h). Every sub-domain must pass
 // the height-field check unless setForce(true). The vertex budget getNumberOfVertices() is split over
@@ -173,14 +174,26 @@ class ScanReconstruction : public ReconstructionBase<PointInT> {
     }
   }
   bool getSurfacePatches() const { return options_.cut_mode == CutMode::Patches; }
+  /// Run both automatic splits, half-space cuts and surface patches, and keep the stitched model
+  /// with fewer components, then fewer boundary edges (at a tie the patches); a cloud that is one
+  /// height field stays one field (CutMode::Best; getResult().trials tells how each did). Twice
+  /// the time on a closed object. false: back to no cuts, if it was this.
+  void setBestSplit(bool best) {
+    if (best) {
+      options_.cut_mode = CutMode::Best;
+    } else if (options_.cut_mode == CutMode::Best) {
+      options_.cut_mode = CutMode::None;
+    }
+  }
+  bool getBestSplit() const { return options_.cut_mode == CutMode::Best; }
   /// Whether surface patches start from the input's normals when PointInT has them (default
   /// true; they must be oriented consistently, outward on a closed object).
   void setUseInputNormals(bool use) { use_input_normals_ = use; }
   bool getUseInputNormals() const { return use_input_normals_; }
   void setPatchOptions(const topology::PatchOptions& options) { options_.patches = options; }
   const topology::PatchOptions& getPatchOptions() const { return options_.patches; }
-  /// None (default: one height field), Given (setCuts), Automatic (setAutomaticCuts) or Patches
-  /// (setSurfacePatches).
+  /// None (default: one height field), Given (setCuts), Automatic (setAutomaticCuts), Patches
+  /// (setSurfacePatches) or Best (setBestSplit).
   CutMode getCutMode() const { return options_.cut_mode; }
   /// Parameters of the automatic cuts (folded share allowed per cap, minimum cap size, ...).
   void setAutoCutOptions(const topology::AutoCutOptions& options) { options_.auto_cuts = options; }

@@ -41,7 +41,7 @@ bool ScanReconstruction<PointInT>::compute(pcl::PointCloud<PointInT>& points, st
   Result result;
   try {
     if constexpr (pcl::traits::has_normal_v<PointInT>) {
-      if (options_.cut_mode == CutMode::Patches && use_input_normals_) {
+      if ((options_.cut_mode == CutMode::Patches || options_.cut_mode == CutMode::Best) && use_input_normals_) {
         // The input's normals, in the order of the selected points.
         surface::ScanOptions with_normals = options_;
         with_normals.normals.clear();
