@@ -631,8 +631,8 @@ int main(int argc, char** argv) {
                 "cut the cloud into height-field sub-domains, optimize each, stitch the shells into one mesh: "
                 "'halfspaces' chooses half-space cuts; 'patches' splits it into connected patches facing one of six "
                 "directions, from the cloud's normals if it has them; 'auto' keeps one field if the cloud is one, "
-                "else runs both and keeps the model with fewer components, then fewer boundary edges (patches at a "
-                "tie; twice the time); a file gives one cut per line as 'a b c d' (a*x+b*y+c*z+d >= 0) or "
+                "else runs the patches and keeps them if they give one closed component, else also the half-spaces "
+                "and keeps the model with fewer components, then fewer boundary edges (patches at a tie); a file gives one cut per line as 'a b c d' (a*x+b*y+c*z+d >= 0) or "
                 "'px py pz nx ny nz' (default: none, one height field)");
   options.flag("-estimate_normals",
                "with -cuts patches or auto: estimate the normals (PCA of 12 neighbours, oriented by propagation) even if the "

@@ -14,6 +14,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -315,9 +316,9 @@ TEST(ScanReconstruction, SurfacePatchesGiveAClosedSphereFacingOutwardEverywhere)
   EXPECT_LT(inward, 0.01 * area) << inward / area;
 }
 
-TEST(ScanReconstruction, BestSplitKeepsTheCleanerOfBothTrials) {
-  // CutMode::Best on a closed object: half-space cuts and surface patches both run, and the
-  // result is the trial with fewer components, then fewer boundary edges (patches at a tie).
+TEST(ScanReconstruction, BestSplitKeepsCleanPatchesWithoutTryingTheCaps) {
+  // CutMode::Best on the sphere: the surface patches give one closed component, which nothing can
+  // beat (and a tie keeps them), so the half-space cuts do not run.
   const auto& points = spherePoints();
   ScanReconstruction<pcl::PointXYZ> scan;
   configure(scan, 600, 20000);
@@ -329,29 +330,16 @@ TEST(ScanReconstruction, BestSplitKeepsTheCleanerOfBothTrials) {
   scan.reconstruct(mesh);
   expectClosedOutwardMesh(scan, mesh, points, 600);
   const auto& result = scan.getResult();
-  ASSERT_EQ(result.trials.size(), 2u);
-  EXPECT_EQ(result.trials[0].mode, CutMode::Automatic);
-  EXPECT_EQ(result.trials[1].mode, CutMode::Patches);
-  const auto& kept = result.trials[0].kept ? result.trials[0] : result.trials[1];
-  const auto& other = result.trials[0].kept ? result.trials[1] : result.trials[0];
-  EXPECT_NE(result.trials[0].kept, result.trials[1].kept);
-  EXPECT_FALSE(kept.failed);
-  EXPECT_EQ(result.cut_mode, kept.mode);
-  EXPECT_EQ(kept.components, result.stitch.components);
-  EXPECT_EQ(kept.boundary_edges, result.stitch.boundary_edges);
-  if (!other.failed) {
-    const auto k = std::make_pair(kept.components, kept.boundary_edges);
-    const auto o = std::make_pair(other.components, other.boundary_edges);
-    EXPECT_LE(k, o);
-    if (k == o) {
-      EXPECT_EQ(kept.mode, CutMode::Patches);
-    }
-  }
-  // The kept trial is exactly what that mode gives on its own.
+  ASSERT_EQ(result.trials.size(), 1u);
+  EXPECT_EQ(result.trials[0].mode, CutMode::Patches);
+  EXPECT_TRUE(result.trials[0].kept);
+  EXPECT_EQ(result.cut_mode, CutMode::Patches);
+  EXPECT_EQ(result.trials[0].components, 1u);
+  EXPECT_EQ(result.trials[0].boundary_edges, 0u);
+  // Exactly what the patches give on their own.
   ScanReconstruction<pcl::PointXYZ> alone;
   configure(alone, 600, 20000);
-  if (kept.mode == CutMode::Patches) alone.setSurfacePatches(true);
-  else alone.setAutomaticCuts(true);
+  alone.setSurfacePatches(true);
   alone.setInputCloud(toCloud<pcl::PointXYZ>(points));
   pcl::PolygonMesh alone_mesh;
   alone.reconstruct(alone_mesh);
@@ -359,6 +347,71 @@ TEST(ScanReconstruction, BestSplitKeepsTheCleanerOfBothTrials) {
   EXPECT_EQ(alone.getResult().triangles, result.triangles);
   scan.setBestSplit(false);
   EXPECT_EQ(scan.getCutMode(), CutMode::None);
+}
+
+TEST(ScanReconstruction, BestSplitTriesTheCapsWhenThePatchesAreNotClean) {
+  // Normals that point anywhere make patches that are not one closed component (or no patches
+  // at all): the half-space cuts run too, and the kept model is the cleaner one, exactly as its
+  // split gives it alone.
+  const auto& points = spherePoints();
+  pcl::PointCloud<pcl::PointNormal>::Ptr cloud = toCloud<pcl::PointNormal>(points);
+  std::mt19937 rng(5);
+  std::normal_distribution<float> gauss(0.0f, 1.0f);
+  for (auto& p : *cloud) {
+    Eigen::Vector3f n(gauss(rng), gauss(rng), gauss(rng));
+    n.normalize();
+    p.normal_x = n.x();
+    p.normal_y = n.y();
+    p.normal_z = n.z();
+  }
+  ScanReconstruction<pcl::PointNormal> scan;
+  configure(scan, 600, 20000);
+  scan.setBestSplit(true);
+  scan.setInputCloud(cloud);
+  pcl::PolygonMesh mesh;
+  scan.reconstruct(mesh);
+  const auto& result = scan.getResult();
+  ASSERT_EQ(result.trials.size(), 2u);
+  EXPECT_EQ(result.trials[0].mode, CutMode::Patches);
+  EXPECT_EQ(result.trials[1].mode, CutMode::Automatic);
+  EXPECT_NE(result.trials[0].kept, result.trials[1].kept);
+  const std::size_t kept = result.trials[0].kept ? 0 : 1;
+  EXPECT_EQ(olsa::surface::keptSplit(result.trials), kept);
+  EXPECT_EQ(result.cut_mode, result.trials[kept].mode);
+  EXPECT_EQ(result.trials[kept].components, result.stitch.components);
+  EXPECT_EQ(result.trials[kept].boundary_edges, result.stitch.boundary_edges);
+  EXPECT_EQ(result.vertices.size(), 600u);
+  ScanReconstruction<pcl::PointNormal> alone;
+  configure(alone, 600, 20000);
+  if (result.cut_mode == CutMode::Patches) alone.setSurfacePatches(true);
+  else alone.setAutomaticCuts(true);
+  alone.setInputCloud(cloud);
+  pcl::PolygonMesh alone_mesh;
+  alone.reconstruct(alone_mesh);
+  EXPECT_EQ(alone.getResult().vertices, result.vertices);
+  EXPECT_EQ(alone.getResult().triangles, result.triangles);
+}
+
+TEST(ScanReconstruction, KeptSplitPrefersFewerComponentsThenFewerBoundaryEdgesThenPatches) {
+  using olsa::surface::keptSplit;
+  using olsa::surface::SplitTrial;
+  auto trial = [](CutMode mode, std::size_t components, std::size_t boundary, bool failed = false) {
+    SplitTrial t;
+    t.mode = mode;
+    t.components = components;
+    t.boundary_edges = boundary;
+    t.failed = failed;
+    return t;
+  };
+  EXPECT_EQ(keptSplit({trial(CutMode::Patches, 5, 3), trial(CutMode::Automatic, 2, 0)}), 1u);
+  EXPECT_EQ(keptSplit({trial(CutMode::Patches, 1, 30), trial(CutMode::Automatic, 2, 0)}), 0u);
+  EXPECT_EQ(keptSplit({trial(CutMode::Patches, 1, 4), trial(CutMode::Automatic, 1, 3)}), 1u);
+  EXPECT_EQ(keptSplit({trial(CutMode::Patches, 1, 3), trial(CutMode::Automatic, 1, 3)}), 0u);
+  EXPECT_EQ(keptSplit({trial(CutMode::Automatic, 1, 3), trial(CutMode::Patches, 1, 3)}), 1u);
+  EXPECT_EQ(keptSplit({trial(CutMode::Patches, 0, 0, true), trial(CutMode::Automatic, 9, 9)}), 1u);
+  EXPECT_EQ(keptSplit({trial(CutMode::Patches, 2, 0), trial(CutMode::Automatic, 0, 0, true)}), 0u);
+  EXPECT_EQ(keptSplit({trial(CutMode::Patches, 0, 0, true), trial(CutMode::Automatic, 0, 0, true)}), 2u);
+  EXPECT_EQ(keptSplit({}), 0u);
 }
 
 TEST(ScanReconstruction, BestSplitLeavesAHeightFieldOneField) {

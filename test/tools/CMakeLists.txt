@@ -500,11 +500,11 @@ if(TARGET olsa_reconstruct)
   olsa_reconstruct_case(cuts_halfspaces_sphere ok "${c}/sphere_halfspaces.ply" "${c}/sphere_halfspaces.json" CUTS
     VERTICES 2000 MIN_CUTS 1 SPLIT halfspaces TRIALS 0
     ARGS "${sphere}" "${c}/sphere_halfspaces.ply" -cuts halfspaces -vertices 2000 -iterations 100000 -threads 2)
-  # -cuts auto runs both splits and keeps the cleaner model (checked against the other trial);
-  # the sphere's result is one closed, outward surface enclosing its volume (4/3 pi = 4.19;
-  # overlapping shells would count twice).
+  # -cuts auto tries the surface patches first and keeps them when they are one closed component
+  # (the trials' counts are checked against the model): the sphere's result is one closed,
+  # outward surface enclosing its volume (4/3 pi = 4.19; overlapping shells would count twice).
   olsa_reconstruct_case(cuts_auto_sphere_is_closed ok "${c}/sphere_auto_closed.ply" "${c}/sphere_auto_closed.json"
-    CUTS CLOSED COMPONENTS 1 VERTICES 600 VOLUME_MIN 3.9 VOLUME_MAX 4.3 TRIALS 2 MESSAGE "Trying patches"
+    CUTS CLOSED COMPONENTS 1 VERTICES 600 VOLUME_MIN 3.9 VOLUME_MAX 4.3 SPLIT patches TRIALS 1 MESSAGE "Trying patches"
     ARGS "${sphere}" "${c}/sphere_auto_closed.ply" -cuts auto -vertices 600 -iterations 20000 -threads 2)
   # A cut file: two hemispheres, closed after stitching; the same with CRLF and scaled planes.
   olsa_reconstruct_case(cuts_file_sphere ok "${c}/sphere_file.ply" "${c}/sphere_file.json"

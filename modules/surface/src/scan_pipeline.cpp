@@ -478,13 +478,33 @@ ScanResult toErrorOne(const std::vector<Eigen::Vector3d>& points, const ScanOpti
   return assemble(prepared, std::move(results), options);
 }
 
-/// CutMode::Best: both splits (run(options) with Automatic, then with Patches), the one with
-/// fewer components, then fewer boundary edges, kept; see CutMode.
-std::vector<ScanResult> bestSplit(const ScanOptions& options,
+/// Whether chooseCuts would leave the cloud uncut (one height field at a single scan's fold
+/// limit), decided on the finite points re-centred as prepare() does.
+bool isOneHeightField(const std::vector<Eigen::Vector3d>& points, const topology::AutoCutOptions& options) {
+  std::vector<Eigen::Vector3d> local;
+  local.reserve(points.size());
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
+  for (const auto& p : points) {
+    if (!p.allFinite()) continue;
+    if (local.empty()) pivot = p;
+    local.push_back(p - pivot);
+  }
+  if (local.size() < 3) return true;  // the half-space run refuses it with the usual message
+  std::vector<std::size_t> all(local.size());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  topology::AutoCutOptions scan = options;
+  scan.max_folded_share = options.scan_folded_share;
+  return topology::isHeightFieldAlong(local, all, Eigen::Vector3d::Zero(), scan);
+}
+
+/// CutMode::Best (see CutMode): one field if the cloud is one; else the surface patches, kept at
+/// once if every level is one closed component (nothing can be cleaner, and a tie keeps them);
+/// else the half-space cuts too, and the cleaner of the two.
+std::vector<ScanResult> bestSplit(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
                                   const std::function<std::vector<ScanResult>(const ScanOptions&)>& run) {
   std::vector<SplitTrial> trials;
   std::vector<std::vector<ScanResult>> results;
-  for (const CutMode mode : {CutMode::Automatic, CutMode::Patches}) {
+  auto attempt = [&](CutMode mode) {
     ScanOptions one = options;
     one.cut_mode = mode;
     SplitTrial trial;
@@ -502,21 +522,16 @@ std::vector<ScanResult> bestSplit(const ScanOptions& options,
     }
     trials.push_back(trial);
     results.push_back(std::move(levels));
-    // One height field: the half-space cutting made no cut, there is nothing to split.
-    if (mode == CutMode::Automatic && !trial.failed && !results[0].empty() && results[0].front().cuts.empty() &&
-        results[0].front().shells.size() == 1)
-      break;
+  };
+  if (isOneHeightField(points, options.auto_cuts)) {
+    attempt(CutMode::Automatic);
+  } else {
+    attempt(CutMode::Patches);
+    const bool clean = !trials[0].failed && trials[0].components == results[0].size() && trials[0].boundary_edges == 0;
+    if (!clean) attempt(CutMode::Automatic);
   }
-  std::size_t keep = trials.size() - 1;
-  if (trials.size() == 2) {
-    const SplitTrial &caps = trials[0], &patches = trials[1];
-    if (patches.failed && caps.failed) throw std::invalid_argument(caps.message);
-    const bool caps_cleaner = std::make_pair(caps.components, caps.boundary_edges) <
-                              std::make_pair(patches.components, patches.boundary_edges);
-    keep = patches.failed || (!caps.failed && caps_cleaner) ? 0 : 1;
-  } else if (trials[0].failed) {
-    throw std::invalid_argument(trials[0].message);
-  }
+  const std::size_t keep = keptSplit(trials);
+  if (keep >= trials.size()) throw std::invalid_argument(trials.back().message);
   trials[keep].kept = true;
   std::vector<ScanResult> out = std::move(results[keep]);
   for (ScanResult& r : out) r.trials = trials;
@@ -525,9 +540,24 @@ std::vector<ScanResult> bestSplit(const ScanOptions& options,
 
 }  // namespace
 
+std::size_t keptSplit(const std::vector<SplitTrial>& trials) {
+  std::size_t keep = trials.size();
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    if (trials[i].failed) continue;
+    if (keep == trials.size()) {
+      keep = i;
+      continue;
+    }
+    const auto a = std::make_pair(trials[i].components, trials[i].boundary_edges);
+    const auto b = std::make_pair(trials[keep].components, trials[keep].boundary_edges);
+    if (a < b || (a == b && trials[i].mode == CutMode::Patches)) keep = i;
+  }
+  return keep;
+}
+
 ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
   if (options.cut_mode != CutMode::Best) return reconstructOne(points, options);
-  return bestSplit(options, [&](const ScanOptions& one) { return std::vector<ScanResult>{reconstructOne(points, one)}; }).front();
+  return bestSplit(points, options, [&](const ScanOptions& one) { return std::vector<ScanResult>{reconstructOne(points, one)}; }).front();
 }
 
 std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
@@ -537,13 +567,13 @@ std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>
       throw std::invalid_argument("olsa: levels must be strictly increasing vertex counts >= 3");
   if (levels.empty()) return {};
   if (options.cut_mode != CutMode::Best) return levelsOne(points, options, levels);
-  return bestSplit(options, [&](const ScanOptions& one) { return levelsOne(points, one, levels); });
+  return bestSplit(points, options, [&](const ScanOptions& one) { return levelsOne(points, one, levels); });
 }
 
 ScanResult reconstructScanToError(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
                                   double max_error, annealing::ErrorNorm norm) {
   if (options.cut_mode != CutMode::Best) return toErrorOne(points, options, max_error, norm);
-  return bestSplit(options, [&](const ScanOptions& one) {
+  return bestSplit(points, options, [&](const ScanOptions& one) {
            return std::vector<ScanResult>{toErrorOne(points, one, max_error, norm)};
          }).front();
 }

@@ -41,12 +41,14 @@ namespace olsa::surface {
 /// (topology::chooseCuts), into surface patches grown from the normals (topology::choosePatches),
 /// or the better of the last two (Best):
 ///   - a cloud that is one height field (chooseCuts makes no cut) stays one field;
-///   - otherwise both splits run to the end, and the one whose stitched model has fewer
-///     connected components, then fewer boundary edges (summed over the levels of a hierarchy),
-///     is kept. At a tie, or if the half-space cutting gives up, the patches are kept: they were
-///     closer to the data on every closed object measured (docs/benchmarks.md). The half-space
-///     caps win where small patches on thin parts close on their own (the dragon).
-///   Twice the time on a closed object; ScanResult::trials tells how each split did.
+///   - otherwise the surface patches run first; if their model is one closed component (at
+///     every level of a hierarchy) it is kept: nothing can be cleaner, and a tie keeps them;
+///   - otherwise the half-space cuts run too, and the model with fewer connected components,
+///     then fewer boundary edges (summed over the levels), is kept (keptSplit). At a tie, or if
+///     the half-space cutting gives up, the patches: they were closer to the data on every
+///     closed object measured (docs/benchmarks.md). The caps win where a few small patches close
+///     on their own (the dragon).
+///   Up to twice the time on a closed object; ScanResult::trials tells how each split did.
 enum class CutMode : std::uint8_t { None, Given, Automatic, Patches, Best };
 
 /// How one split of CutMode::Best did.
@@ -123,6 +125,10 @@ struct ScanResult {
   std::int64_t iterations() const;
   std::int64_t accepted() const;
 };
+
+/// The trial CutMode::Best keeps: of those that did not fail, the fewest components, then the
+/// fewest boundary edges, Patches at a tie; trials.size() if all failed.
+std::size_t keptSplit(const std::vector<SplitTrial>& trials);
 
 /// Runs the pipeline. Throws std::invalid_argument ("olsa: ...") on bad input, a sub-domain that
 /// is not a height field (unless force), automatic cutting that gives up, or a budget below the

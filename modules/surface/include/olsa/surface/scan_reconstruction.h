@@ -174,10 +174,11 @@ class ScanReconstruction : public ReconstructionBase<PointInT> {
     }
   }
   bool getSurfacePatches() const { return options_.cut_mode == CutMode::Patches; }
-  /// Run both automatic splits, half-space cuts and surface patches, and keep the stitched model
-  /// with fewer components, then fewer boundary edges (at a tie the patches); a cloud that is one
-  /// height field stays one field (CutMode::Best; getResult().trials tells how each did). Twice
-  /// the time on a closed object. false: back to no cuts, if it was this.
+  /// Choose between the automatic splits (CutMode::Best): a cloud that is one height field stays
+  /// one field; otherwise the surface patches, kept if their model is one closed component, else
+  /// also the half-space cuts, and the stitched model with fewer components, then fewer boundary
+  /// edges (at a tie the patches). getResult().trials tells how each did. false: back to no cuts,
+  /// if it was this.
   void setBestSplit(bool best) {
     if (best) {
       options_.cut_mode = CutMode::Best;
