@@ -593,7 +593,7 @@ if(TARGET olsa_reconstruct)
   # of the last one tried; no mesh, no report.
   olsa_reconstruct_case(cuts_auto_budget_below_the_hull_corners_is_refused fail "${c}/f_budget_small.ply"
     "${c}/f_budget_small.json" MESSAGE "is below the"
-    ARGS "${sphere}" "${c}/f_budget_small.ply" -cuts auto -vertices 10 -report "${c}/f_budget_small.json")
+    ARGS "${sphere}" "${c}/f_budget_small.ply" -cuts auto -vertices 10)
   # -cuts without a value.
   olsa_reconstruct_case(cuts_value_missing fail "${c}/f_novalue.ply" "${c}/f_novalue.json"
     MESSAGE "option -cuts needs a value"
