@@ -316,6 +316,21 @@ TEST(ScanReconstruction, SurfacePatchesGiveAClosedSphereFacingOutwardEverywhere)
   EXPECT_LT(inward, 0.01 * area) << inward / area;
 }
 
+/// The model CutMode::Best kept is byte for byte what its split gives alone.
+template <typename PointT>
+void expectSameAsItsSplitAlone(const olsa::surface::ScanResult& result, const typename pcl::PointCloud<PointT>::Ptr& cloud,
+                               int vertices, std::int64_t iterations) {
+  ScanReconstruction<PointT> alone;
+  configure(alone, vertices, iterations);
+  if (result.cut_mode == CutMode::Patches) alone.setSurfacePatches(true);
+  else alone.setAutomaticCuts(true);
+  alone.setInputCloud(cloud);
+  pcl::PolygonMesh mesh;
+  alone.reconstruct(mesh);
+  EXPECT_EQ(alone.getResult().vertices, result.vertices);
+  EXPECT_EQ(alone.getResult().triangles, result.triangles);
+}
+
 TEST(ScanReconstruction, BestSplitKeepsCleanPatchesWithoutTryingTheCaps) {
   // CutMode::Best on the sphere: the surface patches give one closed component, which nothing can
   // beat (and a tie keeps them), so the half-space cuts do not run.
@@ -336,15 +351,7 @@ TEST(ScanReconstruction, BestSplitKeepsCleanPatchesWithoutTryingTheCaps) {
   EXPECT_EQ(result.cut_mode, CutMode::Patches);
   EXPECT_EQ(result.trials[0].components, 1u);
   EXPECT_EQ(result.trials[0].boundary_edges, 0u);
-  // Exactly what the patches give on their own.
-  ScanReconstruction<pcl::PointXYZ> alone;
-  configure(alone, 600, 20000);
-  alone.setSurfacePatches(true);
-  alone.setInputCloud(toCloud<pcl::PointXYZ>(points));
-  pcl::PolygonMesh alone_mesh;
-  alone.reconstruct(alone_mesh);
-  EXPECT_EQ(alone.getResult().vertices, result.vertices);
-  EXPECT_EQ(alone.getResult().triangles, result.triangles);
+  expectSameAsItsSplitAlone<pcl::PointXYZ>(result, toCloud<pcl::PointXYZ>(points), 600, 20000);
   scan.setBestSplit(false);
   EXPECT_EQ(scan.getCutMode(), CutMode::None);
 }
@@ -381,15 +388,7 @@ TEST(ScanReconstruction, BestSplitTriesTheCapsWhenThePatchesAreNotClean) {
   EXPECT_EQ(result.trials[kept].components, result.stitch.components);
   EXPECT_EQ(result.trials[kept].boundary_edges, result.stitch.boundary_edges);
   EXPECT_EQ(result.vertices.size(), 600u);
-  ScanReconstruction<pcl::PointNormal> alone;
-  configure(alone, 600, 20000);
-  if (result.cut_mode == CutMode::Patches) alone.setSurfacePatches(true);
-  else alone.setAutomaticCuts(true);
-  alone.setInputCloud(cloud);
-  pcl::PolygonMesh alone_mesh;
-  alone.reconstruct(alone_mesh);
-  EXPECT_EQ(alone.getResult().vertices, result.vertices);
-  EXPECT_EQ(alone.getResult().triangles, result.triangles);
+  expectSameAsItsSplitAlone<pcl::PointNormal>(result, cloud, 600, 20000);
 }
 
 TEST(ScanReconstruction, KeptSplitPrefersFewerComponentsThenFewerBoundaryEdgesThenPatches) {

@@ -155,11 +155,7 @@ class ScanReconstruction : public ReconstructionBase<PointInT> {
   /// Choose the cuts automatically (topology::chooseCuts; a failure to find them is an error unless
   /// setForce(true)). false: back to no cuts, if the cuts were automatic.
   void setAutomaticCuts(bool automatic) {
-    if (automatic) {
-      options_.cut_mode = CutMode::Automatic;
-    } else if (options_.cut_mode == CutMode::Automatic) {
-      options_.cut_mode = CutMode::None;
-    }
+    switchCutMode(CutMode::Automatic, automatic);
   }
   bool getAutomaticCuts() const { return options_.cut_mode == CutMode::Automatic; }
   /// Split into surface patches instead of half-spaces (topology::choosePatches: connected parts
@@ -167,11 +163,7 @@ class ScanReconstruction : public ReconstructionBase<PointInT> {
   /// For a point type with normals (pcl::PointNormal) the input's own normals are used (see
   /// setUseInputNormals); otherwise they are estimated and oriented by propagation.
   void setSurfacePatches(bool patches) {
-    if (patches) {
-      options_.cut_mode = CutMode::Patches;
-    } else if (options_.cut_mode == CutMode::Patches) {
-      options_.cut_mode = CutMode::None;
-    }
+    switchCutMode(CutMode::Patches, patches);
   }
   bool getSurfacePatches() const { return options_.cut_mode == CutMode::Patches; }
   /// Choose between the automatic splits (CutMode::Best): a cloud that is one height field stays
@@ -180,11 +172,7 @@ class ScanReconstruction : public ReconstructionBase<PointInT> {
   /// edges (at a tie the patches). getResult().trials tells how each did. false: back to no cuts,
   /// if it was this.
   void setBestSplit(bool best) {
-    if (best) {
-      options_.cut_mode = CutMode::Best;
-    } else if (options_.cut_mode == CutMode::Best) {
-      options_.cut_mode = CutMode::None;
-    }
+    switchCutMode(CutMode::Best, best);
   }
   bool getBestSplit() const { return options_.cut_mode == CutMode::Best; }
   /// Whether surface patches start from the input's normals when PointInT has them (default
@@ -233,6 +221,12 @@ class ScanReconstruction : public ReconstructionBase<PointInT> {
   std::string getClassName() const override { return "ScanReconstruction"; }
 
  private:
+  /// On: this mode; off: back to no cuts if it was this mode (else unchanged).
+  void switchCutMode(CutMode mode, bool on) {
+    if (on) options_.cut_mode = mode;
+    else if (options_.cut_mode == mode) options_.cut_mode = CutMode::None;
+  }
+
   using ReconstructionBase<PointInT>::fail;
   using ReconstructionBase<PointInT>::fillMesh;
   using ReconstructionBase<PointInT>::selectedPoints;
