@@ -589,10 +589,10 @@ if(TARGET olsa_reconstruct)
   olsa_reconstruct_case(cuts_file_remainder_folds_is_refused fail "${c}/f_cap.ply" "${c}/f_cap.json"
     MESSAGE "[sub-domain 1 of 2]"
     ARGS "${sphere}" "${c}/f_cap.ply" -cuts "${c}/cap_only.txt")
-  # A budget below the hull corners: -cuts auto refuses it when both splits do, with the message
-  # of the last one tried; no mesh, no report.
+  # A budget below the hull corners: -cuts auto refuses it when both splits do, giving both
+  # reasons, each naming its split; no mesh, no report.
   olsa_reconstruct_case(cuts_auto_budget_below_the_hull_corners_is_refused fail "${c}/f_budget_small.ply"
-    "${c}/f_budget_small.json" MESSAGE "is below the"
+    "${c}/f_budget_small.json" MESSAGE "hull corners of the sub-domains (half-space cuts)"
     ARGS "${sphere}" "${c}/f_budget_small.ply" -cuts auto -vertices 10)
   # -cuts without a value.
   olsa_reconstruct_case(cuts_value_missing fail "${c}/f_novalue.ply" "${c}/f_novalue.json"

@@ -531,7 +531,14 @@ std::vector<ScanResult> bestSplit(const std::vector<Eigen::Vector3d>& points, co
     if (!clean) attempt(CutMode::Automatic);
   }
   const std::size_t keep = keptSplit(trials);
-  if (keep >= trials.size()) throw std::invalid_argument(trials.back().message);
+  if (keep >= trials.size()) {
+    // Every split refused the cloud: each distinct reason, the split it came from named.
+    const bool same = trials.size() == 1 || trials[0].message == trials[1].message;
+    std::string message = trials[0].message;
+    if (!same)
+      message = trials[0].message + " (surface patches); " + trials[1].message + " (half-space cuts)";
+    throw std::invalid_argument(message);
+  }
   trials[keep].kept = true;
   std::vector<ScanResult> out = std::move(results[keep]);
   for (ScanResult& r : out) r.trials = trials;

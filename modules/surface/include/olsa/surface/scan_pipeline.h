@@ -47,7 +47,8 @@ namespace olsa::surface {
 ///     then fewer boundary edges (summed over the levels), is kept (keptSplit). At a tie, or if
 ///     the half-space cutting gives up, the patches: they were closer to the data on every
 ///     closed object measured (docs/benchmarks.md). The caps win where a few small patches close
-///     on their own (the dragon).
+///     on their own (the dragon). If both refuse the cloud, the error gives both reasons (one if
+///     they are the same).
 ///   Up to twice the time on a closed object; ScanResult::trials tells how each split did.
 enum class CutMode : std::uint8_t { None, Given, Automatic, Patches, Best };
 
