@@ -78,6 +78,13 @@ TEST(NearestNeighbours, LargeCloudsOnSeveralThreadsMatchBruteForce) {
   expectNearestMatchBruteForce(randomSlab(30000, 0.05, 9), 6, 149);
 }
 
+TEST(NearestNeighbours, RowsDoNotDependOnTheThreadCount) {
+  const auto points = randomSlab(30000, 0.05, 11);
+  const auto one = olsa::topology::nearestNeighbours(points, 6, 1);
+  EXPECT_EQ(olsa::topology::nearestNeighbours(points, 6, 3), one);
+  EXPECT_EQ(olsa::topology::nearestNeighbours(points, 6, 0), one);
+}
+
 TEST(NearestNeighbours, FewerPointsThanKFillWithMinusOne) {
   const std::vector<Eigen::Vector3d> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   const auto rows = olsa::topology::nearestNeighbours(points, 4);

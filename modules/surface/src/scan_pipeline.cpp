@@ -256,7 +256,9 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
   }
   std::vector<topology::SubDomainSelection> selections;
   if (options.cut_mode == CutMode::Patches) {
-    topology::PatchResult chosen = topology::choosePatches(local, local_normals, options.patches);
+    topology::PatchOptions patch_options = options.patches;
+    if (patch_options.threads == 0) patch_options.threads = options.threads;  // the pipeline's count
+    topology::PatchResult chosen = topology::choosePatches(local, local_normals, patch_options);
     if (!chosen.complete && !options.force)
       throw std::invalid_argument("olsa: surface patches: " + chosen.message + " (-force optimizes anyway)");
     selections = std::move(chosen.patches);

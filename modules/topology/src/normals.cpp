@@ -12,7 +12,7 @@
 
 namespace olsa::topology {
 
-std::vector<std::int32_t> nearestNeighbours(const std::vector<Eigen::Vector3d>& points, int k) {
+std::vector<std::int32_t> nearestNeighbours(const std::vector<Eigen::Vector3d>& points, int k, unsigned threads) {
   const std::size_t n = points.size();
   const auto width = static_cast<std::size_t>(std::max(k, 0));
   std::vector<std::int32_t> rows(n * width, -1);
@@ -69,11 +69,11 @@ std::vector<std::int32_t> nearestNeighbours(const std::vector<Eigen::Vector3d>& 
       for (std::size_t m = 0; m < take; ++m) rows[i * width + m] = static_cast<std::int32_t>(candidates[m].second);
     }
   };
-  const std::size_t threads =
-      n < 20000 ? 1 : std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 16);
+  const std::size_t workers =
+      n < 20000 ? 1 : std::clamp<std::size_t>(threads > 0 ? threads : std::thread::hardware_concurrency(), 1, 64);
   std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(search, n * t / threads, n * (t + 1) / threads);
-  search(0, n / threads);
+  for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(search, n * t / workers, n * (t + 1) / workers);
+  search(0, n / workers);
   for (auto& worker : pool) worker.join();
   return rows;
 }

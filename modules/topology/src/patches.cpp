@@ -74,7 +74,7 @@ PatchResult choosePatches(const std::vector<Eigen::Vector3d>& points, const std:
     return result;
   }
   const int k = std::max(options.neighbours, 3);
-  const std::vector<std::int32_t> rows = nearestNeighbours(points, k);
+  const std::vector<std::int32_t> rows = nearestNeighbours(points, k, options.threads);
   const NeighbourGraph graph = symmetricGraph(rows, n, k);
 
   // 1. Oriented normals: the scan's own, or PCA normals with one sign propagated.

@@ -14,8 +14,10 @@
 namespace olsa::topology {
 
 /// The k nearest other points of every point (Euclidean, exact distances; ties by index), flat:
-/// row i is [i * k, i * k + k); -1 fills a row when fewer than k other points exist.
-std::vector<std::int32_t> nearestNeighbours(const std::vector<Eigen::Vector3d>& points, int k);
+/// row i is [i * k, i * k + k); -1 fills a row when fewer than k other points exist. From 20,000
+/// points on, the search runs on `threads` threads (0: the hardware's), each a contiguous range of
+/// rows: the rows do not depend on the thread count.
+std::vector<std::int32_t> nearestNeighbours(const std::vector<Eigen::Vector3d>& points, int k, unsigned threads = 0);
 
 /// The neighbour rows made symmetric (i ~ j when either lists the other; an edge listed twice
 /// appears twice), in compressed rows: the neighbours of i are adjacent[offsets[i] .. offsets[i + 1]).

@@ -38,6 +38,7 @@ struct PatchOptions {
   double min_share = 0.005;
   double max_folded_share = 0.02;   ///< checkHeightField's share, as for automatic caps
   double spread_cells = 5.0;        ///< checkHeightField's fold threshold
+  unsigned threads = 0;             ///< of the neighbour search (nearestNeighbours); 0: the hardware's
 };
 
 struct PatchResult {
