@@ -197,6 +197,22 @@ struct Prepared {
   std::shared_ptr<const CloudIndex> cloud;  ///< with front_fill: the cloud, for its surface test
 };
 
+/// The finite points re-centred on the first of them, in double precision (`pivot` gets that
+/// point); `kept`, if given, the input index of each.
+std::vector<Eigen::Vector3d> recentred(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& pivot,
+                                       std::vector<std::size_t>* kept = nullptr) {
+  std::vector<Eigen::Vector3d> local;
+  local.reserve(points.size());
+  pivot = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) continue;
+    if (local.empty()) pivot = points[i];
+    local.push_back(points[i] - pivot);
+    if (kept) kept->push_back(i);
+  }
+  return local;
+}
+
 Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Prepared prepared;
@@ -206,23 +222,18 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
   std::vector<annealing::SubDomain>& domains = prepared.domains;
 
   // Re-centre on the first finite point, in double precision.
-  std::vector<Eigen::Vector3d> local, local_normals;
-  local.reserve(points.size());
   const bool given_normals = options.cut_mode == CutMode::Patches && !options.normals.empty();
   if (given_normals && options.normals.size() != points.size())
     throw std::invalid_argument("olsa: " + std::to_string(options.normals.size()) + " normals for " +
                                 std::to_string(points.size()) + " points");
-  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector3d& p = points[i];
-    if (!p.allFinite()) {
-      ++out.skipped_points;
-      continue;
-    }
-    if (local.empty()) pivot = p;
-    local.push_back(p - pivot);
-    if (given_normals) local_normals.push_back(options.normals[i].allFinite() ? options.normals[i] : Eigen::Vector3d::Zero());
-  }
+  Eigen::Vector3d pivot;
+  std::vector<std::size_t> kept;
+  const std::vector<Eigen::Vector3d> local = recentred(points, pivot, given_normals ? &kept : nullptr);
+  out.skipped_points = points.size() - local.size();
+  std::vector<Eigen::Vector3d> local_normals;
+  local_normals.reserve(kept.size());
+  for (const std::size_t i : kept)
+    local_normals.push_back(options.normals[i].allFinite() ? options.normals[i] : Eigen::Vector3d::Zero());
   if (local.size() < 3)
     throw std::invalid_argument("olsa: need at least 3 usable points, got " + std::to_string(local.size()));
 
@@ -483,14 +494,8 @@ ScanResult toErrorOne(const std::vector<Eigen::Vector3d>& points, const ScanOpti
 /// Whether chooseCuts would leave the cloud uncut (one height field at a single scan's fold
 /// limit), decided on the finite points re-centred as prepare() does.
 bool isOneHeightField(const std::vector<Eigen::Vector3d>& points, const topology::AutoCutOptions& options) {
-  std::vector<Eigen::Vector3d> local;
-  local.reserve(points.size());
-  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
-  for (const auto& p : points) {
-    if (!p.allFinite()) continue;
-    if (local.empty()) pivot = p;
-    local.push_back(p - pivot);
-  }
+  Eigen::Vector3d pivot;
+  const std::vector<Eigen::Vector3d> local = recentred(points, pivot);
   if (local.size() < 3) return true;  // the half-space run refuses it with the usual message
   std::vector<std::size_t> all(local.size());
   std::iota(all.begin(), all.end(), std::size_t{0});

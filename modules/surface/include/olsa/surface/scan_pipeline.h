@@ -66,8 +66,8 @@ struct ScanOptions {
   CutMode cut_mode = CutMode::None;
   std::vector<topology::HalfSpace> cuts;        ///< CutMode::Given, world coordinates
   topology::AutoCutOptions auto_cuts;           ///< CutMode::Automatic
-  topology::PatchOptions patches;               ///< CutMode::Patches
-  /// CutMode::Patches: the scan's own normals, one per input point (oriented consistently,
+  topology::PatchOptions patches;               ///< CutMode::Patches (threads 0: ScanOptions::threads)
+  /// CutMode::Patches (and the patch trial of Best): the scan's own normals, one per input point (oriented consistently,
   /// outward on a closed object); empty: estimated and oriented by propagation.
   std::vector<Eigen::Vector3d> normals;
   PlaneChoice plane = PlaneChoice::leastSquares();  ///< CutMode::None
