@@ -67,8 +67,9 @@ struct ScanOptions {
   std::vector<topology::HalfSpace> cuts;        ///< CutMode::Given, world coordinates
   topology::AutoCutOptions auto_cuts;           ///< CutMode::Automatic
   topology::PatchOptions patches;               ///< CutMode::Patches (threads 0: ScanOptions::threads)
-  /// CutMode::Patches (and the patch trial of Best): the scan's own normals, one per input point (oriented consistently,
-  /// outward on a closed object); empty: estimated and oriented by propagation.
+  /// CutMode::Patches (and the patch trial of Best): the scan's own normals, one per input point
+  /// (oriented consistently, outward on a closed object); empty: estimated and oriented by
+  /// propagation.
   std::vector<Eigen::Vector3d> normals;
   PlaneChoice plane = PlaneChoice::leastSquares();  ///< CutMode::None
   annealing::BudgetRule budget_rule = annealing::BudgetRule::Points;
