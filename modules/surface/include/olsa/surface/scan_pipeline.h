@@ -83,8 +83,9 @@ struct ScanOptions {
   topology::TrimOptions trim_options;
   /// Grow fill triangles over the whole boundary before closing gaps loop by loop
   /// (topology::fillFront, each triangle checked against a kd-tree of the cloud: it must lie on
-  /// the scanned surface). Default: for surface patches only (measured, docs/benchmarks.md: it
-  /// closes the dragon's patches, 222 boundary edges without it; on caps it left the chef open).
+  /// the scanned surface). Default: for surface patches only (measured, docs/benchmarks.md: the
+  /// dragon's patches have 3 boundary edges with it and trimming, 222 in a run with neither; on
+  /// caps it left the chef with 9).
   enum class FrontFill : std::uint8_t { Default, Never, Always } front_fill = FrontFill::Default;
   /// With more than one sub-domain, each one's automatic step count is at least this (instead of
   /// annealing.min_iterations): 5,000 steps per vertex of its share, so the whole model takes
