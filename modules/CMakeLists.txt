@@ -1,8 +1,10 @@
 # Layers, bottom up; an arrow points only downwards:
-#   geometry (predicates) <- triangulation (dynamic triangulation, point buckets)
+#   geometry (predicates), mesh (connectivity: disjoint sets, edge table, boundary loops)
+#     <- triangulation (dynamic triangulation, point buckets)
 #     <- annealing (error model, heights, schedule, steps) <- topology (cuts, height-field check)
 #     <- io, surface, evaluation (PCL adapters)
 add_subdirectory(geometry)
+add_subdirectory(mesh)
 add_subdirectory(triangulation)
 add_subdirectory(annealing)
 add_subdirectory(topology)

@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(geometry)
+add_subdirectory(mesh)
 add_subdirectory(triangulation)
 add_subdirectory(annealing)
 add_subdirectory(topology)
