@@ -4,4 +4,4 @@
 olsa_add_module(evaluation
   SOURCES
     src/mesh_evaluation.cpp
-  PUBLIC_DEPS olsa::io olsa::surface pcl_common pcl_kdtree pcl_search)
+  PUBLIC_DEPS olsa::io olsa::mesh olsa::surface pcl_common pcl_kdtree pcl_search)

@@ -1,4 +1,5 @@
-# olsa_io: the PCL adapters (point cloud and mesh files, projection frames).
+# olsa_io: the PCL adapters (point cloud and mesh files, projection frames, a kd-tree over
+# double points).
 # PCL is linked through its imported targets (pcl_common, pcl_io), so that the exported
 # olsaTargets refers to them by name and find_dependency(PCL ...) in olsaConfig.cmake defines them
 # for consumers. Imported targets' include directories are SYSTEM: PCL's warnings do not count.
@@ -6,8 +7,9 @@ olsa_add_module(io
   SOURCES
     src/cloud_io.cpp
     src/file_util.cpp
+    src/kd_tree.cpp
     src/mesh_io.cpp
     src/ply_reader.cpp
     src/projection.cpp
     src/svg.cpp
-  PUBLIC_DEPS olsa::geometry Eigen3::Eigen pcl_common pcl_io)
+  PUBLIC_DEPS olsa::geometry Eigen3::Eigen pcl_common pcl_io pcl_kdtree)

@@ -2,11 +2,10 @@
 
 #include <olsa/geometry/point_triangle_distance.h>
 #include <olsa/geometry/predicates.h>
+#include <olsa/io/kd_tree.h>
 #include <olsa/io/mesh_io.h>
+#include <olsa/mesh/edge_table.h>
 
-#include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
 
 #include <algorithm>
 #include <chrono>
@@ -32,9 +31,7 @@ using Vec3 = std::array<double, 3>;
 
 double maxAbs(const Vec3& p) { return std::max({std::fabs(p[0]), std::fabs(p[1]), std::fabs(p[2])}); }
 
-pcl::PointXYZ toFloat(const Vec3& p) {
-  return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
-}
+Eigen::Vector3d toEigen(const Vec3& p) { return {p[0], p[1], p[2]}; }
 
 /// A float32 kd-tree over sample balls of triangles: every triangle is cut into m x m congruent
 /// sub-triangles (m = ceil(R_T / h), R_T its largest centroid-vertex distance), so that every
@@ -43,7 +40,6 @@ pcl::PointXYZ toFloat(const Vec3& p) {
 /// few more tree entries instead of widening every search.
 class SampleIndex {
  public:
-  SampleIndex() : tree_(false) {}
 
   void build(const std::vector<std::array<Vec3, 3>>& tris) {
     const std::size_t n = tris.size();
@@ -71,12 +67,12 @@ class SampleIndex {
       if (total <= 16.0 * static_cast<double>(n) + 1024.0) break;
       step *= 2.0;
     }
-    auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    std::vector<Eigen::Vector3d> centres;
     auto add = [&](const Vec3& a, const Vec3& b, const Vec3& c, std::size_t t) {
       const auto ball = ballOf(a, b, c);
       owner_.push_back(static_cast<std::int32_t>(t));
       radius_.push_back(ball.second);
-      cloud->push_back(toFloat(ball.first));
+      centres.push_back(toEigen(ball.first));
     };
     for (std::size_t t = 0; t < n; ++t) {
       const auto m = static_cast<int>(std::sqrt(pieces(r[t])) + 0.5);
@@ -98,7 +94,7 @@ class SampleIndex {
       }
     }
     h_ = *std::max_element(radius_.begin(), radius_.end());
-    tree_.setInputCloud(cloud);
+    tree_.build(centres);
   }
 
   bool empty() const { return owner_.empty(); }
@@ -110,12 +106,12 @@ class SampleIndex {
   /// Slack for float32 distances (and the rounding of the pieces) around p.
   double margin(const Vec3& p) const { return kTreeSlack * (maxAbs(p) + centre_scale_) + 1e-300; }
 
-  /// Pieces whose centre is within `r` of p (plus slack); `sq` gets the float squared distances.
-  void within(const Vec3& p, double r, pcl::Indices& items, std::vector<float>& sq) const {
-    tree_.radiusSearch(toFloat(p), r * (1.0 + kTreeSlack) + margin(p), items, sq);
+  /// Pieces whose centre is within `r` of p (plus slack); `sq` gets the float32 squared distances.
+  void within(const Vec3& p, double r, pcl::Indices& items, std::vector<double>& sq) const {
+    tree_.within(toEigen(p), r * (1.0 + kTreeSlack) + margin(p), items, sq);
   }
-  void nearest(const Vec3& p, int k, pcl::Indices& items, std::vector<float>& sq) const {
-    tree_.nearestKSearch(toFloat(p), std::min<int>(k, static_cast<int>(owner_.size())), items, sq);
+  void nearest(const Vec3& p, std::size_t k, pcl::Indices& items, std::vector<double>& sq) const {
+    tree_.nearest(toEigen(p), k, items, sq);
   }
 
   /// Centroid and largest centroid-vertex distance (slightly enlarged for its own rounding).
@@ -135,12 +131,12 @@ class SampleIndex {
   std::vector<double> radius_;
   double h_ = 0.0;
   double centre_scale_ = 0.0;
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
+  io::KdTree tree_{false};
 };
 
 struct Scratch {
   pcl::Indices items;
-  std::vector<float> sq;
+  std::vector<double> sq;
   std::vector<std::uint32_t> stamp;  // per triangle: the query that last tested it
   std::uint32_t query = 0;
   /// Starts a query over `triangles` triangles.
@@ -234,7 +230,7 @@ struct MeshEngine {
     const double slack = bound * kTreeSlack + index.margin(p);
     for (std::size_t k = 0; k < s.items.size(); ++k) {
       // |p - c_S| - R_S is a lower bound of the distance to the piece.
-      if (std::sqrt(static_cast<double>(s.sq[k])) - index.radius(s.items[k]) > bound + slack) continue;
+      if (std::sqrt(s.sq[k]) - index.radius(s.items[k]) > bound + slack) continue;
       consider(index.owner(s.items[k]));
     }
     if (which) *which = arg;
@@ -294,18 +290,6 @@ DistanceStatistics distanceStatistics(std::vector<double> d) {
 
 namespace {
 
-struct UnionFind {
-  std::vector<std::size_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t{0}); }
-  std::size_t find(std::size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
-};
-
-bool hasRepeatedVertex(const Triangle& t) { return t[0] == t[1] || t[1] == t[2] || t[2] == t[0]; }
-
 /// Exactly collinear in 3D: collinear in each coordinate plane.
 bool collinear(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   using geometry::Point2;
@@ -319,56 +303,22 @@ bool collinear(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::
 Validity checkTopology(std::size_t vertex_count, const std::vector<Triangle>& triangles,
                        const std::vector<Eigen::Vector3d>& vertices) {
   Validity out;
-  // Edge records: (min, max) key, and whether the triangle runs min -> max.
-  struct EdgeUse {
-    std::uint64_t key;
-    bool forward;
-  };
-  std::vector<EdgeUse> uses;
-  uses.reserve(3 * triangles.size());
   std::vector<char> referenced(vertex_count, 0);
   for (const auto& t : triangles) {
     for (const auto v : t) referenced[static_cast<std::size_t>(v)] = 1;
-    if (hasRepeatedVertex(t)) {
-      ++out.repeated_vertex_triangles;
+    if (mesh::hasRepeatedVertex(t) ||
+        (vertices.size() == vertex_count && collinear(vertices[t[0]], vertices[t[1]], vertices[t[2]]))) {
       ++out.degenerate_triangles;
-      continue;
-    }
-    if (vertices.size() == vertex_count && collinear(vertices[t[0]], vertices[t[1]], vertices[t[2]])) {
-      ++out.degenerate_triangles;
-    }
-    for (int i = 0; i < 3; ++i) {
-      const auto a = static_cast<std::uint64_t>(t[i]);
-      const auto b = static_cast<std::uint64_t>(t[(i + 1) % 3]);
-      uses.push_back({a < b ? (a << 32 | b) : (b << 32 | a), a < b});
     }
   }
   out.unreferenced_vertices = static_cast<std::size_t>(std::count(referenced.begin(), referenced.end(), 0));
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-    return x.key < y.key || (x.key == y.key && x.forward < y.forward);
-  });
-  UnionFind loops(vertex_count);
-  std::vector<char> on_boundary(vertex_count, 0);
-  for (std::size_t i = 0; i < uses.size();) {
-    std::size_t j = i;
-    std::size_t forward = 0;
-    while (j < uses.size() && uses[j].key == uses[i].key) forward += uses[j++].forward ? 1 : 0;
-    const std::size_t count = j - i, backward = count - forward;
-    ++out.edges;
-    if (count == 1) {
-      ++out.boundary_edges;
-      const auto a = static_cast<std::size_t>(uses[i].key >> 32);
-      const auto b = static_cast<std::size_t>(uses[i].key & 0xffffffffu);
-      on_boundary[a] = on_boundary[b] = 1;
-      loops.unite(a, b);
-    }
-    if (count > 2) ++out.non_manifold_edges;
-    if (forward > 1 || backward > 1) ++out.inconsistent_edges;
-    i = j;
-  }
-  for (std::size_t v = 0; v < vertex_count; ++v) {
-    if (on_boundary[v] && loops.find(v) == v) ++out.boundary_loops;
-  }
+  const mesh::EdgeStatistics edges = mesh::edgeStatistics(triangles);
+  out.repeated_vertex_triangles = edges.repeated_vertex_triangles;
+  out.edges = edges.edges;
+  out.non_manifold_edges = edges.non_manifold_edges;
+  out.inconsistent_edges = edges.inconsistent_edges;
+  out.boundary_edges = edges.boundary_edges;
+  out.boundary_loops = edges.boundary_components;
   return out;
 }
 
@@ -388,10 +338,8 @@ double uniform01(std::uint64_t& state) {
 
 double norm3(const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 
-}  // namespace
-
-Evaluation evaluateMesh(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& vertices,
-                        const std::vector<Triangle>& triangles, const Options& options) {
+void checkInputs(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& vertices,
+                 const std::vector<Triangle>& triangles, const Options& options) {
   if (points.empty()) throw std::invalid_argument("olsa: the cloud has no points");
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!points[i].allFinite()) throw std::invalid_argument("olsa: cloud point " + std::to_string(i) + " is not finite");
@@ -406,297 +354,395 @@ Evaluation evaluateMesh(const std::vector<Eigen::Vector3d>& points, const std::v
       (!options.plane.normal.allFinite() || options.plane.normal.isZero(0.0))) {
     throw std::invalid_argument("olsa: the projection normal needs to be finite and non-zero");
   }
+}
 
+/// Cloud -> mesh: the exact distance of every point to the mesh.
+std::vector<double> cloudToMesh(const std::vector<Eigen::Vector3d>& points, const MeshEngine& mesh, bool brute_force) {
+  std::vector<double> dist(points.size());
+  Scratch scratch;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3 p = mesh.local(points[i]);
+    dist[i] = std::sqrt(brute_force ? mesh.bruteForce(p, nullptr) : mesh.query(p, scratch, nullptr));
+  }
+  return dist;
+}
+
+/// The exact (double) nearest cloud point of a re-centred query: the 4 nearest in the float32
+/// tree, then, unless the farthest of them is clearly beyond the best exact distance, every
+/// point within that distance plus slack.
+class NearestCloudPoint {
+ public:
+  NearestCloudPoint(const std::vector<Eigen::Vector3d>& points, const MeshEngine& mesh, bool brute_force)
+      : brute_force_(brute_force) {
+    local_.reserve(points.size());
+    std::vector<Eigen::Vector3d> tree_points;
+    tree_points.reserve(points.size());
+    for (const auto& p : points) {
+      local_.push_back(mesh.local(p));
+      scale_ = std::max(scale_, maxAbs(local_.back()));
+      tree_points.push_back(toEigen(local_.back()));
+    }
+    tree_.build(tree_points);
+  }
+
+  /// The distance to the nearest cloud point; `index`, if given, receives that point.
+  double distance(const Vec3& q, std::size_t* index = nullptr) {
+    best_ = kInf;
+    best_index_ = 0;
+    if (brute_force_) {
+      for (std::size_t i = 0; i < local_.size(); ++i) consider(q, i);
+      return done(index);
+    }
+    const double margin = kTreeSlack * (maxAbs(q) + scale_) + 1e-300;
+    tree_.nearest(toEigen(q), 4, items_, sq_);
+    for (const auto i : items_) consider(q, static_cast<std::size_t>(i));
+    const double first = std::sqrt(best_);
+    if (items_.size() == local_.size() ||
+        std::sqrt(*std::max_element(sq_.begin(), sq_.end())) > first * (1.0 + kTreeSlack) + margin) {
+      return done(index);
+    }
+    tree_.within(toEigen(q), first * (1.0 + kTreeSlack) + margin, items_, sq_);
+    for (const auto i : items_) consider(q, static_cast<std::size_t>(i));
+    return done(index);
+  }
+
+ private:
+  void consider(const Vec3& q, std::size_t i) {
+    const Vec3& c = local_[i];
+    const double dx = q[0] - c[0], dy = q[1] - c[1], dz = q[2] - c[2];
+    const double d = dx * dx + dy * dy + dz * dz;
+    if (d < best_) {
+      best_ = d;
+      best_index_ = i;
+    }
+  }
+  double done(std::size_t* index) const {
+    if (index) *index = best_index_;
+    return std::sqrt(best_);
+  }
+
+  bool brute_force_;
+  std::vector<Vec3> local_;
+  double scale_ = 0.0;
+  io::KdTree tree_{false};
+  pcl::Indices items_;
+  std::vector<double> sq_;
+  double best_ = kInf;
+  std::size_t best_index_ = 0;
+};
+
+/// Distances of the referenced mesh vertices to the cloud.
+std::vector<double> vertexDistances(const std::vector<Eigen::Vector3d>& vertices, const std::vector<Triangle>& triangles,
+                                    const MeshEngine& mesh, NearestCloudPoint& nearest) {
+  std::vector<char> referenced(vertices.size(), 0);
+  for (const auto& t : triangles)
+    for (const auto v : t) referenced[static_cast<std::size_t>(v)] = 1;
+  std::vector<double> out;
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
+    if (referenced[v]) out.push_back(nearest.distance(mesh.v[v]));
+  }
+  return out;
+}
+
+/// Points drawn uniformly by area over the triangles (fixed-seed splitmix64), each with its
+/// triangle's area vector (twice the area, along the normal) for the orientation check.
+class AreaSampler {
+ public:
+  AreaSampler(const MeshEngine& mesh, std::uint64_t seed) : mesh_(mesh), state_(seed) {
+    const auto& tris = mesh.tris;
+    cumulative_.resize(tris.size());
+    normal_.resize(tris.size());
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+      const Vec3& a = mesh.v[tris[t][0]];
+      const Vec3& b = mesh.v[tris[t][1]];
+      const Vec3& c = mesh.v[tris[t][2]];
+      const Vec3 ab{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, ac{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      normal_[t] = {ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2], ab[0] * ac[1] - ab[1] * ac[0]};
+      total_ += 0.5 * norm3(normal_[t]);
+      cumulative_[t] = total_;
+    }
+  }
+
+  /// Whether there is an area to sample.
+  bool usable() const { return total_ > 0.0 && std::isfinite(total_); }
+  const Vec3& normal(std::size_t triangle) const { return normal_[triangle]; }
+
+  /// The next sample; `triangle` gets the triangle it lies in.
+  Vec3 next(std::size_t& triangle) {
+    const double u = uniform01(state_) * total_;
+    auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), u);
+    if (it == cumulative_.end()) --it;
+    // cumulative[t - 1] <= u < cumulative[t]: triangle t, never one of zero area.
+    triangle = static_cast<std::size_t>(it - cumulative_.begin());
+    const auto& tri = mesh_.tris[triangle];
+    const double s = std::sqrt(uniform01(state_));
+    const double r2 = uniform01(state_);
+    const double wa = 1.0 - s, wb = s * (1.0 - r2), wc = s * r2;
+    const Vec3& a = mesh_.v[tri[0]];
+    const Vec3& b = mesh_.v[tri[1]];
+    const Vec3& c = mesh_.v[tri[2]];
+    return {wa * a[0] + wb * b[0] + wc * c[0], wa * a[1] + wb * b[1] + wc * c[1], wa * a[2] + wb * b[2] + wc * c[2]};
+  }
+
+ private:
+  const MeshEngine& mesh_;
+  std::uint64_t state_;
+  std::vector<double> cumulative_;
+  std::vector<Vec3> normal_;
+  double total_ = 0.0;
+};
+
+/// Mesh -> cloud: the referenced vertices, then `samples` points uniform by area, each with its
+/// distance to the nearest cloud point; with point normals, the share of the samples whose
+/// triangle faces the way the nearest point's normal does (Evaluation::normal_agreement).
+void meshToCloud(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& vertices,
+                 const std::vector<Triangle>& triangles, const MeshEngine& mesh, const Options& options, Evaluation& ev) {
+  NearestCloudPoint nearest(points, mesh, options.brute_force);
+  const std::vector<double> vertex_dist = vertexDistances(vertices, triangles, mesh, nearest);
+  AreaSampler sampler(mesh, options.seed);
+  const std::int64_t want = options.samples >= 0 ? options.samples : defaultSamples(points.size());
+  const bool with_normals = options.point_normals != nullptr && options.point_normals->size() == points.size();
+  std::vector<double> sample_dist;
+  std::size_t agreeing = 0, judged = 0;
+  if (sampler.usable() && want > 0) {
+    sample_dist.reserve(static_cast<std::size_t>(want));
+    for (std::int64_t k = 0; k < want; ++k) {
+      std::size_t drawn = 0, at = 0;
+      const Vec3 q = sampler.next(drawn);
+      sample_dist.push_back(nearest.distance(q, &at));
+      if (!with_normals) continue;
+      const Eigen::Vector3d& m = (*options.point_normals)[at];
+      const Vec3& n = sampler.normal(drawn);
+      const double dot = n[0] * m.x() + n[1] * m.y() + n[2] * m.z();
+      if (dot != 0.0) {
+        ++judged;
+        agreeing += dot > 0.0 ? 1 : 0;
+      }
+    }
+    ev.samples = want;
+    if (with_normals && judged > 0) ev.normal_agreement = static_cast<double>(agreeing) / static_cast<double>(judged);
+  }
+  const double vertex_max = vertex_dist.empty() ? 0.0 : *std::max_element(vertex_dist.begin(), vertex_dist.end());
+  ev.mesh_to_cloud = distanceStatistics(sample_dist.empty() ? vertex_dist : sample_dist);
+  ev.mesh_to_cloud.max = std::max(ev.mesh_to_cloud.max, vertex_max);
+  ev.hausdorff = std::max(ev.cloud_to_mesh.max, ev.mesh_to_cloud.max);
+}
+
+/// The mesh projected into the frame of the vertical residuals: sites and heights of the
+/// vertices, each triangle's projected orientation, and a 2D sample index (z = 0) over the
+/// triangles of non-zero projected area.
+class ProjectedMesh {
+ public:
+  ProjectedMesh(const std::vector<Eigen::Vector3d>& vertices, const std::vector<Triangle>& triangles,
+                const surface::HeightFieldProblem& problem, double vertex_precision)
+      : triangles_(triangles) {
+    site_.reserve(vertices.size());
+    height_.reserve(vertices.size());
+    for (const auto& x : vertices) {
+      const Eigen::Vector3d l = problem.local_frame.toLocal(x - problem.pivot);
+      site_.push_back({l.x(), l.y()});
+      height_.push_back(l.z());
+    }
+    double lo_s = kInf, hi_s = -kInf, lo_t = kInf, hi_t = -kInf;
+    for (const auto& t : triangles)
+      for (const auto v : t) {
+        lo_s = std::min(lo_s, site_[v].x), hi_s = std::max(hi_s, site_[v].x);
+        lo_t = std::min(lo_t, site_[v].y), hi_t = std::max(hi_t, site_[v].y);
+      }
+    tol_ = 1e-9 * std::max(hi_s - lo_s, hi_t - lo_t) + std::max(0.0, vertex_precision);
+    orientation_.assign(triangles.size(), 0);
+    std::vector<std::array<Vec3, 3>> corners;
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      const auto& tri = triangles[t];
+      orientation_[t] = geometry::orient2d(site_[tri[0]], site_[tri[1]], site_[tri[2]]);
+      if (orientation_[t] == 0) continue;
+      flat_.push_back(static_cast<std::int32_t>(t));
+      corners.push_back({Vec3{site_[tri[0]].x, site_[tri[0]].y, 0.0}, Vec3{site_[tri[1]].x, site_[tri[1]].y, 0.0},
+                         Vec3{site_[tri[2]].x, site_[tri[2]].y, 0.0}});
+    }
+    index_.build(corners);
+  }
+
+  const std::vector<int>& orientation() const { return orientation_; }
+
+  /// Height minus mesh height at the site p, if a projected triangle covers it (see the header);
+  /// false if none does.
+  bool residual(const geometry::Point2& p, double h, bool brute_force, double& out) {
+    gatherCandidates(p, brute_force);
+    double best_abs = kInf, best_res = 0.0;  // inside a triangle
+    double near_d2 = kInf, near_res = 0.0;   // else the nearest within tol
+    for (const auto item : candidates_) {
+      const auto t = static_cast<std::size_t>(flat_[static_cast<std::size_t>(item)]);
+      const auto& tri = triangles_[t];
+      const geometry::Point2 &a = site_[tri[0]], &b = site_[tri[1]], &c = site_[tri[2]];
+      const int o = orientation_[t];
+      const bool inside = geometry::orient2d(a, b, p) * o >= 0 && geometry::orient2d(b, c, p) * o >= 0 &&
+                          geometry::orient2d(c, a, p) * o >= 0;
+      double d2 = 0.0;
+      if (!inside) {
+        const double p2[3] = {p.x, p.y, 0.0}, a2[3] = {a.x, a.y, 0.0}, b2[3] = {b.x, b.y, 0.0}, c2[3] = {c.x, c.y, 0.0};
+        d2 = geometry::pointTriangleSquaredDistance(p2, a2, b2, c2);
+        if (!(d2 <= tol_ * tol_) || d2 > near_d2) continue;
+      }
+      const double res = h - interpolatedHeight(tri, p);
+      // Ties are broken by the values, so that the order of the candidates never matters.
+      const auto better = [](double r, double than) {
+        return std::fabs(r) < std::fabs(than) || (std::fabs(r) == std::fabs(than) && r < than);
+      };
+      if (inside) {
+        if (best_abs == kInf || better(res, best_res)) best_abs = std::fabs(res), best_res = res;
+      } else if (d2 < near_d2 || better(res, near_res)) {
+        near_d2 = d2, near_res = res;
+      }
+    }
+    if (best_abs < kInf) {
+      out = best_res;
+    } else if (near_d2 < kInf) {
+      out = near_res;
+    } else {
+      return false;
+    }
+    return true;
+  }
+
+ private:
+  /// The projected triangles (positions in flat_) that may cover p: a site in (or within tol of)
+  /// a triangle is within R_S + tol of one of its pieces S.
+  void gatherCandidates(const geometry::Point2& p, bool brute_force) {
+    candidates_.clear();
+    if (brute_force) {
+      for (std::size_t f = 0; f < flat_.size(); ++f) candidates_.push_back(static_cast<std::int32_t>(f));
+      return;
+    }
+    if (index_.empty()) return;
+    const Vec3 p3{p.x, p.y, 0.0};
+    scratch_.next(flat_.size());
+    index_.within(p3, index_.pieceRadius() + tol_, scratch_.items, scratch_.sq);
+    const double slack = index_.margin(p3) + tol_;
+    for (std::size_t k = 0; k < scratch_.items.size(); ++k) {
+      if (std::sqrt(scratch_.sq[k]) - index_.radius(scratch_.items[k]) > slack) continue;
+      const std::int32_t f = index_.owner(scratch_.items[k]);
+      if (scratch_.first(f)) candidates_.push_back(f);
+    }
+  }
+
+  /// Barycentric interpolation of the vertex heights (extrapolated by < tol outside).
+  double interpolatedHeight(const Triangle& tri, const geometry::Point2& p) const {
+    const geometry::Point2 &a = site_[tri[0]], &b = site_[tri[1]], &c = site_[tri[2]];
+    const double det = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    const double wb = ((p.x - a.x) * (c.y - a.y) - (p.y - a.y) * (c.x - a.x)) / det;
+    const double wc = ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x)) / det;
+    const double wa = 1.0 - wb - wc;
+    return wa * height_[tri[0]] + wb * height_[tri[1]] + wc * height_[tri[2]];
+  }
+
+  const std::vector<Triangle>& triangles_;
+  std::vector<geometry::Point2> site_;
+  std::vector<double> height_;
+  double tol_ = 0.0;
+  std::vector<int> orientation_;
+  std::vector<std::int32_t> flat_;  // flat triangle -> triangle
+  SampleIndex index_;
+  Scratch scratch_;
+  std::vector<std::int32_t> candidates_;
+};
+
+/// The vertical residual statistics over the covered points.
+void verticalStatistics(const surface::HeightFieldProblem& problem, ProjectedMesh& projected, const Options& options,
+                        Evaluation& ev) {
+  double sse = 0.0, sum_abs = 0.0, mx = 0.0;
+  std::size_t covered = 0;
+  const std::size_t n = problem.domain.sites.size();
+  if (options.keep_distances) ev.vertical_residuals.assign(n, std::nan(""));
+  for (std::size_t i = 0; i < n; ++i) {
+    double res = 0.0;
+    if (!projected.residual(problem.domain.sites[i], problem.domain.heights[i], options.brute_force, res)) continue;
+    if (options.keep_distances) ev.vertical_residuals[i] = res;
+    ++covered;
+    sse += res * res;
+    sum_abs += std::fabs(res);
+    mx = std::max(mx, std::fabs(res));
+  }
+  ev.covered_points = covered;
+  ev.uncovered_points = n - covered;
+  ev.sse_vertical = sse;
+  ev.rms_vertical = covered > 0 ? std::sqrt(sse / static_cast<double>(covered)) : 0.0;
+  ev.mean_vertical = covered > 0 ? sum_abs / static_cast<double>(covered) : 0.0;
+  ev.max_vertical = mx;
+}
+
+/// Projected orientation: counter-clockwise, clockwise and vertical triangles; the minority is folded.
+void projectedOrientation(const std::vector<Triangle>& triangles, const std::vector<int>& orientation, Validity& v) {
+  std::size_t ccw = 0, cw = 0, vertical = 0;
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    if (mesh::hasRepeatedVertex(triangles[t])) continue;
+    if (orientation[t] > 0) ++ccw;
+    else if (orientation[t] < 0) ++cw;
+    else ++vertical;
+  }
+  v.ccw_triangles = ccw;
+  v.cw_triangles = cw;
+  v.vertical_triangles = vertical;
+  v.folded_triangles = ccw > cw ? cw : ccw;
+}
+
+/// Vertical residuals in the projection frame, and the projected orientation of the triangles.
+void verticalResiduals(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& vertices,
+                       const std::vector<Triangle>& triangles, const Options& options, Evaluation& ev) {
+  surface::HeightFieldProblem problem;
+  try {
+    problem = surface::projectHeightField(points, options.plane);
+    ev.vertical_available = true;
+  } catch (const std::invalid_argument&) {
+    // Fewer than 3 points: no frame, no vertical statistics (a bad plane was rejected before).
+    ev.uncovered_points = points.size();
+    return;
+  }
+  ev.frame = problem.worldFrame();
+  ev.plane.head<3>() = ev.frame.n;
+  ev.plane[3] = -(problem.local_frame.n.dot(problem.local_frame.origin) + problem.local_frame.n.dot(problem.pivot));
+  ProjectedMesh projected(vertices, triangles, problem, options.vertex_precision);
+  verticalStatistics(problem, projected, options, ev);
+  projectedOrientation(triangles, projected.orientation(), ev.validity);
+}
+
+}  // namespace
+
+Evaluation evaluateMesh(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& vertices,
+                        const std::vector<Triangle>& triangles, const Options& options) {
+  checkInputs(points, vertices, triangles, options);
   Evaluation ev;
   ev.points = points.size();
   ev.vertices = vertices.size();
   ev.triangles = triangles.size();
   ev.pivot = points.front();
 
-  // --- Index ---
   auto start = Clock::now();
   const MeshEngine mesh(vertices, triangles, ev.pivot);
   ev.index_samples = mesh.index.size();
   ev.index_seconds = secondsSince(start);
 
-  // --- Cloud -> mesh ---
   start = Clock::now();
-  std::vector<double> dist(points.size());
-  {
-    Scratch scratch;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const Vec3 p = mesh.local(points[i]);
-      dist[i] = std::sqrt(options.brute_force ? mesh.bruteForce(p, nullptr) : mesh.query(p, scratch, nullptr));
-    }
-  }
+  std::vector<double> dist = cloudToMesh(points, mesh, options.brute_force);
   ev.cloud_to_mesh = distanceStatistics(dist);
   if (options.keep_distances) ev.distances = std::move(dist);
   ev.cloud_to_mesh_seconds = secondsSince(start);
 
-  // --- Mesh -> cloud: referenced vertices, then samples uniform by area ---
   start = Clock::now();
-  {
-    std::vector<Vec3> cloud_local(points.size());
-    auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    cloud->reserve(points.size());
-    double cloud_scale = 0.0;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      cloud_local[i] = mesh.local(points[i]);
-      cloud_scale = std::max(cloud_scale, maxAbs(cloud_local[i]));
-      cloud->push_back(toFloat(cloud_local[i]));
-    }
-    pcl::KdTreeFLANN<pcl::PointXYZ> tree(false);
-    tree.setInputCloud(cloud);
-    pcl::Indices items;
-    std::vector<float> sq;
-    // Exact (double) nearest cloud point: the float32 nearest, then every point within its
-    // distance plus slack. `index`, if given, receives the nearest point.
-    auto nearest = [&](const Vec3& q, std::size_t* index = nullptr) {
-      double best = kInf;
-      std::size_t best_index = 0;
-      auto consider = [&](std::size_t i) {
-        const Vec3& c = cloud_local[i];
-        const double dx = q[0] - c[0], dy = q[1] - c[1], dz = q[2] - c[2];
-        const double d = dx * dx + dy * dy + dz * dz;
-        if (d < best) {
-          best = d;
-          best_index = i;
-        }
-      };
-      auto done = [&] {
-        if (index) *index = best_index;
-        return std::sqrt(best);
-      };
-      if (options.brute_force) {
-        for (std::size_t i = 0; i < cloud_local.size(); ++i) consider(i);
-        return done();
-      }
-      const pcl::PointXYZ qf = toFloat(q);
-      const double margin = kTreeSlack * (maxAbs(q) + cloud_scale) + 1e-300;
-      // The 4 nearest in float32; when the farthest of them is clearly beyond the best exact
-      // distance, no other point can be nearer. Otherwise every point within that distance.
-      const int k = static_cast<int>(std::min<std::size_t>(4, cloud_local.size()));
-      tree.nearestKSearch(qf, k, items, sq);
-      for (const auto i : items) consider(static_cast<std::size_t>(i));
-      const double first = std::sqrt(best);
-      if (items.size() == cloud_local.size() ||
-          std::sqrt(static_cast<double>(*std::max_element(sq.begin(), sq.end()))) > first * (1.0 + kTreeSlack) + margin) {
-        return done();
-      }
-      tree.radiusSearch(qf, first * (1.0 + kTreeSlack) + margin, items, sq);
-      for (const auto i : items) consider(static_cast<std::size_t>(i));
-      return done();
-    };
-
-    std::vector<char> referenced(vertices.size(), 0);
-    for (const auto& t : triangles)
-      for (const auto v : t) referenced[static_cast<std::size_t>(v)] = 1;
-    std::vector<double> vertex_dist;
-    for (std::size_t v = 0; v < vertices.size(); ++v) {
-      if (referenced[v]) vertex_dist.push_back(nearest(mesh.v[v]));
-    }
-
-    std::vector<double> cumulative(triangles.size());
-    std::vector<Vec3> normal(triangles.size());  // area vectors (x 2), for the orientation check
-    double total = 0.0;
-    for (std::size_t t = 0; t < triangles.size(); ++t) {
-      const Vec3& a = mesh.v[triangles[t][0]];
-      const Vec3& b = mesh.v[triangles[t][1]];
-      const Vec3& c = mesh.v[triangles[t][2]];
-      const Vec3 ab{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, ac{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-      normal[t] = {ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2], ab[0] * ac[1] - ab[1] * ac[0]};
-      total += 0.5 * norm3(normal[t]);
-      cumulative[t] = total;
-    }
-    const std::int64_t want = options.samples >= 0 ? options.samples : defaultSamples(points.size());
-    std::vector<double> sample_dist;
-    const bool with_normals = options.point_normals != nullptr && options.point_normals->size() == points.size();
-    std::size_t agreeing = 0, judged = 0;
-    if (total > 0.0 && std::isfinite(total) && want > 0) {
-      sample_dist.reserve(static_cast<std::size_t>(want));
-      std::uint64_t state = options.seed;
-      for (std::int64_t k = 0; k < want; ++k) {
-        const double u = uniform01(state) * total;
-        auto it = std::upper_bound(cumulative.begin(), cumulative.end(), u);
-        if (it == cumulative.end()) --it;
-        // cumulative[t - 1] <= u < cumulative[t]: triangle t, never one of zero area.
-        const auto drawn = static_cast<std::size_t>(it - cumulative.begin());
-        const auto& tri = triangles[drawn];
-        const double s = std::sqrt(uniform01(state));
-        const double r2 = uniform01(state);
-        const double wa = 1.0 - s, wb = s * (1.0 - r2), wc = s * r2;
-        const Vec3& a = mesh.v[tri[0]];
-        const Vec3& b = mesh.v[tri[1]];
-        const Vec3& c = mesh.v[tri[2]];
-        const Vec3 q{wa * a[0] + wb * b[0] + wc * c[0], wa * a[1] + wb * b[1] + wc * c[1], wa * a[2] + wb * b[2] + wc * c[2]};
-        std::size_t at = 0;
-        sample_dist.push_back(nearest(q, &at));
-        if (with_normals) {
-          const Eigen::Vector3d& m = (*options.point_normals)[at];
-          const double dot = normal[drawn][0] * m.x() + normal[drawn][1] * m.y() + normal[drawn][2] * m.z();
-          if (dot != 0.0) {
-            ++judged;
-            agreeing += dot > 0.0 ? 1 : 0;
-          }
-        }
-      }
-      ev.samples = want;
-      if (with_normals && judged > 0) ev.normal_agreement = static_cast<double>(agreeing) / static_cast<double>(judged);
-    }
-    const double vertex_max = vertex_dist.empty() ? 0.0 : *std::max_element(vertex_dist.begin(), vertex_dist.end());
-    ev.mesh_to_cloud = distanceStatistics(sample_dist.empty() ? vertex_dist : sample_dist);
-    ev.mesh_to_cloud.max = std::max(ev.mesh_to_cloud.max, vertex_max);
-    ev.hausdorff = std::max(ev.cloud_to_mesh.max, ev.mesh_to_cloud.max);
-  }
+  meshToCloud(points, vertices, triangles, mesh, options, ev);
   ev.mesh_to_cloud_seconds = secondsSince(start);
 
-  // --- Vertical residuals in the projection frame ---
   start = Clock::now();
-  surface::HeightFieldProblem problem;
-  try {
-    problem = surface::projectHeightField(points, options.plane);
-    ev.vertical_available = true;
-  } catch (const std::invalid_argument&) {
-    // Fewer than 3 points: no frame, no vertical statistics (a bad plane was rejected above).
-  }
-  std::vector<geometry::Point2> vsite;
-  std::vector<double> vheight;
-  if (ev.vertical_available) {
-    ev.frame = problem.worldFrame();
-    ev.plane.head<3>() = ev.frame.n;
-    ev.plane[3] = -(problem.local_frame.n.dot(problem.local_frame.origin) + problem.local_frame.n.dot(problem.pivot));
-    vsite.reserve(vertices.size());
-    vheight.reserve(vertices.size());
-    double lo_s = kInf, hi_s = -kInf, lo_t = kInf, hi_t = -kInf;
-    for (const auto& x : vertices) {
-      const Eigen::Vector3d l = problem.local_frame.toLocal(x - problem.pivot);
-      vsite.push_back({l.x(), l.y()});
-      vheight.push_back(l.z());
-    }
-    for (const auto& t : triangles)
-      for (const auto v : t) {
-        lo_s = std::min(lo_s, vsite[v].x), hi_s = std::max(hi_s, vsite[v].x);
-        lo_t = std::min(lo_t, vsite[v].y), hi_t = std::max(hi_t, vsite[v].y);
-      }
-    const double tol = 1e-9 * std::max(hi_s - lo_s, hi_t - lo_t) + std::max(0.0, options.vertex_precision);
-
-    // Projected triangles with a non-zero projected area, in a 2D sample index (z = 0).
-    std::vector<std::int32_t> flat;  // flat triangle -> triangle
-    std::vector<int> orientation(triangles.size(), 0);
-    std::vector<std::array<Vec3, 3>> corners;
-    for (std::size_t t = 0; t < triangles.size(); ++t) {
-      const auto& tri = triangles[t];
-      orientation[t] = geometry::orient2d(vsite[tri[0]], vsite[tri[1]], vsite[tri[2]]);
-      if (orientation[t] == 0) continue;
-      flat.push_back(static_cast<std::int32_t>(t));
-      corners.push_back({Vec3{vsite[tri[0]].x, vsite[tri[0]].y, 0.0}, Vec3{vsite[tri[1]].x, vsite[tri[1]].y, 0.0},
-                         Vec3{vsite[tri[2]].x, vsite[tri[2]].y, 0.0}});
-    }
-    SampleIndex index2;
-    index2.build(corners);
-
-    double sse = 0.0, sum_abs = 0.0, mx = 0.0;
-    std::size_t covered = 0;
-    if (options.keep_distances) ev.vertical_residuals.assign(problem.domain.sites.size(), std::nan(""));
-    Scratch s;
-    std::vector<std::int32_t> candidates;
-    for (std::size_t i = 0; i < problem.domain.sites.size(); ++i) {
-      const geometry::Point2 p = problem.domain.sites[i];
-      const double h = problem.domain.heights[i];
-      const Vec3 p3{p.x, p.y, 0.0};
-      candidates.clear();
-      if (options.brute_force) {
-        for (std::size_t f = 0; f < flat.size(); ++f) candidates.push_back(static_cast<std::int32_t>(f));
-      } else if (!index2.empty()) {
-        // A site in (or within tol of) a triangle is within R_S + tol of one of its pieces S.
-        s.next(flat.size());
-        index2.within(p3, index2.pieceRadius() + tol, s.items, s.sq);
-        const double slack = index2.margin(p3) + tol;
-        for (std::size_t k = 0; k < s.items.size(); ++k) {
-          if (std::sqrt(static_cast<double>(s.sq[k])) - index2.radius(s.items[k]) > slack) continue;
-          const std::int32_t f = index2.owner(s.items[k]);
-          if (s.first(f)) candidates.push_back(f);
-        }
-      }
-      double best_abs = kInf, best_res = 0.0;   // inside a triangle
-      double near_d2 = kInf, near_res = 0.0;    // else the nearest within tol
-      for (const auto item : candidates) {
-        const auto t = static_cast<std::size_t>(flat[static_cast<std::size_t>(item)]);
-        const auto& tri = triangles[t];
-        const geometry::Point2 &a = vsite[tri[0]], &b = vsite[tri[1]], &c = vsite[tri[2]];
-        const int o = orientation[t];
-        const bool inside = geometry::orient2d(a, b, p) * o >= 0 && geometry::orient2d(b, c, p) * o >= 0 &&
-                            geometry::orient2d(c, a, p) * o >= 0;
-        double d2 = 0.0;
-        if (!inside) {
-          const double p2[3] = {p.x, p.y, 0.0}, a2[3] = {a.x, a.y, 0.0}, b2[3] = {b.x, b.y, 0.0}, c2[3] = {c.x, c.y, 0.0};
-          d2 = geometry::pointTriangleSquaredDistance(p2, a2, b2, c2);
-          if (!(d2 <= tol * tol) || d2 > near_d2) continue;
-        }
-        // Barycentric interpolation of the vertex heights (extrapolated by < tol outside).
-        const double det = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-        const double wb = ((p.x - a.x) * (c.y - a.y) - (p.y - a.y) * (c.x - a.x)) / det;
-        const double wc = ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x)) / det;
-        const double wa = 1.0 - wb - wc;
-        const double res = h - (wa * vheight[tri[0]] + wb * vheight[tri[1]] + wc * vheight[tri[2]]);
-        // Ties are broken by the values, so that the order of the candidates never matters.
-        const auto better = [](double r, double than) {
-          return std::fabs(r) < std::fabs(than) || (std::fabs(r) == std::fabs(than) && r < than);
-        };
-        if (inside) {
-          if (best_abs == kInf || better(res, best_res)) best_abs = std::fabs(res), best_res = res;
-        } else if (d2 < near_d2 || better(res, near_res)) {
-          near_d2 = d2, near_res = res;
-        }
-      }
-      double res = 0.0;
-      if (best_abs < kInf) {
-        res = best_res;
-      } else if (near_d2 < kInf) {
-        res = near_res;
-      } else {
-        continue;  // not covered
-      }
-      if (options.keep_distances) ev.vertical_residuals[i] = res;
-      ++covered;
-      sse += res * res;
-      sum_abs += std::fabs(res);
-      mx = std::max(mx, std::fabs(res));
-    }
-    ev.covered_points = covered;
-    ev.uncovered_points = problem.domain.sites.size() - covered;
-    ev.sse_vertical = sse;
-    ev.rms_vertical = covered > 0 ? std::sqrt(sse / static_cast<double>(covered)) : 0.0;
-    ev.mean_vertical = covered > 0 ? sum_abs / static_cast<double>(covered) : 0.0;
-    ev.max_vertical = mx;
-
-    // Projected orientation: the minority is folded.
-    std::size_t ccw = 0, cw = 0, vertical = 0;
-    for (std::size_t t = 0; t < triangles.size(); ++t) {
-      if (hasRepeatedVertex(triangles[t])) continue;
-      if (orientation[t] > 0) ++ccw;
-      else if (orientation[t] < 0) ++cw;
-      else ++vertical;
-    }
-    ev.validity.ccw_triangles = ccw;
-    ev.validity.cw_triangles = cw;
-    ev.validity.vertical_triangles = vertical;
-    ev.validity.folded_triangles = ccw > cw ? cw : ccw;
-  } else {
-    ev.uncovered_points = points.size();
-  }
+  verticalResiduals(points, vertices, triangles, options, ev);
   ev.vertical_seconds = secondsSince(start);
 
-  // --- Topology ---
   start = Clock::now();
-  {
-    const Validity projected = ev.validity;
-    ev.validity = checkTopology(vertices.size(), triangles, vertices);
-    ev.validity.ccw_triangles = projected.ccw_triangles;
-    ev.validity.cw_triangles = projected.cw_triangles;
-    ev.validity.vertical_triangles = projected.vertical_triangles;
-    ev.validity.folded_triangles = projected.folded_triangles;
-  }
+  const Validity projected = ev.validity;
+  ev.validity = checkTopology(vertices.size(), triangles, vertices);
+  ev.validity.ccw_triangles = projected.ccw_triangles;
+  ev.validity.cw_triangles = projected.cw_triangles;
+  ev.validity.vertical_triangles = projected.vertical_triangles;
+  ev.validity.folded_triangles = projected.folded_triangles;
   ev.validity_seconds = secondsSince(start);
   return ev;
 }
