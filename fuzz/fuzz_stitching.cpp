@@ -4,6 +4,7 @@
 // (Delaunay, counter-clockwise seen from its direction) and the caps are stitched. Whatever the
 // layout: no crash, every index in range, no edge in three triangles, every shell triangle kept
 // (possibly reversed), and the counts in the result agree with the triangles; any failure aborts.
+#include <olsa/mesh/edge_table.h>
 #include <olsa/topology/stitching.h>
 
 #include "random_caps.h"  // test/topology: randomSphereCaps
@@ -72,11 +73,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       kept.erase(it);
     }
   if (shell_count != result.shell_triangles) die("shell triangle count differs");
-  if (result.triangles.size() != result.shell_triangles + result.strip_triangles + result.hole_triangles)
+  if (result.triangles.size() != result.shell_triangles + result.strip_triangles + result.gap_triangles)
     die("triangle counts do not add up");
   // The manifold guarantees of the stitching.
-  const auto counts = olsa::topology::countEdges(result.triangles);
-  if (counts.non_manifold != 0) die("an edge in three or more triangles");
-  if (counts.boundary != result.boundary_edges) die("boundary edge count differs");
+  const auto counts = olsa::mesh::edgeStatistics(result.triangles);
+  if (counts.non_manifold_edges != 0) die("an edge in three or more triangles");
+  if (counts.boundary_edges != result.boundary_edges) die("boundary edge count differs");
   return 0;
 }

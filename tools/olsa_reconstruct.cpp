@@ -420,7 +420,7 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, std:
     print_info("[done, ");
     print_value("%g", result.seconds_stitching * 1000.0);
     print_info(" ms : %zu strip + %zu gap triangles, %zu boundary edges, %zu non-manifold edges, %zu components]\n",
-               result.stitch.strip_triangles, result.stitch.hole_triangles, result.stitch.boundary_edges,
+               result.stitch.strip_triangles, result.stitch.gap_triangles, result.stitch.boundary_edges,
                result.stitch.non_manifold_edges, result.stitch.components);
   }
   tt.tic();
@@ -531,7 +531,7 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, std:
         .add("optimizing_seconds", result.seconds_optimizing)
         .add("stitching_seconds", result.seconds_stitching)
         .add("strip_triangles", static_cast<std::uint64_t>(result.stitch.strip_triangles))
-        .add("gap_triangles", static_cast<std::uint64_t>(result.stitch.hole_triangles))
+        .add("gap_triangles", static_cast<std::uint64_t>(result.stitch.gap_triangles))
         .add("skipped_fill_triangles", static_cast<std::uint64_t>(result.stitch.skipped_triangles))
         .add("open_sheet", result.open_sheet)
         .add("boundary_edges", static_cast<std::uint64_t>(result.stitch.boundary_edges))

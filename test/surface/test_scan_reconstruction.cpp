@@ -757,7 +757,7 @@ TEST(ScanReconstruction, WithoutCutsFollowsLinearSplineApproximation) {
   ASSERT_EQ(result.shells.size(), 1u);
   EXPECT_EQ(result.shells[0].cut, -1);
   EXPECT_EQ(result.shells[0].points, cloud->size());
-  EXPECT_EQ(result.stitch.strip_triangles + result.stitch.hole_triangles, 0u);
+  EXPECT_EQ(result.stitch.strip_triangles + result.stitch.gap_triangles, 0u);
   EXPECT_GT(result.stitch.boundary_edges, 0u);  // an open disc
   const Eigen::Vector3d n = lsa.getProjectionFrame().n;
   EXPECT_LT((result.shells[0].normal - n).norm(), 1e-12);

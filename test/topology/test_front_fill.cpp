@@ -1,5 +1,6 @@
 // topology::fillFront: gaps between shells closed triangle by triangle, without handles, folds or
 // triangles off the surface; the outline of the data stays open.
+#include <olsa/mesh/edge_table.h>
 #include <olsa/topology/front_fill.h>
 #include <olsa/topology/stitching.h>
 
@@ -36,11 +37,11 @@ struct Counts {
 };
 
 Counts countsOf(const std::vector<Eigen::Vector3d>& vertices, const std::vector<Triangle>& triangles) {
-  const auto e = olsa::topology::countEdges(triangles);
+  const auto e = olsa::mesh::edgeStatistics(triangles);
   std::set<std::int32_t> used;
   for (const auto& t : triangles) used.insert(t.begin(), t.end());
   (void)vertices;
-  return {e.boundary, e.non_manifold, e.inconsistent,
+  return {e.boundary_edges, e.non_manifold_edges, e.inconsistent_edges,
           static_cast<long>(used.size()) - static_cast<long>(e.edges) + static_cast<long>(triangles.size())};
 }
 

@@ -1,5 +1,7 @@
 // Property tests of the stitching module: boundary loops, consistent orientation, and the
 // fill-the-gap stitching of shells (paper, section 4).
+#include <olsa/mesh/boundary_loops.h>
+#include <olsa/mesh/edge_table.h>
 #include <olsa/topology/stitching.h>
 #include <olsa/triangulation/triangulation.h>
 
@@ -23,6 +25,8 @@
 
 namespace olsa::topology {
 namespace {
+
+using mesh::boundaryLoops;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -61,7 +65,7 @@ Triangle flipped(Triangle t) {
 long eulerCharacteristic(const Triangles& triangles) {
   std::set<std::int32_t> used;
   for (const auto& t : triangles) used.insert(t.begin(), t.end());
-  const EdgeCounts counts = countEdges(triangles);
+  const mesh::EdgeStatistics counts = mesh::edgeStatistics(triangles);
   return static_cast<long>(used.size()) - static_cast<long>(counts.edges) + static_cast<long>(triangles.size());
 }
 
@@ -309,7 +313,7 @@ StitchResult stitch(const Model& m, const StitchOptions& options = {}) {
 /// every triangle it adds.
 void expectShellTrianglesKept(const Model& m, const StitchResult& r) {
   ASSERT_EQ(r.shell_triangles, triangleCount(m));
-  ASSERT_EQ(r.triangles.size(), r.shell_triangles + r.strip_triangles + r.hole_triangles);
+  ASSERT_EQ(r.triangles.size(), r.shell_triangles + r.strip_triangles + r.gap_triangles);
   std::size_t i = 0;
   for (const auto& shell : m.shells)
     for (const auto& t : shell) {
@@ -320,9 +324,9 @@ void expectShellTrianglesKept(const Model& m, const StitchResult& r) {
 
 /// The counts the result reports are those of its triangles.
 void expectCountsMatch(const StitchResult& r) {
-  const EdgeCounts c = countEdges(r.triangles);
-  EXPECT_EQ(r.boundary_edges, c.boundary);
-  EXPECT_EQ(r.non_manifold_edges, c.non_manifold);
+  const mesh::EdgeStatistics c = mesh::edgeStatistics(r.triangles);
+  EXPECT_EQ(r.boundary_edges, c.boundary_edges);
+  EXPECT_EQ(r.non_manifold_edges, c.non_manifold_edges);
   EXPECT_EQ(r.non_manifold_vertices, c.non_manifold_vertices);
 }
 
@@ -375,71 +379,6 @@ TEST(BoundaryLoops, ClosedSurfacesHaveNone) {
   EXPECT_TRUE(boundaryLoops({}).empty());
 }
 
-TEST(BoundaryLoops, TwoTrianglesTouchingAtAVertexGiveTwoLoops) {
-  const Triangles bowtie{{0, 1, 2}, {0, 3, 4}};
-  const auto loops = boundaryLoops(bowtie);
-  ASSERT_EQ(loops.size(), 2u);
-  for (const auto& loop : loops) {
-    EXPECT_EQ(loop.size(), 3u);
-    EXPECT_TRUE(loopFollowsBoundaryEdges(bowtie, loop));
-  }
-}
-
-TEST(BoundaryLoops, LoopsTouchingAtAVertexAreSeparatedWhateverTheTriangleOrder) {
-  // A square (0 1 2 3, two triangles) and a triangle (0 4 5) share vertex 0. The loops must be
-  // separated (each vertex once per loop) for every order of the triangles and every rotation of
-  // their indices, not merged into one figure-eight through vertex 0.
-  const Triangles base{{1, 2, 3}, {1, 3, 0}, {0, 4, 5}};
-  std::vector<int> order{0, 1, 2};
-  do {
-    for (int rotation = 0; rotation < 3; ++rotation) {
-      Triangles t;
-      for (const int i : order) {
-        const Triangle& b = base[static_cast<std::size_t>(i)];
-        t.push_back({b[rotation % 3], b[(rotation + 1) % 3], b[(rotation + 2) % 3]});
-      }
-      const auto loops = boundaryLoops(t);
-      ASSERT_EQ(loops.size(), 2u) << "order " << order[0] << order[1] << order[2] << ", rotation " << rotation;
-      std::vector<std::size_t> sizes;
-      for (const auto& loop : loops) {
-        EXPECT_EQ(std::set<std::int32_t>(loop.begin(), loop.end()).size(), loop.size()) << "a vertex twice in a loop";
-        EXPECT_TRUE(loopFollowsBoundaryEdges(t, loop));
-        sizes.push_back(loop.size());
-      }
-      std::sort(sizes.begin(), sizes.end());
-      EXPECT_EQ(sizes, (std::vector<std::size_t>{3, 4}));
-    }
-  } while (std::next_permutation(order.begin(), order.end()));
-}
-
-TEST(BoundaryLoops, NonManifoldEdgesAreNotBoundary) {
-  // Three triangles on edge 0-1: that edge is in no loop.
-  const Triangles fin{{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
-  for (const auto& loop : boundaryLoops(fin))
-    for (std::size_t i = 0; i < loop.size(); ++i) {
-      const auto key = edgeOf(loop[i], loop[(i + 1) % loop.size()]);
-      EXPECT_NE(key, std::make_pair(std::int32_t{0}, std::int32_t{1}));
-    }
-  EXPECT_EQ(countEdges(fin).non_manifold, 1u);
-}
-
-// --- countEdges -----------------------------------------------------------------------------------
-
-TEST(CountEdges, CountsBoundaryNonManifoldAndInconsistentEdges) {
-  Vertices v;
-  Triangles t;
-  squareGrid(3, v, t);
-  EdgeCounts c = countEdges(t);
-  EXPECT_EQ(c.boundary, 12u);
-  EXPECT_EQ(c.non_manifold, 0u);
-  EXPECT_EQ(c.inconsistent, 0u);
-  EXPECT_EQ(c.edges, 33u);  // E = (3 F + B) / 2 = (54 + 12) / 2
-  t[0] = flipped(t[0]);  // one rim edge and two interior edges, now both used in the same direction
-  c = countEdges(t);
-  EXPECT_EQ(c.inconsistent, 2u);
-  EXPECT_EQ(c.boundary, 12u);
-}
-
 // --- orientConsistently ---------------------------------------------------------------------------
 
 TEST(OrientConsistently, ClosedSphereWithRandomFlipsIsOrientedOutward) {
@@ -463,7 +402,7 @@ TEST(OrientConsistently, ClosedSphereWithRandomFlipsIsOrientedOutward) {
     EXPECT_EQ(flips, reversed) << "seed " << seed;
     EXPECT_EQ(conflicts, 0u);
     EXPECT_EQ(components, 1u);
-    EXPECT_EQ(countEdges(t).inconsistent, 0u);  // every directed edge once
+    EXPECT_EQ(mesh::edgeStatistics(t).inconsistent_edges, 0u);  // every directed edge once
     EXPECT_GT(signedVolume(v, t), 0.0);
     for (std::size_t i = 0; i < t.size(); ++i) EXPECT_TRUE(sameOrientation(t[i], outward[i])) << i;
   }
@@ -541,7 +480,7 @@ TEST(OrientConsistently, CountsComponentsAndOrientsEachOnItsOwn) {
   EXPECT_EQ(orientConsistently(v, all, {}, &conflicts, &components), b.size());
   EXPECT_EQ(components, 3u);
   EXPECT_EQ(conflicts, 0u);
-  EXPECT_EQ(countEdges(all).inconsistent, 0u);
+  EXPECT_EQ(mesh::edgeStatistics(all).inconsistent_edges, 0u);
 }
 
 TEST(OrientConsistently, MoebiusStripReportsConflicts) {
@@ -563,13 +502,13 @@ TEST(OrientConsistently, MoebiusStripReportsConflicts) {
     t.push_back({top, bottom, next_bottom});
     t.push_back({top, next_bottom, next_top});
   }
-  ASSERT_EQ(countEdges(t).non_manifold, 0u);
-  ASSERT_EQ(countEdges(t).boundary, static_cast<std::size_t>(2 * n));  // one boundary curve of 2n edges
+  ASSERT_EQ(mesh::edgeStatistics(t).non_manifold_edges, 0u);
+  ASSERT_EQ(mesh::edgeStatistics(t).boundary_edges, static_cast<std::size_t>(2 * n));  // one boundary curve of 2n edges
   std::size_t conflicts = 0, components = 0;
   orientConsistently(v, t, {}, &conflicts, &components);
   EXPECT_GE(conflicts, 1u);
   EXPECT_EQ(components, 1u);
-  EXPECT_GE(countEdges(t).inconsistent, 1u);  // non-orientable: some edge stays inconsistent
+  EXPECT_GE(mesh::edgeStatistics(t).inconsistent_edges, 1u);  // non-orientable: some edge stays inconsistent
 }
 
 // --- stitchShells ---------------------------------------------------------------------------------
@@ -583,12 +522,12 @@ TEST(StitchShells, TwoHemispheresWithDifferentRimsCloseIntoOneOutwardSphere) {
   EXPECT_EQ(r.non_manifold_edges, 0u);
   EXPECT_EQ(r.components, 1u);
   EXPECT_EQ(r.orientation_conflicts, 0u);
-  EXPECT_EQ(countEdges(r.triangles).inconsistent, 0u);
+  EXPECT_EQ(mesh::edgeStatistics(r.triangles).inconsistent_edges, 0u);
   EXPECT_EQ(r.non_manifold_vertices, 0u);
   EXPECT_EQ(eulerCharacteristic(r.triangles), 2);  // a sphere
   EXPECT_GT(r.strip_triangles, 0u);
   // The band between the rims: one triangle per rim edge.
-  EXPECT_EQ(r.strip_triangles + r.hole_triangles, 40u + 47u);
+  EXPECT_EQ(r.strip_triangles + r.gap_triangles, 40u + 47u);
   // Both shells were outward and the strip follows them: nothing is flipped.
   EXPECT_EQ(r.flipped_triangles, 0u);
   // Positive volume, close to the sphere's (4/3 pi, less what the chords cut off).
@@ -613,7 +552,7 @@ TEST(StitchShells, AnInsideOutShellIsFlippedToMatchTheOutwardModel) {
   EXPECT_EQ(r.boundary_edges, 0u);
   EXPECT_EQ(r.non_manifold_edges, 0u);
   EXPECT_EQ(r.components, 1u);
-  EXPECT_EQ(countEdges(r.triangles).inconsistent, 0u);
+  EXPECT_EQ(mesh::edgeStatistics(r.triangles).inconsistent_edges, 0u);
   EXPECT_GT(signedVolume(m.vertices, r.triangles), 0.0);
   // Exactly the lower shell is reversed.
   const std::size_t upper = m.shells[0].size();
@@ -632,7 +571,7 @@ TEST(StitchShells, IsDeterministic) {
   const StitchResult a = stitch(m), b = stitch(m);
   EXPECT_EQ(a.triangles, b.triangles);
   EXPECT_EQ(a.strip_triangles, b.strip_triangles);
-  EXPECT_EQ(a.hole_triangles, b.hole_triangles);
+  EXPECT_EQ(a.gap_triangles, b.gap_triangles);
   const Model six = sixCubeFacePieces(1500, 3);
   EXPECT_EQ(stitch(six).triangles, stitch(six).triangles);
 }
@@ -660,7 +599,7 @@ TEST(StitchShells, AHoleInsideOneShellStaysOpen) {
   expectCountsMatch(r);
   EXPECT_EQ(r.non_manifold_edges, 0u);
   EXPECT_EQ(r.components, 1u);
-  EXPECT_EQ(countEdges(r.triangles).inconsistent, 0u);
+  EXPECT_EQ(mesh::edgeStatistics(r.triangles).inconsistent_edges, 0u);
   EXPECT_EQ(r.boundary_edges, hole.size()) << "only the hole stays open";
   // Its edges are still in exactly one triangle: nothing was attached to them.
   std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
@@ -683,7 +622,7 @@ TEST(StitchShells, SixPiecesOfASphereStitchWithoutNonManifoldEdges) {
     expectCountsMatch(r);
     EXPECT_EQ(r.non_manifold_edges, 0u) << "seed " << seed;
     EXPECT_EQ(r.orientation_conflicts, 0u) << "seed " << seed;
-    EXPECT_EQ(countEdges(r.triangles).inconsistent, 0u) << "seed " << seed;
+    EXPECT_EQ(mesh::edgeStatistics(r.triangles).inconsistent_edges, 0u) << "seed " << seed;
     EXPECT_EQ(r.components, 1u) << "seed " << seed;
     EXPECT_GT(signedVolume(m.vertices, r.triangles), 0.0) << "seed " << seed;
   }
@@ -720,7 +659,7 @@ TEST(StitchShells, TwoFlatSquaresSideBySideAreJoinedOnlyAcrossTheGap) {
   EXPECT_EQ(r.orientation_conflicts, 0u);
   EXPECT_EQ(boundaryLoops(r.triangles).size(), 1u);
   EXPECT_EQ(eulerCharacteristic(r.triangles), 1);  // a disk, not a closed pillow
-  EXPECT_EQ(r.strip_triangles + r.hole_triangles, 10u + 13u);  // one per boundary edge facing the gap
+  EXPECT_EQ(r.strip_triangles + r.gap_triangles, 10u + 13u);  // one per boundary edge facing the gap
   std::size_t outside = 0, down = 0;
   for (std::size_t i = 0; i < r.triangles.size(); ++i) {
     const Triangle& t = r.triangles[i];
@@ -733,7 +672,7 @@ TEST(StitchShells, TwoFlatSquaresSideBySideAreJoinedOnlyAcrossTheGap) {
         break;
       }
   }
-  EXPECT_EQ(outside, 0u) << "fill triangles reaching beyond the gap, of " << r.strip_triangles + r.hole_triangles;
+  EXPECT_EQ(outside, 0u) << "fill triangles reaching beyond the gap, of " << r.strip_triangles + r.gap_triangles;
   EXPECT_EQ(down, 0u) << "triangles facing -z, of " << r.triangles.size();
 }
 
@@ -744,7 +683,7 @@ TEST(StitchShells, ThreeFlatSectorsMeetingAtACentreGiveOneDisk) {
   expectCountsMatch(r);
   EXPECT_EQ(r.non_manifold_edges, 0u);
   EXPECT_EQ(r.components, 1u);
-  EXPECT_EQ(countEdges(r.triangles).inconsistent, 0u);
+  EXPECT_EQ(mesh::edgeStatistics(r.triangles).inconsistent_edges, 0u);
   // One boundary: the outer rim (too long to be a gap), a disk.
   const auto loops = boundaryLoops(r.triangles);
   EXPECT_EQ(loops.size(), 1u);
@@ -766,11 +705,11 @@ TEST(StitchShells, GapsLongerThanMaxHoleEdgesStayOpen) {
   const StitchResult open = stitch(m, options);
   expectShellTrianglesKept(m, open);
   expectCountsMatch(open);
-  EXPECT_EQ(open.hole_triangles, 0u);
+  EXPECT_EQ(open.gap_triangles, 0u);
   EXPECT_EQ(open.non_manifold_edges, 0u);
   EXPECT_GT(open.boundary_edges, 0u);
   const StitchResult closed = stitch(m);
-  EXPECT_GT(closed.hole_triangles, 0u);
+  EXPECT_GT(closed.gap_triangles, 0u);
   EXPECT_LT(closed.boundary_edges, open.boundary_edges);
 }
 
@@ -779,7 +718,7 @@ TEST(StitchShells, OneShellComesBackOriented) {
   addShell(m, sphereCap(+1.0, 0.02, 30, 0.0, 80, 0.2, 4), Eigen::Vector3d::UnitZ());
   const StitchResult r = stitch(m);
   expectShellTrianglesKept(m, r);
-  EXPECT_EQ(r.strip_triangles + r.hole_triangles, 0u);
+  EXPECT_EQ(r.strip_triangles + r.gap_triangles, 0u);
   EXPECT_EQ(r.boundary_edges, 30u);
   EXPECT_EQ(r.flipped_triangles, 0u);
   EXPECT_EQ(r.components, 1u);
@@ -829,7 +768,7 @@ TEST(StitchShells, LoopsSharingAVertexGiveNoTriangleWithARepeatedVertex) {
     const auto result = olsa::topology::stitchShells(vertices, shells, olsa::topology::bruteForceNearest(vertices, shells));
     for (const auto& t : result.triangles)
       EXPECT_TRUE(t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) << "seed " << seed;
-    EXPECT_EQ(olsa::topology::countEdges(result.triangles).non_manifold, 0u) << "seed " << seed;
+    EXPECT_EQ(olsa::mesh::edgeStatistics(result.triangles).non_manifold_edges, 0u) << "seed " << seed;
   };
   check(0x00710000ff000002ULL, 5, 8, 0.006);  // the fuzzer's input
   check(0x0300000310030003ULL, 4, 11, 0.0);     // and another: an open chain of boundary edges was filled

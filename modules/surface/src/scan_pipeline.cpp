@@ -1,4 +1,7 @@
 #include <olsa/surface/scan_pipeline.h>
+
+#include <olsa/mesh/boundary_loops.h>
+#include <olsa/mesh/edge_table.h>
 #include <olsa/topology/height_field_check.h>
 #include <olsa/triangulation/triangulation.h>
 
@@ -34,7 +37,7 @@ class BoundaryIndex {
                 const std::vector<std::vector<topology::Triangle>>& shells)
       : vertices_(vertices), owner_(owner) {
     for (const auto& shell : shells)
-      for (const auto& loop : topology::boundaryLoops(shell))
+      for (const auto& loop : mesh::boundaryLoops(shell))
         for (const std::int32_t v : loop) boundary_.push_back(v);
     if (boundary_.empty()) return;
     pivot_ = vertices[boundary_[0]];
@@ -396,7 +399,7 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
     out.triangles = shells[0];
     out.stitch.shell_triangles = out.triangles.size();
     out.stitch.components = 1;
-    out.stitch.boundary_edges = topology::countEdges(out.triangles).boundary;
+    out.stitch.boundary_edges = mesh::edgeStatistics(out.triangles).boundary_edges;
   } else {
     const BoundaryIndex index(out.vertices, owner, shells);
     topology::StitchOptions stitch = options.stitch;

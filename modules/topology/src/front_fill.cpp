@@ -1,6 +1,7 @@
 #include <olsa/topology/front_fill.h>
 
-#include "edge_key.h"
+#include <olsa/mesh/disjoint_sets.h>
+#include <olsa/mesh/edge_table.h>
 
 #include <Eigen/Geometry>
 
@@ -21,8 +22,8 @@ namespace {
 
 constexpr double kNever = std::numeric_limits<double>::infinity();
 
-constexpr auto directed = detail::directedKey;
-constexpr auto undirected = detail::edgeKey;
+constexpr auto directed = mesh::directedKey;
+constexpr auto undirected = mesh::edgeKey;
 
 /// The mesh as the front sees it: which triangle holds each directed edge, how many triangles
 /// each edge has, the boundary edges (directed as in their triangle) and a grid over the
@@ -32,6 +33,7 @@ class Front {
   Front(const std::vector<Eigen::Vector3d>& vertices, std::vector<Triangle>& triangles, const FrontFillOptions& options)
       : vertices_(vertices), triangles_(triangles), options_(options),
         min_dot_(std::cos(options.max_fold_degrees * M_PI / 180.0)) {
+    components_ = mesh::DisjointSets(vertices.size());
     for (std::size_t t = 0; t < triangles_.size(); ++t) record(static_cast<std::int32_t>(t));
     std::vector<double> lengths;
     for (const auto& [u, heads] : out_)
@@ -144,23 +146,10 @@ class Front {
     return it != out_.end() && it->second.count(b) != 0;
   }
   // --- Topology: components (they only merge) and boundary loops (relabelled after each addition).
-  std::int32_t component(std::int32_t x) const {
-    auto it = parent_.find(x);
-    if (it == parent_.end()) return x;
-    while (it->second != x) {
-      x = it->second;
-      it = parent_.find(x);
-    }
-    return x;
+  bool sameComponent(std::int32_t a, std::int32_t b) const {
+    return components_.find(static_cast<std::size_t>(a)) == components_.find(static_cast<std::size_t>(b));
   }
-  void join(std::int32_t a, std::int32_t b) {
-    a = component(a);
-    b = component(b);
-    if (a == b) return;
-    if (a > b) std::swap(a, b);
-    parent_[a] = a;
-    parent_[b] = a;  // the smaller root survives: independent of the order of joins
-  }
+  void join(std::int32_t a, std::int32_t b) { components_.unite(static_cast<std::size_t>(a), static_cast<std::size_t>(b)); }
   /// Labels every boundary edge with its loop: from edge a -> b the loop goes on along the
   /// outgoing edge at b that follows a -> b counter-clockwise (the open sector's other side).
   void labelLoops() const {
@@ -187,7 +176,7 @@ class Front {
   /// Whether (v, u, w) would join two loops of one component (a handle): w must lie on the loop
   /// of u -> v, or in another component.
   bool makesHandle(std::int32_t u, std::int32_t v, std::int32_t w) const {
-    if (component(w) != component(u)) return false;
+    if (!sameComponent(w, u)) return false;
     labelLoops();
     const std::int32_t loop = loop_of_.at(directed(u, v));
     if (const auto it = out_.find(w); it != out_.end())
@@ -349,7 +338,7 @@ class Front {
   std::unordered_map<std::uint64_t, std::vector<std::int32_t>> grid_;
   std::vector<std::int32_t> all_;  // the vertices of the grid, ascending
   std::unordered_map<std::int32_t, std::uint64_t> version_;  // triangles added at a vertex
-  std::unordered_map<std::int32_t, std::int32_t> parent_;   // components (union-find over vertices)
+  mutable mesh::DisjointSets components_;  // over the vertices (mutable: find halves paths)
   mutable std::unordered_map<std::uint64_t, std::int32_t> loop_of_;  // boundary edge -> loop label
   mutable bool loops_dirty_ = true;
 };

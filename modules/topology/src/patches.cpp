@@ -2,6 +2,8 @@
 #include <olsa/topology/normals.h>
 #include <olsa/topology/patches.h>
 
+#include <olsa/mesh/disjoint_sets.h>
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -47,21 +49,6 @@ int majority(std::size_t i, const std::vector<int>& label, const NeighbourGraph&
     }
   return best;
 }
-
-struct UnionFind {
-  std::vector<std::size_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t{0}); }
-  std::size_t find(std::size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  // The smaller root survives, so the result does not depend on the order of unions.
-  void join(std::size_t a, std::size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 }  // namespace
 
@@ -113,11 +100,11 @@ PatchResult choosePatches(const std::vector<Eigen::Vector3d>& points, const std:
     if (label[i] < 0) label[i] = 0;  // an isolated point without a normal: any label
 
   // 3. Connected parts of one label.
-  UnionFind parts(n);
+  mesh::DisjointSets parts(n);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t a = graph.offsets[i]; a < graph.offsets[i + 1]; ++a) {
       const auto j = static_cast<std::size_t>(graph.adjacent[a]);
-      if (label[i] == label[j]) parts.join(i, j);
+      if (label[i] == label[j]) parts.unite(i, j);
     }
 
   // Whether points pass the height-field check along their mean normal (or the principal
@@ -192,7 +179,7 @@ PatchResult choosePatches(const std::vector<Eigen::Vector3d>& points, const std:
         break;
       }
     }
-    for (const auto& [root, best] : into) parts.join(root, best);
+    for (const auto& [root, best] : into) parts.unite(root, best);
     if (!merged) break;
   }
 

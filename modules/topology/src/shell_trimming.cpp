@@ -1,6 +1,6 @@
 #include <olsa/topology/shell_trimming.h>
 
-#include "edge_key.h"
+#include <olsa/mesh/edge_table.h>
 
 #include <algorithm>
 #include <cmath>
@@ -164,14 +164,16 @@ std::vector<char> keepSupportedTriangles(const std::vector<geometry::Point2>& ve
   }
   // Peel from the outer boundary inwards: an empty candidate goes once one of its edges is on
   // the boundary of what is kept. Enclosed empty triangles stay (no holes inside a shell).
-  std::unordered_map<std::uint64_t, std::vector<std::size_t>> users;
-  using detail::edgeKey;
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(t);
+  const mesh::EdgeTriangles edge_users = mesh::edgeTriangles(triangles);
+  const std::vector<std::int32_t> none;
+  auto users = [&](std::size_t t, int k) -> const std::vector<std::int32_t>& {
+    const auto it = edge_users.find(mesh::edgeKey(triangles[t][k], triangles[t][(k + 1) % 3]));
+    return it == edge_users.end() ? none : it->second;
+  };
   auto onBoundary = [&](std::size_t t) {
     for (int k = 0; k < 3; ++k) {
       std::size_t kept = 0;
-      for (const std::size_t u : users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])]) kept += keep[u] ? 1 : 0;
+      for (const std::size_t u : users(t, k)) kept += keep[u] ? 1 : 0;
       if (kept == 1) return true;
     }
     return false;
@@ -184,7 +186,7 @@ std::vector<char> keepSupportedTriangles(const std::vector<geometry::Point2>& ve
     if (!keep[t]) continue;
     keep[t] = 0;
     for (int k = 0; k < 3; ++k)
-      for (const std::size_t u : users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])])
+      for (const std::size_t u : users(t, k))
         if (u != t && keep[u] && empty[u]) queue.push_back(u);
   }
   // Every vertex keeps a triangle: give back a removed one it had, preferably one that shares an
@@ -195,7 +197,7 @@ std::vector<char> keepSupportedTriangles(const std::vector<geometry::Point2>& ve
       for (const std::int32_t v : triangles[t]) ++uses[static_cast<std::size_t>(v)];
   auto sharesKeptEdge = [&](std::size_t t) {
     for (int k = 0; k < 3; ++k)
-      for (const std::size_t u : users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])])
+      for (const std::size_t u : users(t, k))
         if (u != t && keep[u]) return true;
     return false;
   };

@@ -1,6 +1,8 @@
 #include <olsa/topology/stitching.h>
 
-#include "edge_key.h"
+#include <olsa/mesh/boundary_loops.h>
+#include <olsa/mesh/disjoint_sets.h>
+#include <olsa/mesh/edge_table.h>
 
 #include <Eigen/Geometry>
 
@@ -20,44 +22,9 @@ namespace olsa::topology {
 
 namespace {
 
-using detail::directedKey;
-using detail::edgeKey;
-
-using EdgeUsers = std::unordered_map<std::uint64_t, std::vector<std::int32_t>>;
-
-/// Undirected edge -> the triangles (indices) that use it.
-EdgeUsers edgeUsers(const std::vector<Triangle>& triangles) {
-  EdgeUsers users;
-  users.reserve(triangles.size() * 2);
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(static_cast<std::int32_t>(t));
-  return users;
-}
-
-/// Undirected edge -> number of triangles.
-class EdgeTable {
- public:
-  explicit EdgeTable(const std::vector<Triangle>& triangles) {
-    counts_.reserve(triangles.size() * 2);
-    for (const auto& t : triangles) add(t);
-  }
-  void add(const Triangle& t) {
-    for (int k = 0; k < 3; ++k) ++counts_[edgeKey(t[k], t[(k + 1) % 3])];
-  }
-  int count(std::int32_t a, std::int32_t b) const {
-    const auto it = counts_.find(edgeKey(a, b));
-    return it == counts_.end() ? 0 : it->second;
-  }
-  /// Whether adding t keeps every edge in at most two triangles.
-  bool fits(const Triangle& t) const {
-    for (int k = 0; k < 3; ++k)
-      if (count(t[k], t[(k + 1) % 3]) >= 2) return false;
-    return true;
-  }
-
- private:
-  std::unordered_map<std::uint64_t, int> counts_;
-};
+using mesh::directedKey;
+using mesh::EdgeTable;
+using mesh::edgeKey;
 
 double length(const std::vector<Eigen::Vector3d>& v, std::int32_t a, std::int32_t b) { return (v[a] - v[b]).norm(); }
 
@@ -86,35 +53,6 @@ std::pair<double, double> stripDirection(const std::vector<Eigen::Vector3d>& ver
   }
   return {same, opposite};
 }
-
-/// Union-find with the parity of each element relative to its root (flip or not).
-class ParityUnionFind {
- public:
-  explicit ParityUnionFind(std::size_t n) : parent_(n), parity_(n, 0) {
-    for (std::size_t i = 0; i < n; ++i) parent_[i] = i;
-  }
-  std::pair<std::size_t, int> find(std::size_t i) {
-    int p = 0;
-    while (parent_[i] != i) {
-      p ^= parity_[i];
-      i = parent_[i];
-    }
-    return {i, p};
-  }
-  /// Joins a and b with parity(a) ^ parity(b) == relation; false if they were joined already.
-  bool join(std::size_t a, std::size_t b, int relation) {
-    const auto [ra, pa] = find(a);
-    const auto [rb, pb] = find(b);
-    if (ra == rb) return false;
-    parent_[rb] = ra;
-    parity_[rb] = pa ^ pb ^ relation;
-    return true;
-  }
-
- private:
-  std::vector<std::size_t> parent_;
-  std::vector<int> parity_;
-};
 
 /// The strip between loops A and B along their rungs (positions pa in A, pb in B).
 class StripTiler {
@@ -365,121 +303,11 @@ std::vector<std::vector<std::int32_t>> simpleLoops(const std::vector<std::int32_
 
 }  // namespace
 
-EdgeCounts countEdges(const std::vector<Triangle>& triangles) {
-  std::unordered_map<std::uint64_t, int> undirected, directed;
-  for (const auto& t : triangles)
-    for (int k = 0; k < 3; ++k) {
-      ++undirected[edgeKey(t[k], t[(k + 1) % 3])];
-      ++directed[directedKey(t[k], t[(k + 1) % 3])];
-    }
-  EdgeCounts c;
-  c.edges = undirected.size();
-  // A vertex is manifold when its link (the opposite edges of its triangles) is one path or cycle.
-  std::unordered_map<std::int32_t, std::vector<std::pair<std::int32_t, std::int32_t>>> links;
-  for (const auto& t : triangles)
-    for (int k = 0; k < 3; ++k) links[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
-  for (const auto& [v, link] : links) {
-    std::unordered_map<std::int32_t, std::int32_t> parent;
-    std::function<std::int32_t(std::int32_t)> find = [&](std::int32_t x) {
-      auto it = parent.find(x);
-      if (it == parent.end()) {
-        parent[x] = x;
-        return x;
-      }
-      if (it->second == x) return x;
-      const std::int32_t r = find(it->second);
-      parent[x] = r;
-      return r;
-    };
-    std::size_t components = 0;
-    for (const auto& [a, b] : link) {
-      const std::int32_t ra = find(a), rb = find(b);
-      if (ra != rb) parent[ra] = rb;
-    }
-    for (const auto& [x, p] : parent)
-      if (find(x) == x) ++components;
-    if (components > 1) ++c.non_manifold_vertices;
-  }
-  for (const auto& [key, n] : undirected) {
-    if (n == 1) ++c.boundary;
-    if (n > 2) ++c.non_manifold;
-  }
-  for (const auto& [key, n] : directed)
-    if (n > 1) ++c.inconsistent;
-  return c;
-}
-
-std::vector<std::vector<std::int32_t>> boundaryLoops(const std::vector<Triangle>& triangles) {
-  EdgeUsers users = edgeUsers(triangles);
-  // Boundary edges in triangle order (directed as in their triangle), by their start vertex.
-  struct Edge {
-    std::int32_t from, to, triangle;
-  };
-  std::vector<Edge> edges;
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k)
-      if (users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])].size() == 1)
-        edges.push_back({triangles[t][k], triangles[t][(k + 1) % 3], static_cast<std::int32_t>(t)});
-  std::unordered_map<std::uint64_t, std::size_t> edge_index;  // directed boundary edge -> index
-  std::unordered_map<std::int32_t, std::vector<std::size_t>> outgoing;
-  for (std::size_t e = 0; e < edges.size(); ++e) {
-    edge_index[directedKey(edges[e].from, edges[e].to)] = e;
-    outgoing[edges[e].from].push_back(e);
-  }
-  // The boundary edge that follows e: turn around e.to through e's fan of triangles (across
-  // edges with two triangles) until a boundary edge leaves e.to. Loops touching at a vertex
-  // stay apart this way; a non-manifold edge ends the turn (then any unused outgoing edge).
-  auto following = [&](std::size_t e) -> std::size_t {
-    const std::int32_t v = edges[e].to;
-    std::int32_t t = edges[e].triangle;
-    for (std::size_t guard = 0; guard <= triangles.size(); ++guard) {
-      const Triangle& tri = triangles[static_cast<std::size_t>(t)];
-      int k = 0;
-      while (tri[k] != v) ++k;
-      const std::int32_t x = tri[(k + 1) % 3];  // the edge v -> x of this triangle
-      const auto& list = users[edgeKey(v, x)];
-      if (list.size() == 1) {
-        const auto it = edge_index.find(directedKey(v, x));
-        return it == edge_index.end() ? edges.size() : it->second;
-      }
-      if (list.size() != 2) break;
-      t = list[0] == t ? list[1] : list[0];
-    }
-    return edges.size();
-  };
-  std::vector<char> used(edges.size(), 0);
-  std::vector<std::vector<std::int32_t>> loops;
-  for (std::size_t first = 0; first < edges.size(); ++first) {
-    if (used[first]) continue;
-    std::vector<std::int32_t> loop;
-    std::size_t e = first;
-    while (true) {
-      used[e] = 1;
-      loop.push_back(edges[e].from);
-      std::size_t next = following(e);
-      if (next < edges.size() && used[next]) {
-        if (next == first) break;  // closed
-        next = edges.size();
-      }
-      if (next == edges.size())
-        for (const std::size_t candidate : outgoing[edges[e].to])
-          if (!used[candidate]) {
-            next = candidate;
-            break;
-          }
-      if (next == edges.size()) break;  // back at the start, or inconsistent orientation: an open chain
-      e = next;
-    }
-    loops.push_back(std::move(loop));
-  }
-  return loops;
-}
-
 NearestBoundaryVertex bruteForceNearest(const std::vector<Eigen::Vector3d>& vertices,
                                         const std::vector<std::vector<Triangle>>& shells) {
   std::vector<std::pair<std::int32_t, std::int32_t>> boundary;  // vertex, shell
   for (std::size_t s = 0; s < shells.size(); ++s)
-    for (const auto& loop : boundaryLoops(shells[s]))
+    for (const auto& loop : mesh::boundaryLoops(shells[s]))
       for (const std::int32_t v : loop) boundary.push_back({v, static_cast<std::int32_t>(s)});
   return [&vertices, boundary](std::int32_t vertex, std::int32_t shell) {
     std::int32_t best = -1;
@@ -500,7 +328,7 @@ std::size_t orientConsistently(const std::vector<Eigen::Vector3d>& vertices, std
                                const std::vector<double>& keep_weight, std::size_t* conflicts, std::size_t* components) {
   const std::size_t n = triangles.size();
   const std::vector<Triangle> original = triangles;
-  EdgeUsers users = edgeUsers(triangles);  // only edges with exactly two triangles matter
+  const mesh::EdgeTriangles users = mesh::edgeTriangles(triangles);  // only edges with exactly two triangles matter
   auto hasDirected = [&](const Triangle& t, std::int32_t a, std::int32_t b) {
     for (int k = 0; k < 3; ++k)
       if (t[k] == a && t[(k + 1) % 3] == b) return true;
@@ -520,11 +348,12 @@ std::size_t orientConsistently(const std::vector<Eigen::Vector3d>& vertices, std
       const Triangle t = triangles[static_cast<std::size_t>(queue[head])];
       for (int k = 0; k < 3; ++k) {
         const std::int32_t a = t[k], b = t[(k + 1) % 3];
-        const auto& list = users[edgeKey(a, b)];
-        if (list.size() != 2) {
+        const auto found = users.find(edgeKey(a, b));
+        if (found == users.end() || found->second.size() != 2) {
           closed = false;
           continue;
         }
+        const auto& list = found->second;
         const std::int32_t other = list[0] == queue[head] ? list[1] : list[0];
         Triangle& o = triangles[static_cast<std::size_t>(other)];
         if (component[static_cast<std::size_t>(other)] < 0) {
@@ -579,7 +408,7 @@ struct Seams {
   Seams(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::vector<Triangle>>& shells,
         const std::vector<std::int32_t>& owner, const NearestBoundaryVertex& nearest, double max_rung_factor) {
     for (std::size_t s = 0; s < shells.size(); ++s)
-      for (auto& l : boundaryLoops(shells[s])) addLoop(std::move(l), static_cast<std::int32_t>(s));
+      for (auto& l : mesh::boundaryLoops(shells[s])) addLoop(std::move(l), static_cast<std::int32_t>(s));
     connect(vertices, owner, nearest, max_rung_factor, [&](std::int32_t v) { return static_cast<std::int64_t>(owner[v]); });
   }
 
@@ -627,268 +456,343 @@ double triangleArea(const std::vector<Eigen::Vector3d>& v, const Triangle& t) {
   return 0.5 * (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).norm();
 }
 
-}  // namespace
-
-StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::vector<Triangle>>& input,
-                          const NearestBoundaryVertex& nearest, const StitchOptions& options) {
-  StitchResult result;
-  std::vector<std::int32_t> owner(vertices.size(), -1);
-  for (std::size_t s = 0; s < input.size(); ++s)
-    for (const auto& t : input[s])
-      for (const std::int32_t v : t) {
-        if (v < 0 || static_cast<std::size_t>(v) >= vertices.size())
-          throw std::invalid_argument("olsa: stitching: vertex index " + std::to_string(v) + " out of range");
-        if (owner[v] >= 0 && owner[v] != static_cast<std::int32_t>(s))
-          throw std::invalid_argument("olsa: stitching: vertex " + std::to_string(v) + " belongs to two shells");
-        owner[v] = static_cast<std::int32_t>(s);
-      }
-
-  // 1. One orientation for all shells: along a seam two shells must run opposite ways. Each pair
-  //    of shells votes (rungs running forward: flip one of them); the strongest votes decide
-  //    first (a maximum spanning tree of the shell graph, with parity).
-  std::vector<std::vector<Triangle>> shells = input;
-  std::vector<char> flipped_shell(shells.size(), 0);
-  if (!options.keep_orientation) {
-    const Seams seams(vertices, shells, owner, nearest, options.max_rung_factor);
-    std::map<std::pair<std::int32_t, std::int32_t>, std::pair<double, double>> votes;  // (keep, flip)
-    for (const auto& [key, rungs] : seams.strips) {
-      const auto [forward, backward] = stripDirection(vertices, seams.loops[key.first].vertices, seams.loops[key.second].vertices, rungs);
-      auto pair = std::minmax(seams.loops[key.first].shell, seams.loops[key.second].shell);
-      votes[{pair.first, pair.second}].first += backward;
-      votes[{pair.first, pair.second}].second += forward;
-    }
-    std::vector<std::tuple<double, std::int32_t, std::int32_t, int>> edges;
-    for (const auto& [key, v] : votes)
-      if (v.first != v.second) edges.push_back({std::max(v.first, v.second), key.first, key.second, v.second > v.first ? 1 : 0});
-    std::stable_sort(edges.begin(), edges.end(), [](const auto& a, const auto& b) { return std::get<0>(a) > std::get<0>(b); });
-    ParityUnionFind sets(shells.size());
-    for (const auto& [weight, a, b, relation] : edges) sets.join(static_cast<std::size_t>(a), static_cast<std::size_t>(b), relation);
-    for (std::size_t s = 0; s < shells.size(); ++s)
-      if (sets.find(s).second == 1) {
-        for (auto& t : shells[s]) std::swap(t[1], t[2]);
-        flipped_shell[s] = 1;
-      }
+/// The phases of stitchShells (stitching.h lists them), over one growing triangle list: the
+/// shells' triangles first (result.shell_triangles of them), then the fill triangles.
+class Stitcher {
+ public:
+  Stitcher(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::vector<Triangle>>& input,
+           const NearestBoundaryVertex& nearest, const StitchOptions& options)
+      : vertices_(vertices), nearest_(nearest), options_(options), owner_(vertices.size(), -1), shells_(input),
+        flipped_shell_(input.size(), 0) {
+    for (std::size_t s = 0; s < input.size(); ++s)
+      for (const auto& t : input[s])
+        for (const std::int32_t v : t) {
+          if (v < 0 || static_cast<std::size_t>(v) >= vertices.size())
+            throw std::invalid_argument("olsa: stitching: vertex index " + std::to_string(v) + " out of range");
+          if (owner_[v] >= 0 && owner_[v] != static_cast<std::int32_t>(s))
+            throw std::invalid_argument("olsa: stitching: vertex " + std::to_string(v) + " belongs to two shells");
+          owner_[v] = static_cast<std::int32_t>(s);
+        }
   }
-  for (const auto& shell : shells) result.triangles.insert(result.triangles.end(), shell.begin(), shell.end());
-  result.shell_triangles = result.triangles.size();
 
-  // 2. Strips along the seams, the pairs with most rungs first.
-  EdgeTable edges(result.triangles);
-  {
-    const Seams seams(vertices, shells, owner, nearest, options.max_rung_factor);
+  /// Along a seam two shells must run opposite ways. Each pair of shells votes (rungs running
+  /// forward: flip one of them); the strongest votes decide first (a maximum spanning tree of
+  /// the shell graph, with parity). Then the shells' triangles start the result.
+  void orientShells() {
+    if (!options_.keep_orientation) {
+      const Seams seams(vertices_, shells_, owner_, nearest_, options_.max_rung_factor);
+      std::map<std::pair<std::int32_t, std::int32_t>, std::pair<double, double>> votes;  // (keep, flip)
+      for (const auto& [key, rungs] : seams.strips) {
+        const auto [forward, backward] =
+            stripDirection(vertices_, seams.loops[key.first].vertices, seams.loops[key.second].vertices, rungs);
+        auto pair = std::minmax(seams.loops[key.first].shell, seams.loops[key.second].shell);
+        votes[{pair.first, pair.second}].first += backward;
+        votes[{pair.first, pair.second}].second += forward;
+      }
+      std::vector<std::tuple<double, std::int32_t, std::int32_t, int>> edges;
+      for (const auto& [key, v] : votes)
+        if (v.first != v.second) edges.push_back({std::max(v.first, v.second), key.first, key.second, v.second > v.first ? 1 : 0});
+      std::stable_sort(edges.begin(), edges.end(), [](const auto& a, const auto& b) { return std::get<0>(a) > std::get<0>(b); });
+      mesh::ParityDisjointSets sets(shells_.size());
+      for (const auto& [weight, a, b, relation] : edges) sets.join(static_cast<std::size_t>(a), static_cast<std::size_t>(b), relation);
+      for (std::size_t s = 0; s < shells_.size(); ++s)
+        if (sets.find(s).second == 1) {
+          for (auto& t : shells_[s]) std::swap(t[1], t[2]);
+          flipped_shell_[s] = 1;
+        }
+    }
+    for (const auto& shell : shells_) result_.triangles.insert(result_.triangles.end(), shell.begin(), shell.end());
+    result_.shell_triangles = result_.triangles.size();
+    edges_ = EdgeTable(result_.triangles);
+  }
+
+  /// Strips along the seams, the pairs of loops with most rungs first.
+  void tileSeamStrips() {
+    const Seams seams(vertices_, shells_, owner_, nearest_, options_.max_rung_factor);
     std::vector<std::pair<std::size_t, std::pair<std::int32_t, std::int32_t>>> order;
     for (const auto& [key, rungs] : seams.strips) order.push_back({rungs.size(), key});
     std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
-    StripTiler tiler(vertices, edges, result.triangles, result.skipped_triangles, options.max_rung_gap, options.max_rung_factor);
+    StripTiler tiler = makeTiler();
     for (const auto& [size, key] : order)
-      result.strip_triangles += tiler.tile(seams.loops[key.first], seams.loops[key.second], seams.strips.at(key));
+      result_.strip_triangles += tiler.tile(seams.loops[key.first], seams.loops[key.second], seams.strips.at(key));
   }
 
-  // 2b. Join what the strips left apart. Where a seam's shells disagreed in orientation (a weak
-  //     vote lost in the spanning tree) its strip was not built, and the model is in pieces
-  //     whose boundaries face each other. Per pair of facing pieces: turn the smaller one round
-  //     if their boundaries run the same way, then tile the strip between them (a few rounds).
-  for (int round = 0; round < 8; ++round) {
-    const std::size_t n = result.triangles.size();
-    const EdgeUsers users = edgeUsers(result.triangles);
-    ParityUnionFind pieces(n);
-    for (const auto& [key, list] : users)
-      if (list.size() == 2) pieces.join(static_cast<std::size_t>(list[0]), static_cast<std::size_t>(list[1]), 0);
-    std::unordered_map<std::int32_t, std::size_t> piece_of;  // vertex -> piece (root triangle)
-    std::map<std::size_t, std::size_t> piece_size;
-    for (std::size_t t = 0; t < n; ++t) {
-      const std::size_t root = pieces.find(t).first;
-      ++piece_size[root];
-      for (const std::int32_t v : result.triangles[t]) piece_of.emplace(v, root);
-    }
-    if (piece_size.size() < 2) break;
-    // The model's boundary loops, and rungs between loops of different pieces.
-    const Seams facing(vertices, boundaryLoops(result.triangles), owner, nearest, options.max_rung_factor,
-                       [&](std::int32_t v) { return static_cast<std::int64_t>(piece_of[v]); });
-    const auto& loops = facing.loops;
-    std::pair<std::int32_t, std::int32_t> best{-1, -1};
-    std::size_t best_count = 0;
-    for (const auto& [key, rungs] : facing.strips)
-      if (rungs.size() > best_count) {
-        best_count = rungs.size();
-        best = key;
+  /// Where a seam's shells disagreed in orientation (a weak vote lost in the spanning tree) its
+  /// strip was not built, and the model is in pieces whose boundaries face each other. Per pair
+  /// of facing pieces: turn the smaller one round if their boundaries run the same way, then
+  /// tile the strip between them (a few rounds).
+  void joinFacingPieces() {
+    for (int round = 0; round < 8; ++round) {
+      const Pieces pieces(result_.triangles);
+      if (pieces.size.size() < 2) break;
+      // The model's boundary loops, and rungs between loops of different pieces.
+      const Seams facing(vertices_, mesh::boundaryLoops(result_.triangles), owner_, nearest_, options_.max_rung_factor,
+                         [&](std::int32_t v) { return static_cast<std::int64_t>(pieces.of_vertex.at(v)); });
+      const auto& loops = facing.loops;
+      std::pair<std::int32_t, std::int32_t> best{-1, -1};
+      std::size_t best_count = 0;
+      for (const auto& [key, rungs] : facing.strips)
+        if (rungs.size() > best_count) {
+          best_count = rungs.size();
+          best = key;
+        }
+      if (best_count < 2) break;
+      const auto& rungs = facing.strips.at(best);
+      const auto [same, opposite] = stripDirection(vertices_, loops[best.first].vertices, loops[best.second].vertices, rungs);
+      if (same > opposite) {
+        if (options_.keep_orientation) break;  // the caller oriented the shells: nothing is turned
+        // Turn the smaller piece round; the next round tiles.
+        const std::size_t a = pieces.of_vertex.at(loops[best.first].vertices[0]);
+        const std::size_t b = pieces.of_vertex.at(loops[best.second].vertices[0]);
+        turnPiece(pieces, pieces.size.at(a) <= pieces.size.at(b) ? a : b);
+        continue;
       }
-    if (best_count < 2) break;
-    const auto& rungs = facing.strips.at(best);
-    const auto [same, opposite] = stripDirection(vertices, loops[best.first].vertices, loops[best.second].vertices, rungs);
-    if (same > opposite) {
-      if (options.keep_orientation) break;  // the caller oriented the shells: nothing is turned
-      // Turn the smaller piece round; the next round tiles.
-      const std::size_t a = piece_of[loops[best.first].vertices[0]], b = piece_of[loops[best.second].vertices[0]];
-      const std::size_t turn = piece_size[a] <= piece_size[b] ? a : b;
-      std::vector<char> shell_turned(shells.size(), 0);
-      for (std::size_t t = 0; t < n; ++t) {
-        if (pieces.find(t).first != turn) continue;
-        std::swap(result.triangles[t][1], result.triangles[t][2]);
-        if (t < result.shell_triangles) shell_turned[static_cast<std::size_t>(owner[result.triangles[t][0]])] = 1;
-      }
-      for (std::size_t sh = 0; sh < shells.size(); ++sh)
-        if (shell_turned[sh]) flipped_shell[sh] = !flipped_shell[sh];
-      continue;
+      StripTiler tiler = makeTiler();
+      const std::size_t added = tiler.tile(loops[best.first], loops[best.second], rungs);
+      result_.strip_triangles += added;
+      if (added == 0) break;
     }
-    StripTiler tiler(vertices, edges, result.triangles, result.skipped_triangles, options.max_rung_gap, options.max_rung_factor);
-    const std::size_t added = tiler.tile(loops[best.first], loops[best.second], rungs);
-    result.strip_triangles += added;
-    if (added == 0) break;
   }
 
-  // 3. Close the gaps between shells: short boundary loops through at least two shells. The
-  //    loops follow the oriented boundary, so the new triangles agree with their neighbours (and
-  //    an ear shares an edge with its neighbours at each of its corners: it never pinches).
-  auto closeGaps = [&]() {
-    std::set<Triangle> existing;  // corner sets, sorted
-    for (Triangle t : result.triangles) {
-      std::sort(t.begin(), t.end());
-      existing.insert(t);
+  /// The gaps left where three shells meet or a strip was cut short: the front fill first (if
+  /// asked), then the short loops through at least two shells.
+  void closeGaps() {
+    if (options_.front_fill) {
+      result_.gap_triangles += fillFront(vertices_, result_.triangles, options_.front);
+      edges_ = EdgeTable(result_.triangles);
     }
-    for (const auto& loop : boundaryLoops(result.triangles)) {
-      if (loop.size() < 3 || loop.size() > static_cast<std::size_t>(options.max_hole_edges)) continue;
-      {
-        // A gap, not an opening of the data: its vector area (the size of a lid over it) is at
-        // most max_gap_area of the shells' shadow along the lid's normal.
-        Eigen::Vector3d vector_area = Eigen::Vector3d::Zero();
-        for (std::size_t k = 0; k < loop.size(); ++k) {
-          const Eigen::Vector3d& p = vertices[loop[k]];
-          const Eigen::Vector3d& q = vertices[loop[(k + 1) % loop.size()]];
-          vector_area += 0.5 * (p - vertices[loop[0]]).cross(q - vertices[loop[0]]);
-        }
-        // Compared with the shells seen along the lid's normal: the outline of an open scan is as
-        // large as the scan's own shadow on the lid; a gap in a closed model is a small part of
-        // its shadow (which covers every direction twice).
-        const double lid = vector_area.norm();
-        const Eigen::Vector3d axis = lid > 0.0 ? Eigen::Vector3d(vector_area / lid) : Eigen::Vector3d::UnitZ();
-        double shadow = 0.0;
-        for (std::size_t t = 0; t < result.shell_triangles; ++t) {
-          const Triangle& tr = result.triangles[t];
-          shadow += 0.5 * std::abs(axis.dot((vertices[tr[1]] - vertices[tr[0]]).cross(vertices[tr[2]] - vertices[tr[0]])));
-        }
-        if (loop.size() > static_cast<std::size_t>(options.max_short_gap_edges) && lid > options.max_gap_area * shadow) continue;
-      }
-      bool several = loop.size() <= static_cast<std::size_t>(options.max_notch_edges);
-      for (const std::int32_t v : loop) several = several || owner[v] != owner[loop[0]];
-      if (!several) continue;
-      // A loop through a vertex twice (two gaps touching there) is closed as its simple parts.
-      for (const auto& part : simpleLoops(loop)) {
-        if (part.size() < 3) continue;
-        const auto added = clipEars(vertices, part, edges, existing);
-        for (Triangle t : added) {
-          std::sort(t.begin(), t.end());
-          existing.insert(t);
-        }
-        result.hole_triangles += added.size();
-        result.triangles.insert(result.triangles.end(), added.begin(), added.end());
-      }
-    }
-  };
-  if (options.front_fill) {
-    result.hole_triangles += fillFront(vertices, result.triangles, options.front);
-    edges = EdgeTable(result.triangles);
-  }
-  closeGaps();
-  // A strip that starts at a vertex without sharing an edge there can leave two fans of
-  // triangles touching at one vertex. Fans made of fill triangles only go, and the gap they
-  // leave is closed again (a few rounds).
-  for (int round = 0; round < 3; ++round) {
-    std::unordered_map<std::int32_t, std::vector<std::size_t>> around;
-    for (std::size_t t = 0; t < result.triangles.size(); ++t)
-      for (const std::int32_t v : result.triangles[t]) around[v].push_back(t);
-    std::vector<char> drop(result.triangles.size(), 0);
-    bool any = false;
-    for (const auto& [v, list] : around) {
-      // Fans at v: triangles joined when they share an edge at v.
-      std::vector<std::size_t> fan(list.size());
-      for (std::size_t i = 0; i < list.size(); ++i) fan[i] = i;
-      std::function<std::size_t(std::size_t)> find = [&](std::size_t x) { return fan[x] == x ? x : fan[x] = find(fan[x]); };
-      for (std::size_t i = 0; i < list.size(); ++i)
-        for (std::size_t j = i + 1; j < list.size(); ++j) {
-          int shared = 0;
-          for (const std::int32_t x : result.triangles[list[i]])
-            for (const std::int32_t y : result.triangles[list[j]]) shared += (x == y && x != v) ? 1 : 0;
-          if (shared > 0) fan[find(i)] = find(j);
-        }
-      std::map<std::size_t, bool> has_shell;
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        bool& h = has_shell[find(i)];
-        h = h || list[i] < result.shell_triangles;
-      }
-      if (has_shell.size() < 2) continue;
-      for (std::size_t i = 0; i < list.size(); ++i)
-        if (!has_shell[find(i)]) {
-          drop[list[i]] = 1;
-          any = true;
-        }
-    }
-    if (!any) break;
-    std::vector<Triangle> kept;
-    std::size_t kept_strips = 0;
-    for (std::size_t t = 0; t < result.triangles.size(); ++t) {
-      if (drop[t]) continue;
-      if (t >= result.shell_triangles && t < result.shell_triangles + result.strip_triangles) ++kept_strips;
-      kept.push_back(result.triangles[t]);
-    }
-    const std::size_t removed = result.triangles.size() - kept.size();
-    result.hole_triangles -= removed - (result.strip_triangles - kept_strips);
-    result.strip_triangles = kept_strips;
-    result.triangles = std::move(kept);
-    edges = EdgeTable(result.triangles);
-    closeGaps();
+    closeGapLoops();
   }
 
-  // 4. Outward: every connected component (over edges with two triangles) as a whole; a closed
-  //    one by its signed volume, an open one as the larger part of its shells' area came in.
-  {
-    const std::size_t n = result.triangles.size();
-    const EdgeUsers users = edgeUsers(result.triangles);
-    ParityUnionFind components(n);
+  /// A strip that starts at a vertex without sharing an edge there can leave two fans of
+  /// triangles touching at one vertex. Fans made of fill triangles only go, and the gap they
+  /// leave is closed again (a few rounds).
+  void removePinchedFans() {
+    for (int round = 0; round < 3; ++round) {
+      const std::vector<char> drop = pinchedFillFans();
+      if (std::find(drop.begin(), drop.end(), 1) == drop.end()) break;
+      std::vector<Triangle> kept;
+      std::size_t kept_strips = 0;
+      for (std::size_t t = 0; t < result_.triangles.size(); ++t) {
+        if (drop[t]) continue;
+        if (t >= result_.shell_triangles && t < result_.shell_triangles + result_.strip_triangles) ++kept_strips;
+        kept.push_back(result_.triangles[t]);
+      }
+      const std::size_t removed = result_.triangles.size() - kept.size();
+      result_.gap_triangles -= removed - (result_.strip_triangles - kept_strips);
+      result_.strip_triangles = kept_strips;
+      result_.triangles = std::move(kept);
+      edges_ = EdgeTable(result_.triangles);
+      closeGapLoops();
+    }
+  }
+
+  /// Every connected component (over edges with two triangles) as a whole: a closed one outward
+  /// by its signed volume, an open one as the larger part of its shells' area came in.
+  void orientComponents() {
+    const std::size_t n = result_.triangles.size();
+    const mesh::EdgeTriangles users = mesh::edgeTriangles(result_.triangles);
+    mesh::DisjointSets components(n);
     std::vector<char> open(n, 0);
     for (const auto& [key, list] : users) {
-      if (list.size() == 2) components.join(static_cast<std::size_t>(list[0]), static_cast<std::size_t>(list[1]), 0);
+      if (list.size() == 2) components.unite(static_cast<std::size_t>(list[0]), static_cast<std::size_t>(list[1]));
       else
         for (const std::int32_t t : list) open[static_cast<std::size_t>(t)] = 1;
     }
     std::map<std::size_t, std::vector<std::int32_t>> members;
-    for (std::size_t i = 0; i < n; ++i) members[components.find(i).first].push_back(static_cast<std::int32_t>(i));
-    // Open components keep the way most of their shells' area came in (flipped_shell: step 1).
+    for (std::size_t i = 0; i < n; ++i) members[components.find(i)].push_back(static_cast<std::int32_t>(i));
     for (const auto& [root, list] : members) {
       bool closed = true;
       for (const std::int32_t t : list) closed = closed && !open[static_cast<std::size_t>(t)];
-      double vote = 0.0;
-      if (closed) {
-        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-        for (const std::int32_t t : list) centre += vertices[result.triangles[t][0]];
-        centre /= static_cast<double>(list.size());
-        for (const std::int32_t t : list) {
-          const Triangle& tr = result.triangles[t];
-          vote += (vertices[tr[0]] - centre).dot((vertices[tr[1]] - centre).cross(vertices[tr[2]] - centre));
-        }
-      } else {
-        for (const std::int32_t t : list) {
-          if (static_cast<std::size_t>(t) >= result.shell_triangles) continue;
-          const double a = triangleArea(vertices, result.triangles[t]);
-          vote += flipped_shell[static_cast<std::size_t>(owner[result.triangles[t][0]])] ? -a : a;
-        }
-      }
-      const bool flip = vote < 0.0 && !(options.keep_orientation && !closed);
+      const double vote = closed ? signedVolumeVote(list) : shellAreaVote(list);
+      const bool flip = vote < 0.0 && !(options_.keep_orientation && !closed);
       for (const std::int32_t t : list) {
-        if (flip) std::swap(result.triangles[t][1], result.triangles[t][2]);
-        const bool is_shell = static_cast<std::size_t>(t) < result.shell_triangles;
-        if (is_shell && (flip != static_cast<bool>(flipped_shell[static_cast<std::size_t>(owner[result.triangles[t][0]])])))
-          ++result.flipped_triangles;
+        if (flip) std::swap(result_.triangles[t][1], result_.triangles[t][2]);
+        const bool is_shell = static_cast<std::size_t>(t) < result_.shell_triangles;
+        if (is_shell && (flip != static_cast<bool>(flipped_shell_[shellOf(t)]))) ++result_.flipped_triangles;
       }
     }
-    result.components = members.size();
+    result_.components = members.size();
   }
-  const EdgeCounts counts = countEdges(result.triangles);
-  result.boundary_edges = counts.boundary;
-  result.non_manifold_edges = counts.non_manifold;
-  result.orientation_conflicts = counts.inconsistent;
-  result.non_manifold_vertices = counts.non_manifold_vertices;
-  return result;
+
+  /// The result with its edge counts.
+  StitchResult finish() {
+    const mesh::EdgeStatistics counts = mesh::edgeStatistics(result_.triangles);
+    result_.boundary_edges = counts.boundary_edges;
+    result_.non_manifold_edges = counts.non_manifold_edges;
+    result_.orientation_conflicts = counts.inconsistent_edges;
+    result_.non_manifold_vertices = counts.non_manifold_vertices;
+    return std::move(result_);
+  }
+
+ private:
+  /// Connected pieces of the triangles over edges with two triangles: each piece named by its
+  /// root triangle, each vertex by the piece of its first triangle.
+  struct Pieces {
+    std::vector<std::size_t> of_triangle;
+    std::unordered_map<std::int32_t, std::size_t> of_vertex;
+    std::map<std::size_t, std::size_t> size;  // piece -> triangles
+
+    explicit Pieces(const std::vector<Triangle>& triangles) : of_triangle(triangles.size()) {
+      mesh::DisjointSets sets(triangles.size());
+      for (const auto& [key, list] : mesh::edgeTriangles(triangles))
+        if (list.size() == 2) sets.unite(static_cast<std::size_t>(list[0]), static_cast<std::size_t>(list[1]));
+      for (std::size_t t = 0; t < triangles.size(); ++t) {
+        const std::size_t root = sets.find(t);
+        of_triangle[t] = root;
+        ++size[root];
+        for (const std::int32_t v : triangles[t]) of_vertex.emplace(v, root);
+      }
+    }
+  };
+
+  StripTiler makeTiler() {
+    return StripTiler(vertices_, edges_, result_.triangles, result_.skipped_triangles, options_.max_rung_gap,
+                      options_.max_rung_factor);
+  }
+
+  std::size_t shellOf(std::int32_t triangle) const {
+    return static_cast<std::size_t>(owner_[result_.triangles[static_cast<std::size_t>(triangle)][0]]);
+  }
+
+  /// Reverses every triangle of one piece, and flips the record of the shells it holds.
+  void turnPiece(const Pieces& pieces, std::size_t piece) {
+    std::vector<char> shell_turned(shells_.size(), 0);
+    for (std::size_t t = 0; t < result_.triangles.size(); ++t) {
+      if (pieces.of_triangle[t] != piece) continue;
+      std::swap(result_.triangles[t][1], result_.triangles[t][2]);
+      if (t < result_.shell_triangles) shell_turned[shellOf(static_cast<std::int32_t>(t))] = 1;
+    }
+    for (std::size_t sh = 0; sh < shells_.size(); ++sh)
+      if (shell_turned[sh]) flipped_shell_[sh] = !flipped_shell_[sh];
+  }
+
+  /// A gap, not an opening of the data: its vector area (the size of a lid over it) is at most
+  /// max_gap_area of the shells' shadow along the lid's normal, or it is short. The outline of
+  /// an open scan is as large as the scan's own shadow on the lid; a gap in a closed model is a
+  /// small part of its shadow (which covers every direction twice).
+  bool smallEnoughToClose(const std::vector<std::int32_t>& loop) const {
+    if (loop.size() <= static_cast<std::size_t>(options_.max_short_gap_edges)) return true;
+    Eigen::Vector3d vector_area = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const Eigen::Vector3d& p = vertices_[loop[k]];
+      const Eigen::Vector3d& q = vertices_[loop[(k + 1) % loop.size()]];
+      vector_area += 0.5 * (p - vertices_[loop[0]]).cross(q - vertices_[loop[0]]);
+    }
+    const double lid = vector_area.norm();
+    const Eigen::Vector3d axis = lid > 0.0 ? Eigen::Vector3d(vector_area / lid) : Eigen::Vector3d::UnitZ();
+    double shadow = 0.0;
+    for (std::size_t t = 0; t < result_.shell_triangles; ++t) {
+      const Triangle& tr = result_.triangles[t];
+      shadow += 0.5 * std::abs(axis.dot((vertices_[tr[1]] - vertices_[tr[0]]).cross(vertices_[tr[2]] - vertices_[tr[0]])));
+    }
+    return !(lid > options_.max_gap_area * shadow);
+  }
+
+  /// Short boundary loops through at least two shells (or notches), closed by ear clipping. The
+  /// loops follow the oriented boundary, so the new triangles agree with their neighbours (and
+  /// an ear shares an edge with its neighbours at each of its corners: it never pinches).
+  void closeGapLoops() {
+    std::set<Triangle> existing;  // corner sets, sorted
+    for (Triangle t : result_.triangles) {
+      std::sort(t.begin(), t.end());
+      existing.insert(t);
+    }
+    for (const auto& loop : mesh::boundaryLoops(result_.triangles)) {
+      if (loop.size() < 3 || loop.size() > static_cast<std::size_t>(options_.max_hole_edges)) continue;
+      if (!smallEnoughToClose(loop)) continue;
+      bool several = loop.size() <= static_cast<std::size_t>(options_.max_notch_edges);
+      for (const std::int32_t v : loop) several = several || owner_[v] != owner_[loop[0]];
+      if (!several) continue;
+      // A loop through a vertex twice (two gaps touching there) is closed as its simple parts.
+      for (const auto& part : simpleLoops(loop)) {
+        if (part.size() < 3) continue;
+        const auto added = clipEars(vertices_, part, edges_, existing);
+        for (Triangle t : added) {
+          std::sort(t.begin(), t.end());
+          existing.insert(t);
+        }
+        result_.gap_triangles += added.size();
+        result_.triangles.insert(result_.triangles.end(), added.begin(), added.end());
+      }
+    }
+  }
+
+  /// Per triangle: whether it belongs to a fan of fill triangles only that touches a fan with a
+  /// shell triangle at a vertex only (fans at a vertex: triangles joined when they share an edge
+  /// at it).
+  std::vector<char> pinchedFillFans() const {
+    std::unordered_map<std::int32_t, std::vector<std::size_t>> around;
+    for (std::size_t t = 0; t < result_.triangles.size(); ++t)
+      for (const std::int32_t v : result_.triangles[t]) around[v].push_back(t);
+    std::vector<char> drop(result_.triangles.size(), 0);
+    for (const auto& [v, list] : around) {
+      mesh::DisjointSets fans(list.size());
+      for (std::size_t i = 0; i < list.size(); ++i)
+        for (std::size_t j = i + 1; j < list.size(); ++j) {
+          int shared = 0;
+          for (const std::int32_t x : result_.triangles[list[i]])
+            for (const std::int32_t y : result_.triangles[list[j]]) shared += (x == y && x != v) ? 1 : 0;
+          if (shared > 0) fans.unite(i, j);
+        }
+      std::map<std::size_t, bool> has_shell;
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        bool& h = has_shell[fans.find(i)];
+        h = h || list[i] < result_.shell_triangles;
+      }
+      if (has_shell.size() < 2) continue;
+      for (std::size_t i = 0; i < list.size(); ++i)
+        if (!has_shell[fans.find(i)]) drop[list[i]] = 1;
+    }
+    return drop;
+  }
+
+  /// Signed volume of a closed component about its centre (positive: outward).
+  double signedVolumeVote(const std::vector<std::int32_t>& list) const {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const std::int32_t t : list) centre += vertices_[result_.triangles[t][0]];
+    centre /= static_cast<double>(list.size());
+    double vote = 0.0;
+    for (const std::int32_t t : list) {
+      const Triangle& tr = result_.triangles[t];
+      vote += (vertices_[tr[0]] - centre).dot((vertices_[tr[1]] - centre).cross(vertices_[tr[2]] - centre));
+    }
+    return vote;
+  }
+
+  /// The shell area of an open component, positive where it came in as given (flipped_shell_).
+  double shellAreaVote(const std::vector<std::int32_t>& list) const {
+    double vote = 0.0;
+    for (const std::int32_t t : list) {
+      if (static_cast<std::size_t>(t) >= result_.shell_triangles) continue;
+      const double a = triangleArea(vertices_, result_.triangles[t]);
+      vote += flipped_shell_[shellOf(t)] ? -a : a;
+    }
+    return vote;
+  }
+
+  const std::vector<Eigen::Vector3d>& vertices_;
+  const NearestBoundaryVertex& nearest_;
+  const StitchOptions& options_;
+  std::vector<std::int32_t> owner_;             // vertex -> shell
+  std::vector<std::vector<Triangle>> shells_;   // as oriented by orientShells
+  std::vector<char> flipped_shell_;             // shells turned round so far
+  StitchResult result_;
+  EdgeTable edges_;
+};
+
+}  // namespace
+
+StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::vector<Triangle>>& shells,
+                          const NearestBoundaryVertex& nearest, const StitchOptions& options) {
+  Stitcher stitcher(vertices, shells, nearest, options);
+  stitcher.orientShells();
+  stitcher.tileSeamStrips();
+  stitcher.joinFacingPieces();
+  stitcher.closeGaps();
+  stitcher.removePinchedFans();
+  stitcher.orientComponents();
+  return stitcher.finish();
 }
 
 }  // namespace olsa::topology
