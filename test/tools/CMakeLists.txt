@@ -637,4 +637,9 @@ if(TARGET olsa_reconstruct)
       MESSAGE "-threads needs an integer >= 0"
       ARGS "${sphere}" "${c}/f_threads_${name}.ply" -cuts auto -threads ${value})
   endforeach()
+  # Restructurings keep every mesh byte for byte: the fixed set of runs of mesh_fingerprints.sh
+  # against the hashes committed beside it (a deliberate change of a mesh updates them).
+  add_test(NAME tools.meshes_are_byte_identical
+    COMMAND bash -c "bash '${CMAKE_CURRENT_SOURCE_DIR}/mesh_fingerprints.sh' '$<TARGET_FILE_DIR:olsa_reconstruct>' '${CMAKE_CURRENT_BINARY_DIR}/fingerprints' | diff -u '${CMAKE_CURRENT_SOURCE_DIR}/mesh_fingerprints.sha256' -")
+  set_tests_properties(tools.meshes_are_byte_identical PROPERTIES LABELS tools TIMEOUT 900)
 endif()
