@@ -6,9 +6,9 @@
 #                       rollback on olsa::triangulation::Triangulation; isValid() after every operation
 # A new target: olsa_add_fuzzer(<name> <source>) + target_link_libraries below, and seed inputs in
 # fuzz/corpus/<name>/ (scripts/run_fuzzers.sh runs every target that has a corpus directory).
-#   fuzz_cut_file       the bytes as a cut file -> topology::parseCuts, then applyCuts on 27 points
+#   fuzz_cut_file       the bytes as a cut file -> segmentation::parseCuts, then applyCuts on 27 points
 #   fuzz_stitching      the bytes choose random sphere caps, Delaunay-triangulated over their
-#                       projections -> topology::stitchShells; manifold edges, shells kept, counts
+#                       projections -> stitching::stitchShells; manifold edges, shells kept, counts
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "OLSA_BUILD_FUZZERS needs clang (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
 endif()
@@ -37,8 +37,8 @@ target_link_libraries(fuzz_triangulation PRIVATE olsa::triangulation)
 target_include_directories(fuzz_triangulation PRIVATE ${CMAKE_SOURCE_DIR}/test/triangulation)
 
 olsa_add_fuzzer(fuzz_cut_file fuzz_cut_file.cpp)
-target_link_libraries(fuzz_cut_file PRIVATE olsa::topology)
+target_link_libraries(fuzz_cut_file PRIVATE olsa::segmentation)
 
 olsa_add_fuzzer(fuzz_stitching fuzz_stitching.cpp)
-target_link_libraries(fuzz_stitching PRIVATE olsa::topology)
-target_include_directories(fuzz_stitching PRIVATE ${CMAKE_SOURCE_DIR}/test/topology)
+target_link_libraries(fuzz_stitching PRIVATE olsa::stitching olsa::triangulation)
+target_include_directories(fuzz_stitching PRIVATE ${CMAKE_SOURCE_DIR}/test/stitching)

@@ -1,7 +1,7 @@
-// libFuzzer target: the cut-file parser (olsa::topology::parseCuts) on arbitrary text, then the
+// libFuzzer target: the cut-file parser (olsa::segmentation::parseCuts) on arbitrary text, then the
 // cuts applied to a few points. Either parse error (std::invalid_argument naming the line) or
 // unit-normal half-spaces that partition the points; anything else aborts.
-#include <olsa/topology/half_space_cuts.h>
+#include <olsa/segmentation/half_space_cuts.h>
 
 #include <cmath>
 #include <cstdint>
@@ -11,9 +11,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  std::vector<olsa::topology::HalfSpace> cuts;
+  std::vector<olsa::segmentation::HalfSpace> cuts;
   try {
-    cuts = olsa::topology::parseCuts(text);
+    cuts = olsa::segmentation::parseCuts(text);
   } catch (const std::invalid_argument& e) {
     if (std::string(e.what()).rfind("olsa: cut file line ", 0) != 0) std::abort();
     return 0;
@@ -23,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::size_t total = 0;
   for (const auto& cut : cuts)
     if (!(std::fabs(cut.normal.norm() - 1.0) < 1e-12) || !std::isfinite(cut.offset)) std::abort();
-  for (const auto& part : olsa::topology::applyCuts(points, cuts)) total += part.indices.size();
+  for (const auto& part : olsa::segmentation::applyCuts(points, cuts)) total += part.indices.size();
   if (total != points.size()) std::abort();
   return 0;
 }

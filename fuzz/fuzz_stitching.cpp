@@ -1,12 +1,12 @@
-// libFuzzer target: stitching of shells (topology::stitchShells). The bytes choose a seed, a number
+// libFuzzer target: stitching of shells (stitching::stitchShells). The bytes choose a seed, a number
 // of caps (2 to 8), points per cap and a noise level; random points on the unit sphere go to the
 // cap of their nearest of the random directions, each cap is triangulated over its projection
 // (Delaunay, counter-clockwise seen from its direction) and the caps are stitched. Whatever the
 // layout: no crash, every index in range, no edge in three triangles, every shell triangle kept
 // (possibly reversed), and the counts in the result agree with the triangles; any failure aborts.
-#include <olsa/topology/stitching.h>
+#include <olsa/stitching/stitching.h>
 
-#include "random_caps.h"  // test/topology: randomSphereCaps
+#include "random_caps.h"  // test/stitching: randomSphereCaps
 
 #include <Eigen/Geometry>
 
@@ -22,7 +22,7 @@
 
 namespace {
 
-using olsa::topology::Triangle;
+using olsa::stitching::Triangle;
 
 [[noreturn]] void die(const std::string& what) {
   std::fprintf(stderr, "fuzz_stitching: %s\n", what.c_str());
@@ -46,13 +46,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const double noise = (data[10] % 16) * 0.002;
   // Bit 4 of byte 10: as for surface patches, the shells keep their (outward) orientation and the
   // front fill grows over the boundary before the gaps are closed.
-  olsa::topology::StitchOptions options;
+  olsa::stitching::StitchOptions options;
   options.keep_orientation = options.front_fill = (data[10] & 0x10) != 0;
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::vector<Triangle>> shells;
   olsa::test::randomSphereCaps(seed, caps, per_cap, noise, vertices, shells);
   if (shells.size() < 2) return 0;
-  const auto result = olsa::topology::stitchShells(vertices, shells, olsa::topology::bruteForceNearest(vertices, shells), options);
+  const auto result = olsa::stitching::stitchShells(vertices, shells, olsa::stitching::bruteForceNearest(vertices, shells), options);
 
   // Indices in range, no repeated vertex in a triangle.
   for (const auto& t : result.triangles)
@@ -75,7 +75,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (result.triangles.size() != result.shell_triangles + result.strip_triangles + result.hole_triangles)
     die("triangle counts do not add up");
   // The manifold guarantees of the stitching.
-  const auto counts = olsa::topology::countEdges(result.triangles);
+  const auto counts = olsa::stitching::countEdges(result.triangles);
   if (counts.non_manifold != 0) die("an edge in three or more triangles");
   if (counts.boundary != result.boundary_edges) die("boundary edge count differs");
   return 0;

@@ -1,11 +1,12 @@
-# Layers, bottom up; an arrow points only downwards:
-#   geometry (predicates) <- triangulation (dynamic triangulation, point buckets)
-#     <- annealing (error model, heights, schedule, steps) <- topology (cuts, height-field check)
-#     <- io, surface, evaluation (PCL adapters)
+# Layers, bottom up; an arrow points only downwards (docs/design.md draws the links):
+#   core, C++17 + Eigen: geometry <- triangulation <- annealing; geometry (+ triangulation)
+#     <- segmentation; geometry <- stitching
+#   PCL adapters: io <- surface (annealing, segmentation, stitching, io) ; evaluation (geometry, io)
 add_subdirectory(geometry)
 add_subdirectory(triangulation)
 add_subdirectory(annealing)
-add_subdirectory(topology)
+add_subdirectory(segmentation)
+add_subdirectory(stitching)
 add_subdirectory(io)
 add_subdirectory(surface)
 add_subdirectory(evaluation)

@@ -72,7 +72,7 @@ bool readSettings(const Options& options, Settings& s, std::string& error) {
     if (!Options::parseDoubleList(options.valueOf("-plane"), 4, abcd) || (abcd[0] == 0.0 && abcd[1] == 0.0 && abcd[2] == 0.0))
       return bad("-plane", "needs four finite numbers a,b,c,d with (a,b,c) != 0");
     s.plane = Eigen::Vector4d(abcd[0], abcd[1], abcd[2], abcd[3]);
-    s.evaluation.plane = olsa::surface::PlaneChoice::fromPlane(s.plane);
+    s.evaluation.plane = olsa::geometry::PlaneChoice::fromPlane(s.plane);
   }
   s.quiet = options.has("-quiet");
   if (options.has("-report")) {

@@ -15,10 +15,10 @@
 #include <olsa/io/cloud_io.h>
 #include <olsa/io/mesh_io.h>
 #include <olsa/io/svg.h>
-#include <olsa/topology/height_field_check.h>
+#include <olsa/segmentation/height_field_check.h>
 #include <olsa/surface/height_field_reconstruction.h>
 #include <olsa/surface/scan_pipeline.h>
-#include <olsa/topology/half_space_cuts.h>
+#include <olsa/segmentation/half_space_cuts.h>
 
 #include "command_line.h"
 #include "load_points.h"
@@ -343,7 +343,7 @@ int runCutPipeline(Settings& s, const std::vector<Eigen::Vector3d>& points, std:
     }
     const std::string text = buffer.str();
     try {
-      options.cuts = olsa::topology::parseCuts(text);
+      options.cuts = olsa::segmentation::parseCuts(text);
     } catch (const std::invalid_argument& e) {
       print_error("%s: %s\n", s.cuts.c_str(), e.what());
       return 1;
@@ -757,7 +757,7 @@ int main(int argc, char** argv) {
     olsa::surface::HeightFieldProblem problem;
     try {
       problem = olsa::surface::projectHeightField(points, plane_choice);
-      if (!s.force) olsa::surface::requireHeightField(problem, olsa::topology::kMaxFoldedShare);
+      if (!s.force) olsa::surface::requireHeightField(problem, olsa::segmentation::kMaxFoldedShare);
     } catch (const std::invalid_argument& e) {
       print_error("%s: %s\n", s.input.c_str(), e.what());
       return 1;

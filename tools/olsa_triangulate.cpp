@@ -9,7 +9,7 @@
 
 #include <olsa/io/cloud_io.h>
 #include <olsa/io/mesh_io.h>
-#include <olsa/io/projection.h>
+#include <olsa/geometry/projection.h>
 #include <olsa/surface/height_field_reconstruction.h>
 #include <olsa/triangulation/triangulation.h>
 
@@ -114,11 +114,11 @@ int main(int argc, char** argv) {
 
   // --- Project ---
   tt.tic();
-  olsa::io::ProjectionFrame frame;
-  olsa::io::ProjectedPoints projected;
+  olsa::geometry::ProjectionFrame frame;
+  olsa::geometry::SubDomain projected;
   try {
-    frame = have_plane ? olsa::io::frameFromPlane(plane, points) : olsa::io::fitLeastSquaresPlane(points);
-    projected = olsa::io::toSites(points, frame);
+    frame = have_plane ? olsa::geometry::frameFromPlane(plane, points) : olsa::geometry::fitLeastSquaresPlane(points);
+    projected = olsa::geometry::toSites(points, frame);
   } catch (const std::invalid_argument& e) {
     print_error("%s: cannot fit a projection plane: %s\n", input.c_str(), e.what());
     return 1;

@@ -1,4 +1,4 @@
-# olsa_io: the PCL adapters (point cloud and mesh files, projection frames).
+# olsa_io: the PCL adapters (point cloud and mesh files, SVG pictures).
 # PCL is linked through its imported targets (pcl_common, pcl_io), so that the exported
 # olsaTargets refers to them by name and find_dependency(PCL ...) in olsaConfig.cmake defines them
 # for consumers. Imported targets' include directories are SYSTEM: PCL's warnings do not count.
@@ -8,6 +8,5 @@ olsa_add_module(io
     src/file_util.cpp
     src/mesh_io.cpp
     src/ply_reader.cpp
-    src/projection.cpp
     src/svg.cpp
   PUBLIC_DEPS olsa::geometry Eigen3::Eigen pcl_common pcl_io)

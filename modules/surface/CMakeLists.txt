@@ -10,4 +10,4 @@ olsa_add_module(surface
     src/scan_pipeline.cpp
     src/linear_spline_approximation.cpp
     src/scan_reconstruction.cpp
-  PUBLIC_DEPS olsa::annealing olsa::topology olsa::io Eigen3::Eigen pcl_common pcl_surface pcl_search pcl_kdtree)
+  PUBLIC_DEPS olsa::annealing olsa::segmentation olsa::stitching olsa::io Eigen3::Eigen pcl_common pcl_surface pcl_search pcl_kdtree)

@@ -7,7 +7,8 @@ endif()
 include(GoogleTest)
 
 add_executable(test_evaluation test_point_triangle_distance.cpp test_mesh_evaluation.cpp)
-target_link_libraries(test_evaluation PRIVATE olsa::evaluation olsa::geometry GTest::gtest_main pcl_search pcl_kdtree)
+# The reconstruction makes meshes to evaluate: a test dependency, not one of the library.
+target_link_libraries(test_evaluation PRIVATE olsa::evaluation olsa::surface olsa::geometry GTest::gtest_main pcl_search pcl_kdtree)
 target_compile_definitions(test_evaluation PRIVATE OLSA_SHARE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../share"
   OLSA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 olsa_target_warnings(test_evaluation)

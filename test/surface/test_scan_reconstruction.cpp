@@ -32,7 +32,7 @@ using olsa::surface::testing::heightFieldPoints;
 using olsa::surface::testing::meshPoints;
 using olsa::surface::testing::orientationProblems;
 using olsa::surface::testing::toCloud;
-using olsa::topology::HalfSpace;
+using olsa::segmentation::HalfSpace;
 
 std::vector<Eigen::Vector3d> loadData(const std::string& name) {
   std::vector<Eigen::Vector3d> points;
@@ -848,10 +848,10 @@ TEST(ScanReconstruction, SettersAndGetters) {
   scan.setAutomaticCuts(false);
   EXPECT_EQ(scan.getCutMode(), CutMode::None);
 
-  olsa::topology::AutoCutOptions auto_cuts;
+  olsa::segmentation::AutoCutOptions auto_cuts;
   auto_cuts.max_cuts = 3;
   scan.setAutoCutOptions(auto_cuts);
-  olsa::topology::StitchOptions stitch;
+  olsa::stitching::StitchOptions stitch;
   stitch.max_hole_edges = 7;
   scan.setStitchOptions(stitch);
   scan.setBudgetRule(olsa::annealing::BudgetRule::Area);

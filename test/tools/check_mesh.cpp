@@ -14,7 +14,7 @@
 // are not one path or cycle), unused_vertices, components (over shared vertices), euler, volume.
 #include <olsa/geometry/predicates.h>
 #include <olsa/io/mesh_io.h>
-#include <olsa/io/projection.h>
+#include <olsa/geometry/projection.h>
 
 #include <Eigen/Geometry>
 
@@ -162,8 +162,8 @@ int main(int argc, char** argv) {
   }
   if (closed || stats) return checkSurface(mesh, vertices, closed);
 
-  const olsa::io::ProjectionFrame frame = olsa::io::fitLeastSquaresPlane(vertices);
-  const olsa::io::ProjectedPoints projected = olsa::io::toSites(vertices, frame);
+  const olsa::geometry::ProjectionFrame frame = olsa::geometry::fitLeastSquaresPlane(vertices);
+  const olsa::geometry::SubDomain projected = olsa::geometry::toSites(vertices, frame);
   std::set<std::pair<std::uint32_t, std::uint32_t>> directed;
   std::size_t clockwise = 0;
   for (const auto& polygon : mesh.polygons) {

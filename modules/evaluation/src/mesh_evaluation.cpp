@@ -398,11 +398,11 @@ Evaluation evaluateMesh(const std::vector<Eigen::Vector3d>& points, const std::v
   }
   if (options.samples < -1) throw std::invalid_argument("olsa: samples must be >= 0 (or -1: automatic)");
   checkMesh(vertices, triangles);
-  if (options.plane.kind == surface::PlaneChoice::Kind::Plane &&
+  if (options.plane.kind == geometry::PlaneChoice::Kind::Plane &&
       (!options.plane.plane.allFinite() || options.plane.plane.head<3>().isZero(0.0))) {
     throw std::invalid_argument("olsa: the projection plane needs finite a, b, c, d with (a, b, c) != 0");
   }
-  if (options.plane.kind == surface::PlaneChoice::Kind::Normal &&
+  if (options.plane.kind == geometry::PlaneChoice::Kind::Normal &&
       (!options.plane.normal.allFinite() || options.plane.normal.isZero(0.0))) {
     throw std::invalid_argument("olsa: the projection normal needs to be finite and non-zero");
   }
@@ -552,9 +552,9 @@ Evaluation evaluateMesh(const std::vector<Eigen::Vector3d>& points, const std::v
 
   // --- Vertical residuals in the projection frame ---
   start = Clock::now();
-  surface::HeightFieldProblem problem;
+  geometry::HeightFieldProblem problem;
   try {
-    problem = surface::projectHeightField(points, options.plane);
+    problem = geometry::projectHeightField(points, options.plane);
     ev.vertical_available = true;
   } catch (const std::invalid_argument&) {
     // Fewer than 3 points: no frame, no vertical statistics (a bad plane was rejected above).

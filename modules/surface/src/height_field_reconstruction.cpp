@@ -1,5 +1,5 @@
 #include <olsa/surface/height_field_reconstruction.h>
-#include <olsa/topology/height_field_check.h>
+#include <olsa/segmentation/height_field_check.h>
 
 #include <cstdio>
 
@@ -9,78 +9,6 @@
 #include <string>
 
 namespace olsa::surface {
-
-std::string PlaneChoice::describe() const {
-  switch (kind) {
-    case Kind::LeastSquares:
-      return "least-squares";
-    case Kind::Plane:
-      return "given";
-    case Kind::Normal:
-      return "normal";
-  }
-  return "unknown";
-}
-
-io::ProjectionFrame HeightFieldProblem::worldFrame() const {
-  io::ProjectionFrame f = local_frame;
-  f.origin = pivot + local_frame.origin;
-  return f;
-}
-
-HeightFieldProblem projectHeightField(const std::vector<Eigen::Vector3d>& points, const PlaneChoice& plane) {
-  HeightFieldProblem problem;
-  problem.input_points = points.size();
-
-  // Re-centre on the first finite point before anything else, in double precision.
-  std::vector<Eigen::Vector3d> local;
-  local.reserve(points.size());
-  bool have_pivot = false;
-  for (const auto& p : points) {
-    if (!p.allFinite()) {
-      ++problem.skipped_points;
-      continue;
-    }
-    if (!have_pivot) {
-      problem.pivot = p;
-      have_pivot = true;
-    }
-    local.push_back(p - problem.pivot);
-  }
-  if (local.size() < 3) {
-    throw std::invalid_argument("olsa: need at least 3 usable points, got " + std::to_string(local.size()) +
-                                (problem.skipped_points > 0
-                                     ? " (" + std::to_string(problem.skipped_points) + " non-finite skipped)"
-                                     : std::string()));
-  }
-
-  try {
-    switch (plane.kind) {
-      case PlaneChoice::Kind::LeastSquares:
-        problem.local_frame = io::fitLeastSquaresPlane(local);
-        break;
-      case PlaneChoice::Kind::Plane: {
-        // n . (q + pivot) + d = 0  <=>  n . q + (d + n . pivot) = 0.
-        Eigen::Vector4d abcd = plane.plane;
-        if (abcd.allFinite()) abcd[3] += abcd.head<3>().dot(problem.pivot);
-        problem.local_frame = io::frameFromPlane(abcd, local);
-        break;
-      }
-      case PlaneChoice::Kind::Normal: {
-        const Eigen::Vector4d abcd(plane.normal.x(), plane.normal.y(), plane.normal.z(), 0.0);
-        problem.local_frame = io::frameFromPlane(abcd, local);
-        break;
-      }
-    }
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("olsa: projection plane (") + plane.describe() + "): " + e.what());
-  }
-
-  const io::ProjectedPoints projected = io::toSites(local, problem.local_frame);
-  problem.domain.sites = projected.sites;
-  problem.domain.heights = projected.heights;
-  return problem;
-}
 
 HeightFieldResult solveHeightField(const HeightFieldProblem& problem, const annealing::Options& options) {
   return toHeightFieldResult(problem, annealing::approximate(problem.domain, options));
@@ -117,10 +45,10 @@ HeightFieldResult toHeightFieldResult(const HeightFieldProblem& problem, anneali
 }
 
 void requireHeightField(const HeightFieldProblem& problem, double max_folded_share) {
-  requireHeightField(problem, topology::checkHeightField(problem.domain), max_folded_share);
+  requireHeightField(problem, segmentation::checkHeightField(problem.domain), max_folded_share);
 }
 
-void requireHeightField(const HeightFieldProblem& problem, const topology::HeightFieldCheck& check, double max_folded_share) {
+void requireHeightField(const HeightFieldProblem& problem, const segmentation::HeightFieldCheck& check, double max_folded_share) {
   if (check.isHeightField(max_folded_share)) return;
   const double s = 0.5 * (check.min_s + check.max_s), t = 0.5 * (check.min_t + check.max_t);
   const Eigen::Vector3d centre = problem.toWorld(s, t, 0.0);
@@ -138,7 +66,7 @@ void requireHeightField(const HeightFieldProblem& problem, const topology::Heigh
 HeightFieldResult reconstructHeightField(const std::vector<Eigen::Vector3d>& points, const PlaneChoice& plane,
                                          const annealing::Options& options, bool force) {
   const HeightFieldProblem problem = projectHeightField(points, plane);
-  if (!force) requireHeightField(problem, topology::kMaxFoldedShare);
+  if (!force) requireHeightField(problem, segmentation::kMaxFoldedShare);
   return solveHeightField(problem, options);
 }
 

@@ -1,5 +1,5 @@
 #include <olsa/surface/scan_pipeline.h>
-#include <olsa/topology/height_field_check.h>
+#include <olsa/segmentation/height_field_check.h>
 #include <olsa/triangulation/triangulation.h>
 
 #include <Eigen/Eigenvalues>
@@ -31,10 +31,10 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 class BoundaryIndex {
  public:
   BoundaryIndex(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::int32_t>& owner,
-                const std::vector<std::vector<topology::Triangle>>& shells)
+                const std::vector<std::vector<stitching::Triangle>>& shells)
       : vertices_(vertices), owner_(owner) {
     for (const auto& shell : shells)
-      for (const auto& loop : topology::boundaryLoops(shell))
+      for (const auto& loop : stitching::boundaryLoops(shell))
         for (const std::int32_t v : loop) boundary_.push_back(v);
     if (boundary_.empty()) return;
     pivot_ = vertices[boundary_[0]];
@@ -135,7 +135,7 @@ class CloudIndex {
 /// A remainder of a few points (what no automatic cap took: points between caps, noise) would be
 /// a shell of its own spanning across the model; each of them joins the sub-domain of its
 /// nearest other point instead.
-void mergeStragglers(const std::vector<Eigen::Vector3d>& points, std::vector<topology::SubDomainSelection>& selections,
+void mergeStragglers(const std::vector<Eigen::Vector3d>& points, std::vector<segmentation::SubDomainSelection>& selections,
                      std::size_t limit) {
   if (selections.size() < 2 || selections.back().cut >= 0 || selections.back().indices.size() > limit) return;
   const std::vector<std::size_t> stragglers = std::move(selections.back().indices);
@@ -240,7 +240,7 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
   // A line is no surface, whatever the cuts: the second principal spread vanishes next to the
   // first (up to rounding; exact predicates would find the rounded projection non-collinear).
   {
-    const Eigen::Vector3d c = io::centroid(local);
+    const Eigen::Vector3d c = geometry::centroid(local);
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
     for (const auto& p : local) cov.noalias() += (p - c) * (p - c).transpose();
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
@@ -249,41 +249,41 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
   }
 
   // 1. Cuts (pivot-relative: n . (q + pivot) + d = n . q + (d + n . pivot)).
-  std::vector<topology::HalfSpace> cuts;
+  std::vector<segmentation::HalfSpace> cuts;
   if (options.cut_mode == CutMode::Given) {
-    for (topology::HalfSpace c : options.cuts) {
+    for (segmentation::HalfSpace c : options.cuts) {
       c.offset += c.normal.dot(pivot);
       cuts.push_back(c);
     }
   } else if (options.cut_mode == CutMode::Automatic) {
-    const topology::AutoCutResult chosen = topology::chooseCuts(local, options.auto_cuts);
+    const segmentation::AutoCutResult chosen = segmentation::chooseCuts(local, options.auto_cuts);
     if (!chosen.complete && !options.force)
       throw std::invalid_argument("olsa: automatic cutting gave up: " + chosen.message + " (-force optimizes anyway)");
     cuts = chosen.cuts;
   }
-  for (topology::HalfSpace c : cuts) {
+  for (segmentation::HalfSpace c : cuts) {
     c.offset -= c.normal.dot(pivot);
     out.cuts.push_back(c);
   }
-  std::vector<topology::SubDomainSelection> selections;
+  std::vector<segmentation::SubDomainSelection> selections;
   if (options.cut_mode == CutMode::Patches) {
-    topology::PatchOptions patch_options = options.patches;
+    segmentation::PatchOptions patch_options = options.patches;
     if (patch_options.threads == 0) patch_options.threads = options.threads;  // the pipeline's count
-    topology::PatchResult chosen = topology::choosePatches(local, local_normals, patch_options);
+    segmentation::PatchResult chosen = segmentation::choosePatches(local, local_normals, patch_options);
     if (!chosen.complete && !options.force)
       throw std::invalid_argument("olsa: surface patches: " + chosen.message + " (-force optimizes anyway)");
     selections = std::move(chosen.patches);
     prepared.patches = true;
   } else if (options.cut_mode == CutMode::None) {
-    topology::SubDomainSelection all;
+    segmentation::SubDomainSelection all;
     all.indices.resize(local.size());
     std::iota(all.indices.begin(), all.indices.end(), std::size_t{0});
     selections.push_back(std::move(all));
   } else {
-    selections = topology::applyCuts(local, cuts);
+    selections = segmentation::applyCuts(local, cuts);
     mergeStragglers(local, selections, std::max<std::size_t>(options.auto_cuts.min_points, local.size() / 200));
   }
-  const Eigen::Vector3d centre = io::centroid(local);
+  const Eigen::Vector3d centre = geometry::centroid(local);
   // An open sheet (the whole cloud is one height field over its least-squares plane, as a single
   // scan is) has one "up": every sub-domain faces it, and the stitching keeps that orientation.
   // A closed model has none: the remainder faces away from the centre, the seams orient the rest.
@@ -292,10 +292,10 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
   if (options.cut_mode == CutMode::Given && selections.size() > 1) {
     std::vector<std::size_t> everything(local.size());
     std::iota(everything.begin(), everything.end(), std::size_t{0});
-    topology::AutoCutOptions single_scan = options.auto_cuts;
+    segmentation::AutoCutOptions single_scan = options.auto_cuts;
     single_scan.max_folded_share = single_scan.scan_folded_share;
-    if (topology::isHeightFieldAlong(local, everything, Eigen::Vector3d::Zero(), single_scan))
-      sheet_up = io::fitLeastSquaresPlane(local).n;  // the frame a single-field run would use
+    if (segmentation::isHeightFieldAlong(local, everything, Eigen::Vector3d::Zero(), single_scan))
+      sheet_up = geometry::fitLeastSquaresPlane(local).n;  // the frame a single-field run would use
   }
   out.open_sheet = sheet_up.squaredNorm() > 0.0;
 
@@ -317,7 +317,7 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
         n = sel.normal;
       } else {
         // The remainder: its least-squares normal, pointing away from the cloud's centre.
-        const io::ProjectionFrame f = io::fitLeastSquaresPlane(subset);
+        const geometry::ProjectionFrame f = geometry::fitLeastSquaresPlane(subset);
         n = f.n.dot(f.origin - centre) >= 0.0 ? f.n : Eigen::Vector3d(-f.n);
       }
       if (n.dot(sheet_up) < 0.0) n = -n;  // an open sheet: every piece faces its up
@@ -329,11 +329,11 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
     summary.points = subset.size();
     summary.cut = sel.cut;
     summary.normal = problem.local_frame.n;
-    const topology::HeightFieldCheck check = topology::checkHeightField(problem.domain);
+    const segmentation::HeightFieldCheck check = segmentation::checkHeightField(problem.domain);
     summary.folded_share = check.foldedShare();
     if (!options.force) {
       try {
-        requireHeightField(problem, check, topology::kMaxFoldedShare);
+        requireHeightField(problem, check, segmentation::kMaxFoldedShare);
       } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(std::string(e.what()) + " [sub-domain " + std::to_string(s) + " of " +
                                     std::to_string(selections.size()) + "]");
@@ -348,7 +348,7 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
   prepared.front_fill = options.front_fill == ScanOptions::FrontFill::Always ||
                         (options.front_fill == ScanOptions::FrontFill::Default && prepared.patches);
   if (prepared.trim)
-    for (const auto& d : domains) prepared.spacings.push_back(topology::medianSpacing(d.sites));
+    for (const auto& d : domains) prepared.spacings.push_back(stitching::medianSpacing(d.sites));
   if (prepared.front_fill && domains.size() > 1 && !options.stitch.front.on_surface)
     prepared.cloud = std::make_shared<const CloudIndex>(local, pivot);
   out.seconds_cutting = secondsSince(start);
@@ -367,7 +367,7 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
     for (std::size_t s = 0; s < results.size(); ++s) {
       auto& r = results[s];
       const double spacing = prepared.spacings[s];
-      const std::vector<char> keep = topology::keepSupportedTriangles(r.sites, r.triangles, domains[s].sites, spacing,
+      const std::vector<char> keep = stitching::keepSupportedTriangles(r.sites, r.triangles, domains[s].sites, spacing,
                                                                       options.trim_options);
       std::size_t kept = 0;
       for (std::size_t t = 0; t < r.triangles.size(); ++t)
@@ -377,7 +377,7 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
     }
 
   // 5. Shells in world coordinates, then stitched.
-  std::vector<std::vector<topology::Triangle>> shells;
+  std::vector<std::vector<stitching::Triangle>> shells;
   std::vector<std::int32_t> owner;
   for (std::size_t s = 0; s < results.size(); ++s) {
     HeightFieldResult shell = toHeightFieldResult(problems[s], std::move(results[s]));
@@ -387,7 +387,7 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
     out.shells[s].stats = shell.result.stats;
     out.vertices.insert(out.vertices.end(), shell.vertices.begin(), shell.vertices.end());
     owner.insert(owner.end(), shell.vertices.size(), static_cast<std::int32_t>(s));
-    std::vector<topology::Triangle> tris;
+    std::vector<stitching::Triangle> tris;
     tris.reserve(shell.triangles.size());
     for (const auto& t : shell.triangles) tris.push_back({t[0] + base, t[1] + base, t[2] + base});
     shells.push_back(std::move(tris));
@@ -396,10 +396,10 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
     out.triangles = shells[0];
     out.stitch.shell_triangles = out.triangles.size();
     out.stitch.components = 1;
-    out.stitch.boundary_edges = topology::countEdges(out.triangles).boundary;
+    out.stitch.boundary_edges = stitching::countEdges(out.triangles).boundary;
   } else {
     const BoundaryIndex index(out.vertices, owner, shells);
-    topology::StitchOptions stitch = options.stitch;
+    stitching::StitchOptions stitch = options.stitch;
     // Patches face their points' oriented normals: the orientation is known, not voted.
     stitch.keep_orientation = stitch.keep_orientation || out.open_sheet || prepared.patches;
     stitch.front_fill = prepared.front_fill;
@@ -407,7 +407,7 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
       stitch.front.on_surface = [cloud](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
         return cloud->onSurface(a, b, c);
       };
-    out.stitch = topology::stitchShells(
+    out.stitch = stitching::stitchShells(
         out.vertices, shells, [&index](std::int32_t v, std::int32_t s) { return index.nearest(v, s); }, stitch);
     out.triangles = std::move(out.stitch.triangles);
     out.stitch.triangles.clear();
@@ -493,15 +493,15 @@ ScanResult toErrorOne(const std::vector<Eigen::Vector3d>& points, const ScanOpti
 
 /// Whether chooseCuts would leave the cloud uncut (one height field at a single scan's fold
 /// limit), decided on the finite points re-centred as prepare() does.
-bool isOneHeightField(const std::vector<Eigen::Vector3d>& points, const topology::AutoCutOptions& options) {
+bool isOneHeightField(const std::vector<Eigen::Vector3d>& points, const segmentation::AutoCutOptions& options) {
   Eigen::Vector3d pivot;
   const std::vector<Eigen::Vector3d> local = recentred(points, pivot);
   if (local.size() < 3) return true;  // the half-space run refuses it with the usual message
   std::vector<std::size_t> all(local.size());
   std::iota(all.begin(), all.end(), std::size_t{0});
-  topology::AutoCutOptions scan = options;
+  segmentation::AutoCutOptions scan = options;
   scan.max_folded_share = options.scan_folded_share;
-  return topology::isHeightFieldAlong(local, all, Eigen::Vector3d::Zero(), scan);
+  return segmentation::isHeightFieldAlong(local, all, Eigen::Vector3d::Zero(), scan);
 }
 
 /// CutMode::Best (see CutMode): one field if the cloud is one; else the surface patches, kept at

@@ -2,6 +2,7 @@
 // Parameters, statistics and result of the simulated-annealing linear spline approximation.
 
 #include <olsa/geometry/predicates.h>
+#include <olsa/geometry/projection.h>
 
 #include <array>
 #include <cstdint>
@@ -24,11 +25,7 @@ enum class HeightMode : std::uint8_t {
   Data,          ///< vertex heights are the heights of the data points they sit on (the paper)
 };
 
-/// A sub-domain's points in its projection frame: sites (s, t) and heights z.
-struct SubDomain {
-  std::vector<Point2> sites;
-  std::vector<double> heights;
-};
+using geometry::SubDomain;  ///< a sub-domain's points in its projection frame
 
 struct Progress {
   std::int64_t step = 0;

@@ -1,5 +1,5 @@
 #pragma once
-// Several independent sub-domains optimized in parallel (the topology pipeline's middle step).
+// Several independent sub-domains optimized in parallel (the scan pipeline's middle step).
 // Each sub-domain is optimized on its own with seed = options.seed + its index, so the results
 // are the same whatever the number of threads.
 

@@ -17,7 +17,7 @@
 //    nearest neighbour confirmed in double precision by a radius search around it).
 //  * vertical residuals in the projection frame (the optimizer's error E): the plane is the given
 //    one or the cloud's least-squares plane, with the same pivot, frame and conventions as
-//    olsa_reconstruct (surface::projectHeightField). A point is covered when its site lies in a
+//    olsa_reconstruct (geometry::projectHeightField). A point is covered when its site lies in a
 //    projected triangle (exact orient2d tests), or within a tolerance of one (1e-9 of the projected
 //    mesh's extent plus Options::vertex_precision: float32 vertices move hull edges by rounding,
 //    and the points on the hull must stay covered); where several projected
@@ -33,8 +33,8 @@
 // Precision: all coordinates are re-centred on the first cloud point (the projection's pivot) in
 // double precision before anything else, so UTM-sized coordinates keep their digits.
 
-#include <olsa/io/projection.h>
-#include <olsa/surface/height_field_reconstruction.h>
+#include <olsa/geometry/projection.h>
+#include <olsa/geometry/projection.h>
 
 #include <pcl/PolygonMesh.h>
 
@@ -74,7 +74,7 @@ class PointToMeshDistance {
 };
 
 struct Options {
-  surface::PlaneChoice plane = surface::PlaneChoice::leastSquares();  ///< projection frame
+  geometry::PlaneChoice plane = geometry::PlaneChoice::leastSquares();  ///< projection frame
   std::int64_t samples = -1;      ///< area samples for mesh -> cloud; -1: defaultSamples(points)
   std::uint64_t seed = 1;         ///< seed of the area sampling
   bool keep_distances = false;    ///< fill Evaluation::distances and Evaluation::vertical_residuals
@@ -139,7 +139,7 @@ struct Evaluation {
   double rms_vertical = 0.0;
   double max_vertical = 0.0;
   double mean_vertical = 0.0;  ///< mean |residual|
-  io::ProjectionFrame frame;   ///< world frame (origin = pivot + local origin)
+  geometry::ProjectionFrame frame;   ///< world frame (origin = pivot + local origin)
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();  ///< a, b, c, d with unit normal n
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();   ///< re-centring offset (the first cloud point)
 

@@ -17,8 +17,8 @@
 // the hull size or above the distinct sites, bad option values).
 
 #include <olsa/annealing/options.h>
-#include <olsa/io/projection.h>
-#include <olsa/topology/height_field_check.h>
+#include <olsa/geometry/projection.h>
+#include <olsa/segmentation/height_field_check.h>
 
 #include <Eigen/Core>
 
@@ -30,58 +30,15 @@
 
 namespace olsa::surface {
 
-/// How the projection plane is chosen.
-struct PlaneChoice {
-  enum class Kind : std::uint8_t {
-    LeastSquares,  ///< the least-squares plane of the points (PCA); see io::fitLeastSquaresPlane
-    Plane,         ///< the given plane a*x + b*y + c*z + d = 0; n = (a, b, c) normalized, sign kept
-    Normal,        ///< the plane through the centroid with the given normal (sign kept)
-  };
-  Kind kind = Kind::LeastSquares;
-  Eigen::Vector4d plane = Eigen::Vector4d::Zero();   ///< Kind::Plane, world coordinates
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< Kind::Normal
-
-  static PlaneChoice leastSquares() { return {}; }
-  static PlaneChoice fromPlane(const Eigen::Vector4d& abcd) {
-    PlaneChoice c;
-    c.kind = Kind::Plane;
-    c.plane = abcd;
-    return c;
-  }
-  static PlaneChoice fromNormal(const Eigen::Vector3d& n) {
-    PlaneChoice c;
-    c.kind = Kind::Normal;
-    c.normal = n;
-    return c;
-  }
-  /// A sensor looking along `view_direction` (e.g. sensor_orientation * (0, 0, 1) of a PCD file):
-  /// the plane normal is -view_direction, so the mesh faces the sensor.
-  static PlaneChoice fromViewDirection(const Eigen::Vector3d& view_direction) { return fromNormal(-view_direction); }
-  /// "least-squares", "plane" or "viewpoint/normal".
-  std::string describe() const;
-};
-
-/// The projected problem: what the optimizer sees.
-struct HeightFieldProblem {
-  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();  ///< subtracted from every point first
-  io::ProjectionFrame local_frame;  ///< the projection frame in pivot-relative coordinates
-  annealing::SubDomain domain;      ///< sites (s, t) and heights h of the usable points
-  std::size_t input_points = 0;     ///< points passed in
-  std::size_t skipped_points = 0;   ///< of those, dropped because a coordinate was NaN or Inf
-
-  /// The projection frame in world coordinates (origin = pivot + local origin).
-  io::ProjectionFrame worldFrame() const;
-  /// The world point of (s, t, h), computed as pivot + local_frame.toWorld(s, t, h).
-  Eigen::Vector3d toWorld(double s, double t, double h) const { return pivot + local_frame.toWorld(s, t, h); }
-};
-
-/// Drops non-finite points, re-centres, chooses the frame and projects. Throws (see above).
-HeightFieldProblem projectHeightField(const std::vector<Eigen::Vector3d>& points, const PlaneChoice& plane);
+// The projection (re-centring, plane choice, sites and heights) is geometry's.
+using geometry::HeightFieldProblem;
+using geometry::PlaneChoice;
+using geometry::projectHeightField;
 
 /// The reconstruction: the optimizer's result plus the 3D mesh.
 struct HeightFieldResult {
   annealing::Result result;                          ///< in the frame: sites, heights, triangles, statistics
-  io::ProjectionFrame frame;                         ///< world frame used (see HeightFieldProblem::worldFrame)
+  geometry::ProjectionFrame frame;                         ///< world frame used (see HeightFieldProblem::worldFrame)
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();   ///< that frame's plane a, b, c, d (unit normal = n)
   std::vector<Eigen::Vector3d> vertices;             ///< world coordinates, double precision
   std::vector<std::array<std::int32_t, 3>> triangles; ///< counter-clockwise seen from +n
@@ -107,10 +64,10 @@ HeightFieldResult toHeightFieldResult(const HeightFieldProblem& problem, anneali
 
 /// Throws std::invalid_argument ("olsa: ... is not a height field ...", with the share of folded
 /// cells, the number of points in them and where they are) unless the projected points pass
-/// topology::checkHeightField with at most `max_folded_share` folded cells.
+/// segmentation::checkHeightField with at most `max_folded_share` folded cells.
 void requireHeightField(const HeightFieldProblem& problem, double max_folded_share);
-/// The same with the check already made (topology::checkHeightField of problem.domain).
-void requireHeightField(const HeightFieldProblem& problem, const topology::HeightFieldCheck& check, double max_folded_share);
+/// The same with the check already made (segmentation::checkHeightField of problem.domain).
+void requireHeightField(const HeightFieldProblem& problem, const segmentation::HeightFieldCheck& check, double max_folded_share);
 
 /// projectHeightField, requireHeightField (unless `force`), solveHeightField.
 HeightFieldResult reconstructHeightField(const std::vector<Eigen::Vector3d>& points, const PlaneChoice& plane,

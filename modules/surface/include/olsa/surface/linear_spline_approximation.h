@@ -28,7 +28,7 @@
 // define PCL_NO_PRECOMPILE or include <olsa/surface/impl/linear_spline_approximation.hpp>.
 
 #include <olsa/annealing/options.h>
-#include <olsa/io/projection.h>
+#include <olsa/geometry/projection.h>
 
 #include <pcl/PolygonMesh.h>
 #include <pcl/point_cloud.h>
@@ -153,7 +153,7 @@ class LinearSplineApproximation : public ReconstructionBase<PointInT> {
   /// The mesh vertices of the last reconstruction in double precision (world coordinates).
   const std::vector<Eigen::Vector3d>& getWorldVertices() const { return world_vertices_; }
   /// The projection frame (world coordinates) of the last reconstruction.
-  const io::ProjectionFrame& getProjectionFrame() const { return frame_; }
+  const geometry::ProjectionFrame& getProjectionFrame() const { return frame_; }
 
  protected:
   std::string getClassName() const override { return "LinearSplineApproximation"; }
@@ -174,7 +174,7 @@ class LinearSplineApproximation : public ReconstructionBase<PointInT> {
 
   Statistics stats_;
   std::vector<Eigen::Vector3d> world_vertices_;
-  io::ProjectionFrame frame_;
+  geometry::ProjectionFrame frame_;
 };
 
 }  // namespace olsa

@@ -4,7 +4,7 @@
 // double precision); olsa::ScanReconstruction is the PCL face.
 //
 //   cuts: none (one sub-domain, the given plane choice), given half-spaces, automatic
-//         half-spaces (topology::chooseCuts), surface patches (topology::choosePatches), or the
+//         half-spaces (segmentation::chooseCuts), surface patches (segmentation::choosePatches), or the
 //         cleaner stitched model of the last two (CutMode::Best);
 //   each sub-domain: its points, projected along its cut's normal (the remainder: its
 //         least-squares plane, normal pointing away from the cloud's centroid), checked for
@@ -14,7 +14,7 @@
 //   optimize: annealing::approximateAll, sub-domain i with seed + i (thread count free);
 //   trim (patches; optional otherwise): each shell loses the hull triangles its data does not
 //         cover (webbing over concavities of its projection);
-//   stitch: topology::stitchShells, nearest boundary vertices by a FLANN kd-tree (patches: with
+//   stitch: stitching::stitchShells, nearest boundary vertices by a FLANN kd-tree (patches: with
 //         the front fill, whose triangles must lie within reach of the cloud, a second kd-tree).
 //
 // Precision: points are re-centred on the first finite point before anything else.
@@ -22,11 +22,11 @@
 #include <olsa/annealing/options.h>
 #include <olsa/annealing/parallel.h>
 #include <olsa/surface/height_field_reconstruction.h>
-#include <olsa/topology/automatic_cuts.h>
-#include <olsa/topology/half_space_cuts.h>
-#include <olsa/topology/patches.h>
-#include <olsa/topology/shell_trimming.h>
-#include <olsa/topology/stitching.h>
+#include <olsa/segmentation/automatic_cuts.h>
+#include <olsa/segmentation/half_space_cuts.h>
+#include <olsa/segmentation/patches.h>
+#include <olsa/stitching/shell_trimming.h>
+#include <olsa/stitching/stitching.h>
 
 #include <Eigen/Core>
 
@@ -38,7 +38,7 @@
 namespace olsa::surface {
 
 /// How the cloud is split: not at all, by given half-spaces, by half-spaces chosen automatically
-/// (topology::chooseCuts), into surface patches grown from the normals (topology::choosePatches),
+/// (segmentation::chooseCuts), into surface patches grown from the normals (segmentation::choosePatches),
 /// or the better of the last two (Best):
 ///   - a cloud that is one height field (chooseCuts makes no cut) stays one field;
 ///   - otherwise the surface patches run first; if their model is one closed component (at
@@ -64,25 +64,25 @@ struct SplitTrial {
 struct ScanOptions {
   annealing::Options annealing;                 ///< annealing.vertices is the whole model's budget
   CutMode cut_mode = CutMode::None;
-  std::vector<topology::HalfSpace> cuts;        ///< CutMode::Given, world coordinates
-  topology::AutoCutOptions auto_cuts;           ///< CutMode::Automatic
-  topology::PatchOptions patches;               ///< CutMode::Patches (threads 0: ScanOptions::threads)
+  std::vector<segmentation::HalfSpace> cuts;        ///< CutMode::Given, world coordinates
+  segmentation::AutoCutOptions auto_cuts;           ///< CutMode::Automatic
+  segmentation::PatchOptions patches;               ///< CutMode::Patches (threads 0: ScanOptions::threads)
   /// CutMode::Patches (and the patch trial of Best): the scan's own normals, one per input point
   /// (oriented consistently, outward on a closed object); empty: estimated and oriented by
   /// propagation.
   std::vector<Eigen::Vector3d> normals;
   PlaneChoice plane = PlaneChoice::leastSquares();  ///< CutMode::None
   annealing::BudgetRule budget_rule = annealing::BudgetRule::Points;
-  topology::StitchOptions stitch;
+  stitching::StitchOptions stitch;
   /// Remove the hull triangles of each shell that its data does not cover, from the outline
-  /// inwards (topology::keepSupportedTriangles), before stitching. Default: for surface patches
+  /// inwards (stitching::keepSupportedTriangles), before stitching. Default: for surface patches
   /// only. Caps of automatic cuts keep their hulls: their skirts hold points (they span steep
   /// walls, not empty space), and trimming them opened seams the stitching could not close
   /// (docs/benchmarks.md).
   enum class Trim : std::uint8_t { Default, Never, Always } trim = Trim::Default;
-  topology::TrimOptions trim_options;
+  stitching::TrimOptions trim_options;
   /// Grow fill triangles over the whole boundary before closing gaps loop by loop
-  /// (topology::fillFront, each triangle checked against a kd-tree of the cloud: it must lie on
+  /// (stitching::fillFront, each triangle checked against a kd-tree of the cloud: it must lie on
   /// the scanned surface). Default: for surface patches only (measured, docs/benchmarks.md: the
   /// dragon's patches have 3 boundary edges with it and trimming, 222 in a run with neither; on
   /// caps it left the chef with 9).
@@ -109,10 +109,10 @@ struct ShellSummary {
 
 struct ScanResult {
   std::vector<Eigen::Vector3d> vertices;       ///< world coordinates, double precision
-  std::vector<topology::Triangle> triangles;   ///< oriented consistently
-  std::vector<topology::HalfSpace> cuts;       ///< the cuts used (world coordinates)
+  std::vector<stitching::Triangle> triangles;   ///< oriented consistently
+  std::vector<segmentation::HalfSpace> cuts;       ///< the cuts used (world coordinates)
   std::vector<ShellSummary> shells;
-  topology::StitchResult stitch;               ///< statistics (its triangle list is moved into `triangles`)
+  stitching::StitchResult stitch;               ///< statistics (its triangle list is moved into `triangles`)
   std::size_t skipped_points = 0;              ///< non-finite input points
   /// The whole cloud is one height field over its least-squares plane (an open sheet, e.g. a
   /// terrain cut by a given plane): every sub-domain faces that plane's normal and the stitching

@@ -16,13 +16,13 @@
 // (getCutMode()): not at all (CutMode::None: one sub-domain projected onto the least-squares plane
 // of the input, exactly as olsa::LinearSplineApproximation does), by the given half-spaces
 // (setCuts: CutMode::Given), by half-spaces chosen automatically (setAutomaticCuts(true):
-// CutMode::Automatic, topology::chooseCuts), or into surface patches (setSurfacePatches(true):
-// CutMode::Patches, topology::choosePatches: connected parts facing one of six directions, each
+// CutMode::Automatic, segmentation::chooseCuts), or into surface patches (setSurfacePatches(true):
+// CutMode::Patches, segmentation::choosePatches: connected parts facing one of six directions, each
 // projected along its mean normal and trimmed to its data; for PointInT with normals the input's
 // own, see setUseInputNormals), or the better of the last two (setBestSplit(true): CutMode::Best,
 // see surface::CutMode). Cuts are applied in order to what is left; each cut
 // selects the points in its half-space, projected along its normal, and the remainder is projected
-// onto its own least-squares plane (see olsa/topology/half_space_cuts.h). Every sub-domain must pass
+// onto its own least-squares plane (see olsa/segmentation/half_space_cuts.h). Every sub-domain must pass
 // the height-field check unless setForce(true). The vertex budget getNumberOfVertices() is split over
 // the sub-domains (setBudgetRule), each sub-domain is optimized with its share of the budget and
 // the annealing parameters below (the step count getIterations() applies to each sub-domain; seed
@@ -50,9 +50,9 @@
 #include <olsa/annealing/options.h>
 #include <olsa/annealing/parallel.h>
 #include <olsa/surface/scan_pipeline.h>
-#include <olsa/topology/automatic_cuts.h>
-#include <olsa/topology/half_space_cuts.h>
-#include <olsa/topology/stitching.h>
+#include <olsa/segmentation/automatic_cuts.h>
+#include <olsa/segmentation/half_space_cuts.h>
+#include <olsa/stitching/stitching.h>
 
 #include <pcl/PolygonMesh.h>
 #include <pcl/point_cloud.h>
@@ -79,7 +79,7 @@ class ScanReconstruction : public ReconstructionBase<PointInT> {
   using HeightMode = annealing::HeightMode;
   using BudgetRule = annealing::BudgetRule;
   using CutMode = surface::CutMode;
-  using HalfSpace = topology::HalfSpace;
+  using HalfSpace = segmentation::HalfSpace;
   using Result = surface::ScanResult;
 
   using ReconstructionBase<PointInT>::input_;
@@ -152,13 +152,13 @@ class ScanReconstruction : public ReconstructionBase<PointInT> {
   }
   /// The given half-spaces (meaningful when getCutMode() == CutMode::Given).
   const std::vector<HalfSpace>& getCuts() const { return options_.cuts; }
-  /// Choose the cuts automatically (topology::chooseCuts; a failure to find them is an error unless
+  /// Choose the cuts automatically (segmentation::chooseCuts; a failure to find them is an error unless
   /// setForce(true)). false: back to no cuts, if the cuts were automatic.
   void setAutomaticCuts(bool automatic) {
     switchCutMode(CutMode::Automatic, automatic);
   }
   bool getAutomaticCuts() const { return options_.cut_mode == CutMode::Automatic; }
-  /// Split into surface patches instead of half-spaces (topology::choosePatches: connected parts
+  /// Split into surface patches instead of half-spaces (segmentation::choosePatches: connected parts
   /// facing one of six directions; CutMode::Patches). false: back to no cuts, if it was patches.
   /// For a point type with normals (pcl::PointNormal) the input's own normals are used (see
   /// setUseInputNormals); otherwise they are estimated and oriented by propagation.
@@ -179,22 +179,22 @@ class ScanReconstruction : public ReconstructionBase<PointInT> {
   /// true; they must be oriented consistently, outward on a closed object).
   void setUseInputNormals(bool use) { use_input_normals_ = use; }
   bool getUseInputNormals() const { return use_input_normals_; }
-  void setPatchOptions(const topology::PatchOptions& options) { options_.patches = options; }
-  const topology::PatchOptions& getPatchOptions() const { return options_.patches; }
+  void setPatchOptions(const segmentation::PatchOptions& options) { options_.patches = options; }
+  const segmentation::PatchOptions& getPatchOptions() const { return options_.patches; }
   /// None (default: one height field), Given (setCuts), Automatic (setAutomaticCuts), Patches
   /// (setSurfacePatches) or Best (setBestSplit).
   CutMode getCutMode() const { return options_.cut_mode; }
   /// Parameters of the automatic cuts (folded share allowed per cap, minimum cap size, ...).
-  void setAutoCutOptions(const topology::AutoCutOptions& options) { options_.auto_cuts = options; }
-  const topology::AutoCutOptions& getAutoCutOptions() const { return options_.auto_cuts; }
+  void setAutoCutOptions(const segmentation::AutoCutOptions& options) { options_.auto_cuts = options; }
+  const segmentation::AutoCutOptions& getAutoCutOptions() const { return options_.auto_cuts; }
 
   // --- Budget, stitching, threads ------------------------------------------------------------------
   /// How the vertices are split over the sub-domains: by point count (default) or hull area.
   void setBudgetRule(BudgetRule rule) { options_.budget_rule = rule; }
   BudgetRule getBudgetRule() const { return options_.budget_rule; }
   /// Parameters of the fill-the-gap stitching (longest gap closed, longest strip between rungs).
-  void setStitchOptions(const topology::StitchOptions& options) { options_.stitch = options; }
-  const topology::StitchOptions& getStitchOptions() const { return options_.stitch; }
+  void setStitchOptions(const stitching::StitchOptions& options) { options_.stitch = options; }
+  const stitching::StitchOptions& getStitchOptions() const { return options_.stitch; }
   /// Sub-domains optimized in parallel; 0 (default): hardware concurrency. The mesh is the same
   /// for every thread count.
   void setNumberOfThreads(unsigned threads) { options_.threads = threads; }

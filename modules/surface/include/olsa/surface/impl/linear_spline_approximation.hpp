@@ -28,7 +28,7 @@ template <typename PointInT>
 void LinearSplineApproximation<PointInT>::resetResults() {
   stats_ = Statistics{};
   world_vertices_.clear();
-  frame_ = io::ProjectionFrame{};
+  frame_ = geometry::ProjectionFrame{};
 }
 
 template <typename PointInT>

@@ -1,0 +1,894 @@
+#include <olsa/stitching/stitching.h>
+
+#include "edge_key.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <functional>
+#include <map>
+#include <set>
+#include <tuple>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+namespace olsa::stitching {
+
+namespace {
+
+using detail::directedKey;
+using detail::edgeKey;
+
+using EdgeUsers = std::unordered_map<std::uint64_t, std::vector<std::int32_t>>;
+
+/// Undirected edge -> the triangles (indices) that use it.
+EdgeUsers edgeUsers(const std::vector<Triangle>& triangles) {
+  EdgeUsers users;
+  users.reserve(triangles.size() * 2);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(static_cast<std::int32_t>(t));
+  return users;
+}
+
+/// Undirected edge -> number of triangles.
+class EdgeTable {
+ public:
+  explicit EdgeTable(const std::vector<Triangle>& triangles) {
+    counts_.reserve(triangles.size() * 2);
+    for (const auto& t : triangles) add(t);
+  }
+  void add(const Triangle& t) {
+    for (int k = 0; k < 3; ++k) ++counts_[edgeKey(t[k], t[(k + 1) % 3])];
+  }
+  int count(std::int32_t a, std::int32_t b) const {
+    const auto it = counts_.find(edgeKey(a, b));
+    return it == counts_.end() ? 0 : it->second;
+  }
+  /// Whether adding t keeps every edge in at most two triangles.
+  bool fits(const Triangle& t) const {
+    for (int k = 0; k < 3; ++k)
+      if (count(t[k], t[(k + 1) % 3]) >= 2) return false;
+    return true;
+  }
+
+ private:
+  std::unordered_map<std::uint64_t, int> counts_;
+};
+
+double length(const std::vector<Eigen::Vector3d>& v, std::int32_t a, std::int32_t b) { return (v[a] - v[b]).norm(); }
+
+/// A boundary loop of one shell and where its vertices are.
+struct Loop {
+  std::vector<std::int32_t> vertices;
+  std::int32_t shell = -1;
+};
+
+/// Along the rungs between loops A and B, how much B's boundary runs the same way as A's (first)
+/// and the opposite way (second): the dot products of the unit tangents at the two ends of every
+/// rung. Shells oriented alike run opposite ways along their common seam.
+std::pair<double, double> stripDirection(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::int32_t>& a,
+                                         const std::vector<std::int32_t>& b,
+                                         const std::vector<std::pair<std::int32_t, std::int32_t>>& rungs) {
+  auto tangent = [&](const std::vector<std::int32_t>& loop, std::int32_t p) -> Eigen::Vector3d {
+    const auto n = static_cast<std::int32_t>(loop.size());
+    const Eigen::Vector3d d = vertices[loop[static_cast<std::size_t>((p + 1) % n)]] - vertices[loop[static_cast<std::size_t>((p + n - 1) % n)]];
+    const double l = d.norm();
+    return l > 0.0 ? Eigen::Vector3d(d / l) : Eigen::Vector3d::Zero();
+  };
+  double same = 0.0, opposite = 0.0;
+  for (const auto& [pa, pb] : rungs) {
+    const double dot = tangent(a, pa).dot(tangent(b, pb));
+    (dot > 0.0 ? same : opposite) += std::abs(dot);
+  }
+  return {same, opposite};
+}
+
+/// Union-find with the parity of each element relative to its root (flip or not).
+class ParityUnionFind {
+ public:
+  explicit ParityUnionFind(std::size_t n) : parent_(n), parity_(n, 0) {
+    for (std::size_t i = 0; i < n; ++i) parent_[i] = i;
+  }
+  std::pair<std::size_t, int> find(std::size_t i) {
+    int p = 0;
+    while (parent_[i] != i) {
+      p ^= parity_[i];
+      i = parent_[i];
+    }
+    return {i, p};
+  }
+  /// Joins a and b with parity(a) ^ parity(b) == relation; false if they were joined already.
+  bool join(std::size_t a, std::size_t b, int relation) {
+    const auto [ra, pa] = find(a);
+    const auto [rb, pb] = find(b);
+    if (ra == rb) return false;
+    parent_[rb] = ra;
+    parity_[rb] = pa ^ pb ^ relation;
+    return true;
+  }
+
+ private:
+  std::vector<std::size_t> parent_;
+  std::vector<int> parity_;
+};
+
+/// The strip between loops A and B along their rungs (positions pa in A, pb in B).
+class StripTiler {
+ public:
+  StripTiler(const std::vector<Eigen::Vector3d>& vertices, EdgeTable& edges, std::vector<Triangle>& out,
+             std::size_t& skipped, std::int32_t max_gap, double max_rung_factor)
+      : vertices_(vertices), edges_(edges), out_(out), skipped_(skipped), max_gap_(max_gap), max_rung_factor_(max_rung_factor) {
+    for (const Triangle& t : out_) rememberApexes(t);
+  }
+
+  std::size_t tile(const Loop& a, const Loop& b, std::vector<std::pair<std::int32_t, std::int32_t>> rungs) {
+    const auto na = static_cast<std::int32_t>(a.vertices.size());
+    const auto nb = static_cast<std::int32_t>(b.vertices.size());
+    std::sort(rungs.begin(), rungs.end());
+    rungs.erase(std::unique(rungs.begin(), rungs.end()), rungs.end());
+    if (rungs.empty()) return 0;
+    // Which way B runs while A advances: the majority of consecutive rungs decides. Shells of one
+    // orientation run opposite ways; a strip between shells that disagree cannot be oriented.
+    const auto [forward, backward] = stripDirection(vertices_, a.vertices, b.vertices, rungs);
+    const bool reversed = backward > forward;
+    if (!reversed) return 0;
+    if (reversed)
+      for (auto& r : rungs) r.second = (nb - r.second) % nb;
+    auto vertexA = [&](std::int64_t k) { return a.vertices[static_cast<std::size_t>(k % na)]; };
+    auto vertexB = [&](std::int64_t k) {
+      const std::int64_t m = k % nb;
+      return b.vertices[static_cast<std::size_t>(reversed ? (nb - m) % nb : m)];
+    };
+    // The longest chain of rungs monotone along both loops, over a few starting rungs.
+    const std::size_t r = rungs.size();
+    const std::size_t tries = std::min<std::size_t>(r, 16);
+    std::vector<std::pair<std::int64_t, std::int64_t>> best;
+    for (std::size_t t = 0; t < tries; ++t) {
+      const std::size_t s = t * r / tries;
+      std::vector<std::pair<std::int64_t, std::int64_t>> seq;  // unwrapped (ua, ub) from rung s
+      seq.reserve(r);
+      for (std::size_t k = 0; k < r; ++k) {
+        const auto& q = rungs[(s + k) % r];
+        seq.push_back({((q.first - rungs[s].first) % na + na) % na, ((q.second - rungs[s].second) % nb + nb) % nb});
+      }
+      // Longest non-decreasing subsequence in ub (ua is already non-decreasing).
+      std::vector<std::int64_t> tails;
+      std::vector<std::size_t> tail_index, parent(r, r);
+      for (std::size_t k = 0; k < r; ++k) {
+        const auto it = std::upper_bound(tails.begin(), tails.end(), seq[k].second);
+        const auto pos = static_cast<std::size_t>(it - tails.begin());
+        if (it == tails.end()) {
+          tails.push_back(seq[k].second);
+          tail_index.push_back(k);
+        } else {
+          *it = seq[k].second;
+          tail_index[pos] = k;
+        }
+        parent[k] = pos > 0 ? tail_index[pos - 1] : r;
+      }
+      if (tails.size() <= best.size()) continue;
+      std::vector<std::pair<std::int64_t, std::int64_t>> chain;
+      for (std::size_t k = tail_index.back(); k != r; k = parent[k]) chain.push_back(seq[k]);
+      std::reverse(chain.begin(), chain.end());
+      // Back to absolute (unwrapped from position 0 of the start rung).
+      for (auto& c : chain) {
+        c.first += rungs[s].first;
+        c.second += rungs[s].second;
+      }
+      best = std::move(chain);
+    }
+    // Tile between consecutive rungs, and across the wrap when the chain goes all the way round.
+    std::size_t added = 0;
+    const std::size_t m = best.size();
+    for (std::size_t k = 0; k + 1 < m + (m >= 2 ? 1 : 0); ++k) {
+      auto from = best[k];
+      auto to = best[(k + 1) % m];
+      if (k + 1 == m) {
+        to.first += na;
+        to.second += nb;
+      }
+      const std::int64_t da = to.first - from.first, db = to.second - from.second;
+      if (da < 0 || db < 0 || da + db == 0 || da > max_gap_ || db > max_gap_) continue;
+      if (da >= na || db >= nb) continue;  // a whole loop between two rungs: not a strip
+      added += tileSegment(from, to, vertexA, vertexB);
+    }
+    return added;
+  }
+
+ private:
+  template <class VA, class VB>
+  std::size_t tileSegment(std::pair<std::int64_t, std::int64_t> from, std::pair<std::int64_t, std::int64_t> to,
+                          const VA& vertexA, const VB& vertexB) {
+    std::size_t added = 0;
+    std::int64_t i = from.first, j = from.second;
+    while (i < to.first || j < to.second) {
+      bool advance_a = i < to.first;
+      if (advance_a && j < to.second) {
+        // Advance along the loop whose new diagonal is shorter.
+        advance_a = length(vertices_, vertexA(i + 1), vertexB(j)) <= length(vertices_, vertexA(i), vertexB(j + 1));
+      }
+      // A's boundary edge runs A(i) -> A(i+1) in its shell, so the fill triangle uses it backwards.
+      // Both kinds run the rung behind them A -> B and the rung ahead B -> A, so neighbours agree.
+      const Triangle t = advance_a ? Triangle{vertexA(i + 1), vertexA(i), vertexB(j)}
+                                   : Triangle{vertexA(i), vertexB(j), vertexB(j + 1)};
+      const std::int32_t e0 = advance_a ? vertexA(i) : vertexB(j);
+      const std::int32_t e1 = advance_a ? vertexA(i + 1) : vertexB(j + 1);
+      // The new rung may not be much longer than the boundary edge it closes over: long fans
+      // from one vertex would take boundary edges that face another shell.
+      const double ahead = advance_a ? length(vertices_, vertexA(i + 1), vertexB(j)) : length(vertices_, vertexA(i), vertexB(j + 1));
+      if (ahead > max_rung_factor_ * length(vertices_, e0, e1) && ahead > length(vertices_, vertexA(i), vertexB(j))) {
+        ++skipped_;
+        break;
+      }
+      // Two loops can share a vertex (where they touch): never a triangle with a repeated vertex.
+      const bool repeated = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+      if (repeated || edges_.count(e0, e1) != 1 || !edges_.fits(t)) {
+        ++skipped_;
+        break;
+      }
+      // Where the seam ends at the model's outline (an open scan), the nearest vertices of the
+      // other shell lie further along the outline: a triangle over a boundary edge whose apex
+      // lies on that edge's line beyond its end is a sliver along the outline, not a bridge
+      // across the gap; and a triangle that folds back over its neighbour bridges nothing.
+      const std::int32_t apex = advance_a ? vertexB(j) : vertexA(i);
+      if (liesAlongEdge(e0, e1, apex) || foldsOverNeighbour(t)) {
+        ++skipped_;
+        break;
+      }
+      edges_.add(t);
+      rememberApexes(t);
+      out_.push_back(t);
+      ++added;
+      (advance_a ? i : j) += 1;
+    }
+    return added;
+  }
+
+  void rememberApexes(const Triangle& t) {
+    for (int k = 0; k < 3; ++k) apex_[directedKey(t[k], t[(k + 1) % 3])] = t[(k + 2) % 3];
+  }
+
+  Eigen::Vector3d normal(const Triangle& t) const {
+    return (vertices_[t[1]] - vertices_[t[0]]).cross(vertices_[t[2]] - vertices_[t[0]]);
+  }
+
+  /// Whether p lies beyond an end of edge (a, b), within a few degrees of the edge's line: seen
+  /// from that end, p continues the edge.
+  bool liesAlongEdge(std::int32_t a, std::int32_t b, std::int32_t p) const {
+    const Eigen::Vector3d d = vertices_[b] - vertices_[a];
+    const double l2 = d.squaredNorm();
+    if (!(l2 > 0.0)) return false;
+    const Eigen::Vector3d r = vertices_[p] - vertices_[a];
+    const double along = r.dot(d) / l2;
+    const double off = (r - along * d).norm();
+    const double beyond = (along > 1.0 ? along - 1.0 : along < 0.0 ? -along : 0.0) * std::sqrt(l2);
+    return beyond > 0.0 && off < kContinuation * beyond;
+  }
+
+  /// Whether t turns more than 120 degrees against a consistently oriented neighbour.
+  bool foldsOverNeighbour(const Triangle& t) const {
+    const Eigen::Vector3d n = normal(t);
+    for (int k = 0; k < 3; ++k) {
+      const auto it = apex_.find(directedKey(t[(k + 1) % 3], t[k]));
+      if (it == apex_.end()) continue;
+      const Eigen::Vector3d m = normal(Triangle{t[(k + 1) % 3], t[k], it->second});
+      if (n.dot(m) < -0.5 * n.norm() * m.norm()) return true;
+    }
+    return false;
+  }
+
+  static constexpr double kContinuation = 0.1;  ///< tan of the angle (~6 degrees) that counts as the edge's line
+
+  const std::vector<Eigen::Vector3d>& vertices_;
+  EdgeTable& edges_;
+  std::unordered_map<std::uint64_t, std::int32_t> apex_;  // directed edge -> third vertex
+  std::vector<Triangle>& out_;
+  std::size_t& skipped_;
+  std::int32_t max_gap_;
+  double max_rung_factor_;
+};
+
+/// Closes one boundary loop by ear clipping: the shortest new diagonal first, never an edge that
+/// exists already. Returns the triangles added (none if the loop cannot be closed that way).
+std::vector<Triangle> clipEars(const std::vector<Eigen::Vector3d>& vertices, std::vector<std::int32_t> loop,
+                               EdgeTable& edges, const std::set<Triangle>& existing) {
+  // A loop of three edges around a lone triangle would get that triangle's twin, turned round:
+  // a closed "pillow" of no volume. No ear may repeat an existing triangle's corners.
+  auto repeats = [&existing](Triangle t) {
+    std::sort(t.begin(), t.end());
+    return existing.count(t) != 0;
+  };
+  std::vector<Triangle> added;
+  // Only a closed loop of boundary edges (each in one triangle) can be filled without giving an
+  // edge a third triangle; an open chain (orientation inconsistent around it) is left alone.
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    if (edges.count(loop[i], loop[(i + 1) % loop.size()]) != 1) return {};
+  EdgeTable local = edges;  // committed only when the whole loop closes
+  while (loop.size() > 3) {
+    const std::size_t n = loop.size();
+    std::size_t best = n;
+    double best_length = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int32_t prev = loop[(i + n - 1) % n], next = loop[(i + 1) % n];
+      if (prev == next || local.count(prev, next) != 0) continue;
+      const double l = length(vertices, prev, next);
+      if (l < best_length) {
+        best_length = l;
+        best = i;
+      }
+    }
+    if (best == n) return {};
+    const std::int32_t prev = loop[(best + n - 1) % n], next = loop[(best + 1) % n];
+    const Triangle t{next, loop[best], prev};
+    if (repeats(t)) return {};
+    local.add(t);
+    added.push_back(t);
+    loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  if (loop.size() == 3) {
+    const Triangle t{loop[2], loop[1], loop[0]};
+    if (loop[0] == loop[1] || loop[1] == loop[2] || loop[0] == loop[2] || repeats(t)) return {};
+    for (int k = 0; k < 3; ++k)
+      if (local.count(t[k], t[(k + 1) % 3]) != 1) return {};
+    local.add(t);
+    added.push_back(t);
+  }
+  edges = std::move(local);
+  return added;
+}
+
+/// Splits a closed vertex sequence that visits a vertex more than once into simple loops.
+std::vector<std::vector<std::int32_t>> simpleLoops(const std::vector<std::int32_t>& loop) {
+  std::vector<std::vector<std::int32_t>> parts;
+  std::vector<std::int32_t> stack;
+  std::unordered_map<std::int32_t, std::size_t> at;  // vertex -> position in stack
+  for (const std::int32_t v : loop) {
+    const auto it = at.find(v);
+    if (it != at.end()) {
+      // The cycle since the last visit of v is a loop of its own.
+      std::vector<std::int32_t> part(stack.begin() + static_cast<std::ptrdiff_t>(it->second), stack.end());
+      for (std::size_t k = it->second + 1; k < stack.size(); ++k) at.erase(stack[k]);
+      stack.resize(it->second + 1);
+      parts.push_back(std::move(part));
+      continue;
+    }
+    at[v] = stack.size();
+    stack.push_back(v);
+  }
+  parts.push_back(std::move(stack));
+  return parts;
+}
+
+}  // namespace
+
+EdgeCounts countEdges(const std::vector<Triangle>& triangles) {
+  std::unordered_map<std::uint64_t, int> undirected, directed;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      ++undirected[edgeKey(t[k], t[(k + 1) % 3])];
+      ++directed[directedKey(t[k], t[(k + 1) % 3])];
+    }
+  EdgeCounts c;
+  c.edges = undirected.size();
+  // A vertex is manifold when its link (the opposite edges of its triangles) is one path or cycle.
+  std::unordered_map<std::int32_t, std::vector<std::pair<std::int32_t, std::int32_t>>> links;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) links[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
+  for (const auto& [v, link] : links) {
+    std::unordered_map<std::int32_t, std::int32_t> parent;
+    std::function<std::int32_t(std::int32_t)> find = [&](std::int32_t x) {
+      auto it = parent.find(x);
+      if (it == parent.end()) {
+        parent[x] = x;
+        return x;
+      }
+      if (it->second == x) return x;
+      const std::int32_t r = find(it->second);
+      parent[x] = r;
+      return r;
+    };
+    std::size_t components = 0;
+    for (const auto& [a, b] : link) {
+      const std::int32_t ra = find(a), rb = find(b);
+      if (ra != rb) parent[ra] = rb;
+    }
+    for (const auto& [x, p] : parent)
+      if (find(x) == x) ++components;
+    if (components > 1) ++c.non_manifold_vertices;
+  }
+  for (const auto& [key, n] : undirected) {
+    if (n == 1) ++c.boundary;
+    if (n > 2) ++c.non_manifold;
+  }
+  for (const auto& [key, n] : directed)
+    if (n > 1) ++c.inconsistent;
+  return c;
+}
+
+std::vector<std::vector<std::int32_t>> boundaryLoops(const std::vector<Triangle>& triangles) {
+  EdgeUsers users = edgeUsers(triangles);
+  // Boundary edges in triangle order (directed as in their triangle), by their start vertex.
+  struct Edge {
+    std::int32_t from, to, triangle;
+  };
+  std::vector<Edge> edges;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (users[edgeKey(triangles[t][k], triangles[t][(k + 1) % 3])].size() == 1)
+        edges.push_back({triangles[t][k], triangles[t][(k + 1) % 3], static_cast<std::int32_t>(t)});
+  std::unordered_map<std::uint64_t, std::size_t> edge_index;  // directed boundary edge -> index
+  std::unordered_map<std::int32_t, std::vector<std::size_t>> outgoing;
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    edge_index[directedKey(edges[e].from, edges[e].to)] = e;
+    outgoing[edges[e].from].push_back(e);
+  }
+  // The boundary edge that follows e: turn around e.to through e's fan of triangles (across
+  // edges with two triangles) until a boundary edge leaves e.to. Loops touching at a vertex
+  // stay apart this way; a non-manifold edge ends the turn (then any unused outgoing edge).
+  auto following = [&](std::size_t e) -> std::size_t {
+    const std::int32_t v = edges[e].to;
+    std::int32_t t = edges[e].triangle;
+    for (std::size_t guard = 0; guard <= triangles.size(); ++guard) {
+      const Triangle& tri = triangles[static_cast<std::size_t>(t)];
+      int k = 0;
+      while (tri[k] != v) ++k;
+      const std::int32_t x = tri[(k + 1) % 3];  // the edge v -> x of this triangle
+      const auto& list = users[edgeKey(v, x)];
+      if (list.size() == 1) {
+        const auto it = edge_index.find(directedKey(v, x));
+        return it == edge_index.end() ? edges.size() : it->second;
+      }
+      if (list.size() != 2) break;
+      t = list[0] == t ? list[1] : list[0];
+    }
+    return edges.size();
+  };
+  std::vector<char> used(edges.size(), 0);
+  std::vector<std::vector<std::int32_t>> loops;
+  for (std::size_t first = 0; first < edges.size(); ++first) {
+    if (used[first]) continue;
+    std::vector<std::int32_t> loop;
+    std::size_t e = first;
+    while (true) {
+      used[e] = 1;
+      loop.push_back(edges[e].from);
+      std::size_t next = following(e);
+      if (next < edges.size() && used[next]) {
+        if (next == first) break;  // closed
+        next = edges.size();
+      }
+      if (next == edges.size())
+        for (const std::size_t candidate : outgoing[edges[e].to])
+          if (!used[candidate]) {
+            next = candidate;
+            break;
+          }
+      if (next == edges.size()) break;  // back at the start, or inconsistent orientation: an open chain
+      e = next;
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+NearestBoundaryVertex bruteForceNearest(const std::vector<Eigen::Vector3d>& vertices,
+                                        const std::vector<std::vector<Triangle>>& shells) {
+  std::vector<std::pair<std::int32_t, std::int32_t>> boundary;  // vertex, shell
+  for (std::size_t s = 0; s < shells.size(); ++s)
+    for (const auto& loop : boundaryLoops(shells[s]))
+      for (const std::int32_t v : loop) boundary.push_back({v, static_cast<std::int32_t>(s)});
+  return [&vertices, boundary](std::int32_t vertex, std::int32_t shell) {
+    std::int32_t best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (const auto& [v, s] : boundary) {
+      if (s == shell) continue;
+      const double d = (vertices[v] - vertices[vertex]).squaredNorm();
+      if (d < best_d) {
+        best_d = d;
+        best = v;
+      }
+    }
+    return best;
+  };
+}
+
+std::size_t orientConsistently(const std::vector<Eigen::Vector3d>& vertices, std::vector<Triangle>& triangles,
+                               const std::vector<double>& keep_weight, std::size_t* conflicts, std::size_t* components) {
+  const std::size_t n = triangles.size();
+  const std::vector<Triangle> original = triangles;
+  EdgeUsers users = edgeUsers(triangles);  // only edges with exactly two triangles matter
+  auto hasDirected = [&](const Triangle& t, std::int32_t a, std::int32_t b) {
+    for (int k = 0; k < 3; ++k)
+      if (t[k] == a && t[(k + 1) % 3] == b) return true;
+    return false;
+  };
+  std::vector<std::int32_t> component(n, -1);
+  std::size_t conflict_count = 0, flipped = 0;
+  std::int32_t count = 0;
+  std::vector<std::int32_t> queue;
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (component[seed] >= 0) continue;
+    const std::int32_t c = count++;
+    queue.assign(1, static_cast<std::int32_t>(seed));
+    component[seed] = c;
+    bool closed = true;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const Triangle t = triangles[static_cast<std::size_t>(queue[head])];
+      for (int k = 0; k < 3; ++k) {
+        const std::int32_t a = t[k], b = t[(k + 1) % 3];
+        const auto& list = users[edgeKey(a, b)];
+        if (list.size() != 2) {
+          closed = false;
+          continue;
+        }
+        const std::int32_t other = list[0] == queue[head] ? list[1] : list[0];
+        Triangle& o = triangles[static_cast<std::size_t>(other)];
+        if (component[static_cast<std::size_t>(other)] < 0) {
+          if (hasDirected(o, a, b)) std::swap(o[1], o[2]);
+          component[static_cast<std::size_t>(other)] = c;
+          queue.push_back(other);
+        } else if (hasDirected(o, a, b)) {
+          ++conflict_count;
+        }
+      }
+    }
+    // Which way round: outward for a closed component, else the weighted majority of the originals.
+    double vote = 0.0;
+    if (closed) {
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for (const std::int32_t i : queue) centre += vertices[triangles[i][0]];
+      centre /= static_cast<double>(queue.size());
+      for (const std::int32_t i : queue) {
+        const Triangle& t = triangles[i];
+        vote += (vertices[t[0]] - centre).dot((vertices[t[1]] - centre).cross(vertices[t[2]] - centre));
+      }
+    } else {
+      for (const std::int32_t i : queue) {
+        const Triangle& t = triangles[i];
+        const double area = 0.5 * (vertices[t[1]] - vertices[t[0]]).cross(vertices[t[2]] - vertices[t[0]]).norm();
+        const double w = keep_weight.empty() ? area : keep_weight[static_cast<std::size_t>(i)];
+        vote += hasDirected(original[i], t[0], t[1]) ? w : -w;
+      }
+    }
+    if (vote < 0.0)
+      for (const std::int32_t i : queue) std::swap(triangles[i][1], triangles[i][2]);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!hasDirected(original[i], triangles[i][0], triangles[i][1])) ++flipped;
+  if (conflicts) *conflicts = conflict_count / 2;
+  if (components) *components = static_cast<std::size_t>(count);
+  return flipped;
+}
+
+namespace {
+
+/// Boundary loops of every shell, where each boundary vertex sits, and the rungs per loop pair.
+/// Boundary loops and the rungs between them: every boundary vertex joined to its nearest
+/// boundary vertex of another shell, kept when it links two different groups (shells, or pieces
+/// of the model), grouped by pair of loops (an ordered map: deterministic order), each rung once.
+struct Seams {
+  std::vector<Loop> loops;
+  std::unordered_map<std::int32_t, std::pair<std::int32_t, std::int32_t>> where;  // vertex -> (loop, position)
+  std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::pair<std::int32_t, std::int32_t>>> strips;
+
+  /// Each shell's own boundary loops; rungs between different shells.
+  Seams(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::vector<Triangle>>& shells,
+        const std::vector<std::int32_t>& owner, const NearestBoundaryVertex& nearest, double max_rung_factor) {
+    for (std::size_t s = 0; s < shells.size(); ++s)
+      for (auto& l : boundaryLoops(shells[s])) addLoop(std::move(l), static_cast<std::int32_t>(s));
+    connect(vertices, owner, nearest, max_rung_factor, [&](std::int32_t v) { return static_cast<std::int64_t>(owner[v]); });
+  }
+
+  /// Given loops (of the whole model, shell -1); rungs between vertices of different `group`s.
+  template <class Group>
+  Seams(const std::vector<Eigen::Vector3d>& vertices, std::vector<std::vector<std::int32_t>> given,
+        const std::vector<std::int32_t>& owner, const NearestBoundaryVertex& nearest, double max_rung_factor,
+        const Group& group) {
+    for (auto& l : given) addLoop(std::move(l), -1);
+    connect(vertices, owner, nearest, max_rung_factor, group);
+  }
+
+ private:
+  void addLoop(std::vector<std::int32_t> l, std::int32_t shell) {
+    const auto id = static_cast<std::int32_t>(loops.size());
+    for (std::size_t p = 0; p < l.size(); ++p) where[l[p]] = {id, static_cast<std::int32_t>(p)};
+    loops.push_back({std::move(l), shell});
+  }
+
+  template <class Group>
+  void connect(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::int32_t>& owner,
+               const NearestBoundaryVertex& nearest, double max_rung_factor, const Group& group) {
+    // A rung much longer than the boundary edges beside it crosses the model, not a gap.
+    for (const auto& loop : loops)
+      for (std::size_t p = 0; p < loop.vertices.size(); ++p) {
+        const std::size_t m = loop.vertices.size();
+        const std::int32_t v = loop.vertices[p];
+        const std::int32_t w = nearest(v, owner[v]);
+        const auto it = where.find(w);
+        if (w < 0 || it == where.end() || group(w) == group(v)) continue;
+        const double side = std::max(length(vertices, v, loop.vertices[(p + 1) % m]), length(vertices, v, loop.vertices[(p + m - 1) % m]));
+        if (length(vertices, v, w) > max_rung_factor * side) continue;
+        auto pv = where[v], pw = it->second;
+        if (pv.first > pw.first) std::swap(pv, pw);
+        strips[{pv.first, pw.first}].push_back({pv.second, pw.second});
+      }
+    for (auto& [key, rungs] : strips) {
+      std::sort(rungs.begin(), rungs.end());
+      rungs.erase(std::unique(rungs.begin(), rungs.end()), rungs.end());
+    }
+  }
+};
+
+double triangleArea(const std::vector<Eigen::Vector3d>& v, const Triangle& t) {
+  return 0.5 * (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).norm();
+}
+
+}  // namespace
+
+StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::vector<Triangle>>& input,
+                          const NearestBoundaryVertex& nearest, const StitchOptions& options) {
+  StitchResult result;
+  std::vector<std::int32_t> owner(vertices.size(), -1);
+  for (std::size_t s = 0; s < input.size(); ++s)
+    for (const auto& t : input[s])
+      for (const std::int32_t v : t) {
+        if (v < 0 || static_cast<std::size_t>(v) >= vertices.size())
+          throw std::invalid_argument("olsa: stitching: vertex index " + std::to_string(v) + " out of range");
+        if (owner[v] >= 0 && owner[v] != static_cast<std::int32_t>(s))
+          throw std::invalid_argument("olsa: stitching: vertex " + std::to_string(v) + " belongs to two shells");
+        owner[v] = static_cast<std::int32_t>(s);
+      }
+
+  // 1. One orientation for all shells: along a seam two shells must run opposite ways. Each pair
+  //    of shells votes (rungs running forward: flip one of them); the strongest votes decide
+  //    first (a maximum spanning tree of the shell graph, with parity).
+  std::vector<std::vector<Triangle>> shells = input;
+  std::vector<char> flipped_shell(shells.size(), 0);
+  if (!options.keep_orientation) {
+    const Seams seams(vertices, shells, owner, nearest, options.max_rung_factor);
+    std::map<std::pair<std::int32_t, std::int32_t>, std::pair<double, double>> votes;  // (keep, flip)
+    for (const auto& [key, rungs] : seams.strips) {
+      const auto [forward, backward] = stripDirection(vertices, seams.loops[key.first].vertices, seams.loops[key.second].vertices, rungs);
+      auto pair = std::minmax(seams.loops[key.first].shell, seams.loops[key.second].shell);
+      votes[{pair.first, pair.second}].first += backward;
+      votes[{pair.first, pair.second}].second += forward;
+    }
+    std::vector<std::tuple<double, std::int32_t, std::int32_t, int>> edges;
+    for (const auto& [key, v] : votes)
+      if (v.first != v.second) edges.push_back({std::max(v.first, v.second), key.first, key.second, v.second > v.first ? 1 : 0});
+    std::stable_sort(edges.begin(), edges.end(), [](const auto& a, const auto& b) { return std::get<0>(a) > std::get<0>(b); });
+    ParityUnionFind sets(shells.size());
+    for (const auto& [weight, a, b, relation] : edges) sets.join(static_cast<std::size_t>(a), static_cast<std::size_t>(b), relation);
+    for (std::size_t s = 0; s < shells.size(); ++s)
+      if (sets.find(s).second == 1) {
+        for (auto& t : shells[s]) std::swap(t[1], t[2]);
+        flipped_shell[s] = 1;
+      }
+  }
+  for (const auto& shell : shells) result.triangles.insert(result.triangles.end(), shell.begin(), shell.end());
+  result.shell_triangles = result.triangles.size();
+
+  // 2. Strips along the seams, the pairs with most rungs first.
+  EdgeTable edges(result.triangles);
+  {
+    const Seams seams(vertices, shells, owner, nearest, options.max_rung_factor);
+    std::vector<std::pair<std::size_t, std::pair<std::int32_t, std::int32_t>>> order;
+    for (const auto& [key, rungs] : seams.strips) order.push_back({rungs.size(), key});
+    std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    StripTiler tiler(vertices, edges, result.triangles, result.skipped_triangles, options.max_rung_gap, options.max_rung_factor);
+    for (const auto& [size, key] : order)
+      result.strip_triangles += tiler.tile(seams.loops[key.first], seams.loops[key.second], seams.strips.at(key));
+  }
+
+  // 2b. Join what the strips left apart. Where a seam's shells disagreed in orientation (a weak
+  //     vote lost in the spanning tree) its strip was not built, and the model is in pieces
+  //     whose boundaries face each other. Per pair of facing pieces: turn the smaller one round
+  //     if their boundaries run the same way, then tile the strip between them (a few rounds).
+  for (int round = 0; round < 8; ++round) {
+    const std::size_t n = result.triangles.size();
+    const EdgeUsers users = edgeUsers(result.triangles);
+    ParityUnionFind pieces(n);
+    for (const auto& [key, list] : users)
+      if (list.size() == 2) pieces.join(static_cast<std::size_t>(list[0]), static_cast<std::size_t>(list[1]), 0);
+    std::unordered_map<std::int32_t, std::size_t> piece_of;  // vertex -> piece (root triangle)
+    std::map<std::size_t, std::size_t> piece_size;
+    for (std::size_t t = 0; t < n; ++t) {
+      const std::size_t root = pieces.find(t).first;
+      ++piece_size[root];
+      for (const std::int32_t v : result.triangles[t]) piece_of.emplace(v, root);
+    }
+    if (piece_size.size() < 2) break;
+    // The model's boundary loops, and rungs between loops of different pieces.
+    const Seams facing(vertices, boundaryLoops(result.triangles), owner, nearest, options.max_rung_factor,
+                       [&](std::int32_t v) { return static_cast<std::int64_t>(piece_of[v]); });
+    const auto& loops = facing.loops;
+    std::pair<std::int32_t, std::int32_t> best{-1, -1};
+    std::size_t best_count = 0;
+    for (const auto& [key, rungs] : facing.strips)
+      if (rungs.size() > best_count) {
+        best_count = rungs.size();
+        best = key;
+      }
+    if (best_count < 2) break;
+    const auto& rungs = facing.strips.at(best);
+    const auto [same, opposite] = stripDirection(vertices, loops[best.first].vertices, loops[best.second].vertices, rungs);
+    if (same > opposite) {
+      if (options.keep_orientation) break;  // the caller oriented the shells: nothing is turned
+      // Turn the smaller piece round; the next round tiles.
+      const std::size_t a = piece_of[loops[best.first].vertices[0]], b = piece_of[loops[best.second].vertices[0]];
+      const std::size_t turn = piece_size[a] <= piece_size[b] ? a : b;
+      std::vector<char> shell_turned(shells.size(), 0);
+      for (std::size_t t = 0; t < n; ++t) {
+        if (pieces.find(t).first != turn) continue;
+        std::swap(result.triangles[t][1], result.triangles[t][2]);
+        if (t < result.shell_triangles) shell_turned[static_cast<std::size_t>(owner[result.triangles[t][0]])] = 1;
+      }
+      for (std::size_t sh = 0; sh < shells.size(); ++sh)
+        if (shell_turned[sh]) flipped_shell[sh] = !flipped_shell[sh];
+      continue;
+    }
+    StripTiler tiler(vertices, edges, result.triangles, result.skipped_triangles, options.max_rung_gap, options.max_rung_factor);
+    const std::size_t added = tiler.tile(loops[best.first], loops[best.second], rungs);
+    result.strip_triangles += added;
+    if (added == 0) break;
+  }
+
+  // 3. Close the gaps between shells: short boundary loops through at least two shells. The
+  //    loops follow the oriented boundary, so the new triangles agree with their neighbours (and
+  //    an ear shares an edge with its neighbours at each of its corners: it never pinches).
+  auto closeGaps = [&]() {
+    std::set<Triangle> existing;  // corner sets, sorted
+    for (Triangle t : result.triangles) {
+      std::sort(t.begin(), t.end());
+      existing.insert(t);
+    }
+    for (const auto& loop : boundaryLoops(result.triangles)) {
+      if (loop.size() < 3 || loop.size() > static_cast<std::size_t>(options.max_hole_edges)) continue;
+      {
+        // A gap, not an opening of the data: its vector area (the size of a lid over it) is at
+        // most max_gap_area of the shells' shadow along the lid's normal.
+        Eigen::Vector3d vector_area = Eigen::Vector3d::Zero();
+        for (std::size_t k = 0; k < loop.size(); ++k) {
+          const Eigen::Vector3d& p = vertices[loop[k]];
+          const Eigen::Vector3d& q = vertices[loop[(k + 1) % loop.size()]];
+          vector_area += 0.5 * (p - vertices[loop[0]]).cross(q - vertices[loop[0]]);
+        }
+        // Compared with the shells seen along the lid's normal: the outline of an open scan is as
+        // large as the scan's own shadow on the lid; a gap in a closed model is a small part of
+        // its shadow (which covers every direction twice).
+        const double lid = vector_area.norm();
+        const Eigen::Vector3d axis = lid > 0.0 ? Eigen::Vector3d(vector_area / lid) : Eigen::Vector3d::UnitZ();
+        double shadow = 0.0;
+        for (std::size_t t = 0; t < result.shell_triangles; ++t) {
+          const Triangle& tr = result.triangles[t];
+          shadow += 0.5 * std::abs(axis.dot((vertices[tr[1]] - vertices[tr[0]]).cross(vertices[tr[2]] - vertices[tr[0]])));
+        }
+        if (loop.size() > static_cast<std::size_t>(options.max_short_gap_edges) && lid > options.max_gap_area * shadow) continue;
+      }
+      bool several = loop.size() <= static_cast<std::size_t>(options.max_notch_edges);
+      for (const std::int32_t v : loop) several = several || owner[v] != owner[loop[0]];
+      if (!several) continue;
+      // A loop through a vertex twice (two gaps touching there) is closed as its simple parts.
+      for (const auto& part : simpleLoops(loop)) {
+        if (part.size() < 3) continue;
+        const auto added = clipEars(vertices, part, edges, existing);
+        for (Triangle t : added) {
+          std::sort(t.begin(), t.end());
+          existing.insert(t);
+        }
+        result.hole_triangles += added.size();
+        result.triangles.insert(result.triangles.end(), added.begin(), added.end());
+      }
+    }
+  };
+  if (options.front_fill) {
+    result.hole_triangles += fillFront(vertices, result.triangles, options.front);
+    edges = EdgeTable(result.triangles);
+  }
+  closeGaps();
+  // A strip that starts at a vertex without sharing an edge there can leave two fans of
+  // triangles touching at one vertex. Fans made of fill triangles only go, and the gap they
+  // leave is closed again (a few rounds).
+  for (int round = 0; round < 3; ++round) {
+    std::unordered_map<std::int32_t, std::vector<std::size_t>> around;
+    for (std::size_t t = 0; t < result.triangles.size(); ++t)
+      for (const std::int32_t v : result.triangles[t]) around[v].push_back(t);
+    std::vector<char> drop(result.triangles.size(), 0);
+    bool any = false;
+    for (const auto& [v, list] : around) {
+      // Fans at v: triangles joined when they share an edge at v.
+      std::vector<std::size_t> fan(list.size());
+      for (std::size_t i = 0; i < list.size(); ++i) fan[i] = i;
+      std::function<std::size_t(std::size_t)> find = [&](std::size_t x) { return fan[x] == x ? x : fan[x] = find(fan[x]); };
+      for (std::size_t i = 0; i < list.size(); ++i)
+        for (std::size_t j = i + 1; j < list.size(); ++j) {
+          int shared = 0;
+          for (const std::int32_t x : result.triangles[list[i]])
+            for (const std::int32_t y : result.triangles[list[j]]) shared += (x == y && x != v) ? 1 : 0;
+          if (shared > 0) fan[find(i)] = find(j);
+        }
+      std::map<std::size_t, bool> has_shell;
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        bool& h = has_shell[find(i)];
+        h = h || list[i] < result.shell_triangles;
+      }
+      if (has_shell.size() < 2) continue;
+      for (std::size_t i = 0; i < list.size(); ++i)
+        if (!has_shell[find(i)]) {
+          drop[list[i]] = 1;
+          any = true;
+        }
+    }
+    if (!any) break;
+    std::vector<Triangle> kept;
+    std::size_t kept_strips = 0;
+    for (std::size_t t = 0; t < result.triangles.size(); ++t) {
+      if (drop[t]) continue;
+      if (t >= result.shell_triangles && t < result.shell_triangles + result.strip_triangles) ++kept_strips;
+      kept.push_back(result.triangles[t]);
+    }
+    const std::size_t removed = result.triangles.size() - kept.size();
+    result.hole_triangles -= removed - (result.strip_triangles - kept_strips);
+    result.strip_triangles = kept_strips;
+    result.triangles = std::move(kept);
+    edges = EdgeTable(result.triangles);
+    closeGaps();
+  }
+
+  // 4. Outward: every connected component (over edges with two triangles) as a whole; a closed
+  //    one by its signed volume, an open one as the larger part of its shells' area came in.
+  {
+    const std::size_t n = result.triangles.size();
+    const EdgeUsers users = edgeUsers(result.triangles);
+    ParityUnionFind components(n);
+    std::vector<char> open(n, 0);
+    for (const auto& [key, list] : users) {
+      if (list.size() == 2) components.join(static_cast<std::size_t>(list[0]), static_cast<std::size_t>(list[1]), 0);
+      else
+        for (const std::int32_t t : list) open[static_cast<std::size_t>(t)] = 1;
+    }
+    std::map<std::size_t, std::vector<std::int32_t>> members;
+    for (std::size_t i = 0; i < n; ++i) members[components.find(i).first].push_back(static_cast<std::int32_t>(i));
+    // Open components keep the way most of their shells' area came in (flipped_shell: step 1).
+    for (const auto& [root, list] : members) {
+      bool closed = true;
+      for (const std::int32_t t : list) closed = closed && !open[static_cast<std::size_t>(t)];
+      double vote = 0.0;
+      if (closed) {
+        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+        for (const std::int32_t t : list) centre += vertices[result.triangles[t][0]];
+        centre /= static_cast<double>(list.size());
+        for (const std::int32_t t : list) {
+          const Triangle& tr = result.triangles[t];
+          vote += (vertices[tr[0]] - centre).dot((vertices[tr[1]] - centre).cross(vertices[tr[2]] - centre));
+        }
+      } else {
+        for (const std::int32_t t : list) {
+          if (static_cast<std::size_t>(t) >= result.shell_triangles) continue;
+          const double a = triangleArea(vertices, result.triangles[t]);
+          vote += flipped_shell[static_cast<std::size_t>(owner[result.triangles[t][0]])] ? -a : a;
+        }
+      }
+      const bool flip = vote < 0.0 && !(options.keep_orientation && !closed);
+      for (const std::int32_t t : list) {
+        if (flip) std::swap(result.triangles[t][1], result.triangles[t][2]);
+        const bool is_shell = static_cast<std::size_t>(t) < result.shell_triangles;
+        if (is_shell && (flip != static_cast<bool>(flipped_shell[static_cast<std::size_t>(owner[result.triangles[t][0]])])))
+          ++result.flipped_triangles;
+      }
+    }
+    result.components = members.size();
+  }
+  const EdgeCounts counts = countEdges(result.triangles);
+  result.boundary_edges = counts.boundary;
+  result.non_manifold_edges = counts.non_manifold;
+  result.orientation_conflicts = counts.inconsistent;
+  result.non_manifold_vertices = counts.non_manifold_vertices;
+  return result;
+}
+
+}  // namespace olsa::stitching

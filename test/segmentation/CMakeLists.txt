@@ -1,0 +1,5 @@
+add_executable(test_segmentation test_cuts_and_fold_check.cpp test_automatic_cuts.cpp test_patches.cpp)
+target_link_libraries(test_segmentation PRIVATE olsa::segmentation olsa::stitching olsa::triangulation GTest::gtest_main)
+target_compile_definitions(test_segmentation PRIVATE OLSA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+olsa_target_warnings(test_segmentation)
+gtest_discover_tests(test_segmentation TEST_PREFIX "segmentation." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS segmentation)

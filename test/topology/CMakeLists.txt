@@ -1,5 +1,0 @@
-add_executable(test_topology test_topology.cpp test_stitching.cpp test_automatic_cuts.cpp test_patches.cpp test_front_fill.cpp)
-target_link_libraries(test_topology PRIVATE olsa::topology olsa::triangulation GTest::gtest_main)
-target_compile_definitions(test_topology PRIVATE OLSA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
-olsa_target_warnings(test_topology)
-gtest_discover_tests(test_topology TEST_PREFIX "topology." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS topology)
