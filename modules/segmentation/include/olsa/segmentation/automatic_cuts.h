@@ -1,9 +1,10 @@
 #pragma once
-// Automatic cutting (`-cuts auto`): the half-spaces of paper section 2 chosen without a person.
+// Automatic half-space cutting (`-cuts halfspaces`): the half-spaces of paper section 2 chosen
+// without a person.
 //
 // A cloud that passes the check a single scan must pass (kMaxFoldedShare over its least-squares
-// plane: range scans and airborne LiDAR measure 0.1-6.4 %, closed objects 75 % and more) needs no
-// cut: it is one height field, as without -cuts. Otherwise,
+// plane, which range scans and airborne LiDAR pass and closed objects fail by far; docs/benchmarks.md,
+// "Fold shares") needs no cut: it is one height field, as without -cuts. Otherwise,
 // greedy, in the paper's own model (cuts applied in order, each splitting what is left):
 //   while what is left is not a height field over its least-squares plane,
 //     for each candidate direction n (the 26 directions of a cube in the principal frame of what
@@ -33,9 +34,9 @@ struct AutoCutOptions {
   double scan_folded_share = 0.2;  ///< the whole cloud within this share: no cut (segmentation::kMaxFoldedShare)
   double max_folded_share = 0.02;  ///< checkHeightField's share for caps, stricter than a single scan's limit
   /// Degrees between a point's normal and the projection direction beyond which it is steep; 90
-  /// (default) turns the normal test off. Measured (docs/benchmarks.md): 60 or 80 keeps the walls
-  /// out of the caps but cuts the sphere into 5 and the dragon into 31 sub-domains, whose seams
-  /// the stitching does not all close yet; the fold check alone gives 2 and 4.
+  /// (default) turns the normal test off: a stricter angle keeps walls out of the caps but gives
+  /// many more sub-domains, whose seams the stitching does not all close (docs/benchmarks.md, "Closed
+  /// objects", "Choices measured on these three").
   double max_normal_angle = 90.0;
   double max_steep_share = 0.05;   ///< share of points beyond max_normal_angle that a cap may hold
   /// Share of a cap's points that may lie outside the convex hull of its rim (the points along the

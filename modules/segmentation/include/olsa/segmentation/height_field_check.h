@@ -30,9 +30,9 @@ struct HeightFieldCheck {
 /// Checks a sub-domain (sites and heights in its projection frame).
 HeightFieldCheck checkHeightField(const geometry::SubDomain& domain, double spread_cells = 5.0);
 
-/// The default share of folded cells above which a sub-domain is refused. Measured on the shared
-/// scans, least-squares plane: bun045 2.0 %, top2 4.1 %, dragonStandRight_48 6.4 %,
-/// happyStandRight_264 1.9 %, samp11 3.0 %, samp54 0.1 %; the full dragon_vrip_res3 object 78.9 %.
+/// The default share of folded cells above which a sub-domain is refused: every single-pass scan
+/// and airborne tile of the shared data passes it, every closed object fails it by far
+/// (docs/benchmarks.md, "Fold shares").
 constexpr double kMaxFoldedShare = 0.2;
 
 }  // namespace olsa::segmentation

@@ -2,8 +2,8 @@
 // Surface patches (`-cuts patches`): sub-domains grown from the directions the surface faces,
 // instead of the paper's half-spaces. A cap {n . x >= c} of a closed object is steep at its rim,
 // and its convex hull spans the concavities of its projection: the shell then has "skirts" and
-// "webbing" that lie off the surface in 3D and face the wrong way (docs/benchmarks.md, closed
-// objects). A patch holds only points whose normal is within about 55 degrees of its direction,
+// "webbing" that lie off the surface in 3D and face the wrong way (docs/benchmarks.md, "Closed
+// objects"). A patch holds only points whose normal is within about 55 degrees of its direction,
 // so its projection has no steep part, and it is connected, so its data covers its footprint;
 // trimming its hull to the data (shell_trimming.h) leaves a shell that ends where its data ends.
 //
