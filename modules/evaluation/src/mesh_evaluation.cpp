@@ -346,11 +346,11 @@ void checkInputs(const std::vector<Eigen::Vector3d>& points, const std::vector<E
   }
   if (options.samples < -1) throw std::invalid_argument("olsa: samples must be >= 0 (or -1: automatic)");
   checkMesh(vertices, triangles);
-  if (options.plane.kind == surface::PlaneChoice::Kind::Plane &&
+  if (options.plane.kind == geometry::PlaneChoice::Kind::Plane &&
       (!options.plane.plane.allFinite() || options.plane.plane.head<3>().isZero(0.0))) {
     throw std::invalid_argument("olsa: the projection plane needs finite a, b, c, d with (a, b, c) != 0");
   }
-  if (options.plane.kind == surface::PlaneChoice::Kind::Normal &&
+  if (options.plane.kind == geometry::PlaneChoice::Kind::Normal &&
       (!options.plane.normal.allFinite() || options.plane.normal.isZero(0.0))) {
     throw std::invalid_argument("olsa: the projection normal needs to be finite and non-zero");
   }
@@ -534,7 +534,7 @@ void meshToCloud(const std::vector<Eigen::Vector3d>& points, const std::vector<E
 class ProjectedMesh {
  public:
   ProjectedMesh(const std::vector<Eigen::Vector3d>& vertices, const std::vector<Triangle>& triangles,
-                const surface::HeightFieldProblem& problem, double vertex_precision)
+                const geometry::HeightFieldProblem& problem, double vertex_precision)
       : triangles_(triangles) {
     site_.reserve(vertices.size());
     height_.reserve(vertices.size());
@@ -648,7 +648,7 @@ class ProjectedMesh {
 };
 
 /// The vertical residual statistics over the covered points.
-void verticalStatistics(const surface::HeightFieldProblem& problem, ProjectedMesh& projected, const Options& options,
+void verticalStatistics(const geometry::HeightFieldProblem& problem, ProjectedMesh& projected, const Options& options,
                         Evaluation& ev) {
   double sse = 0.0, sum_abs = 0.0, mx = 0.0;
   std::size_t covered = 0;
@@ -689,9 +689,9 @@ void projectedOrientation(const std::vector<Triangle>& triangles, const std::vec
 /// Vertical residuals in the projection frame, and the projected orientation of the triangles.
 void verticalResiduals(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& vertices,
                        const std::vector<Triangle>& triangles, const Options& options, Evaluation& ev) {
-  surface::HeightFieldProblem problem;
+  geometry::HeightFieldProblem problem;
   try {
-    problem = surface::projectHeightField(points, options.plane);
+    problem = geometry::projectHeightField(points, options.plane);
     ev.vertical_available = true;
   } catch (const std::invalid_argument&) {
     // Fewer than 3 points: no frame, no vertical statistics (a bad plane was rejected before).
