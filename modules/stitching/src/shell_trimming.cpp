@@ -123,18 +123,19 @@ double medianSpacing(const std::vector<geometry::Point2>& points, std::size_t sa
   return nearest[nearest.size() / 2];
 }
 
-std::vector<char> keepSupportedTriangles(const std::vector<geometry::Point2>& vertices,
-                                         const std::vector<std::array<std::int32_t, 3>>& triangles,
-                                         const std::vector<geometry::Point2>& points, double spacing,
-                                         const TrimOptions& options) {
-  std::vector<char> keep(triangles.size(), 1);
-  if (!(spacing > 0.0) || points.empty()) return keep;
+namespace {
+
+using Triangle2 = std::array<std::int32_t, 3>;
+
+/// Candidates for removal: triangles larger than min_area without a point inside, or (with
+/// min_coverage) mostly off the data.
+std::vector<char> emptyTriangles(const std::vector<geometry::Point2>& vertices, const std::vector<Triangle2>& triangles,
+                                 const std::vector<geometry::Point2>& points, double spacing, const TrimOptions& options) {
   const double min_area = options.min_area * spacing * spacing;
   const double cell = 2.0 * spacing;
   const bool by_coverage = options.min_coverage > 0.0;
-  const PointGrid grid(by_coverage ? std::vector<geometry::Point2>{} : points, cell);  // the older rule's
+  const PointGrid grid(by_coverage ? std::vector<geometry::Point2>{} : points, cell);  // the point rule's
   const Footprint footprint = by_coverage ? Footprint(points, spacing) : Footprint({}, spacing);
-  // Candidates: large triangles without a point, or (by_coverage) mostly off the data.
   std::vector<char> empty(triangles.size(), 0);
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     const auto& a = vertices[triangles[t][0]];
@@ -162,42 +163,61 @@ std::vector<char> keepSupportedTriangles(const std::vector<geometry::Point2>& ve
             }
     if (!supported) empty[t] = 1;
   }
-  // Peel from the outer boundary inwards: an empty candidate goes once one of its edges is on
-  // the boundary of what is kept. Enclosed empty triangles stay (no holes inside a shell).
-  const mesh::EdgeTriangles edge_users = mesh::edgeTriangles(triangles);
-  const std::vector<std::int32_t> none;
-  auto users = [&](std::size_t t, int k) -> const std::vector<std::int32_t>& {
-    const auto it = edge_users.find(mesh::edgeKey(triangles[t][k], triangles[t][(k + 1) % 3]));
-    return it == edge_users.end() ? none : it->second;
-  };
+  return empty;
+}
+
+/// The triangles on each edge of a triangle.
+class EdgeNeighbours {
+ public:
+  explicit EdgeNeighbours(const std::vector<Triangle2>& triangles)
+      : triangles_(triangles), users_(mesh::edgeTriangles(triangles)) {}
+  /// The triangles (t among them) on edge k of triangle t.
+  const std::vector<std::int32_t>& on(std::size_t t, int k) const {
+    const auto it = users_.find(mesh::edgeKey(triangles_[t][k], triangles_[t][(k + 1) % 3]));
+    return it == users_.end() ? none_ : it->second;
+  }
+
+ private:
+  const std::vector<Triangle2>& triangles_;
+  mesh::EdgeTriangles users_;
+  std::vector<std::int32_t> none_;
+};
+
+/// Peels the empty triangles from the outer boundary inwards: an empty one goes once one of its
+/// edges is on the boundary of what is kept. Enclosed empty triangles stay (no holes inside a shell).
+void peelFromBoundary(const EdgeNeighbours& edges, const std::vector<char>& empty, std::vector<char>& keep) {
   auto onBoundary = [&](std::size_t t) {
     for (int k = 0; k < 3; ++k) {
       std::size_t kept = 0;
-      for (const std::size_t u : users(t, k)) kept += keep[u] ? 1 : 0;
+      for (const std::size_t u : edges.on(t, k)) kept += keep[u] ? 1 : 0;
       if (kept == 1) return true;
     }
     return false;
   };
   std::vector<std::size_t> queue;
-  for (std::size_t t = 0; t < triangles.size(); ++t)
+  for (std::size_t t = 0; t < keep.size(); ++t)
     if (empty[t] && onBoundary(t)) queue.push_back(t);
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const std::size_t t = queue[head];
     if (!keep[t]) continue;
     keep[t] = 0;
     for (int k = 0; k < 3; ++k)
-      for (const std::size_t u : users(t, k))
+      for (const std::size_t u : edges.on(t, k))
         if (u != t && keep[u] && empty[u]) queue.push_back(u);
   }
-  // Every vertex keeps a triangle: give back a removed one it had, preferably one that shares an
-  // edge with what is kept (a lone triangle would touch the shell at a vertex only).
-  std::vector<std::int32_t> uses(vertices.size(), 0);
+}
+
+/// Every vertex keeps a triangle: gives back a removed one it had, preferably one that shares an
+/// edge with what is kept (a lone triangle would touch the shell at a vertex only).
+void keepEveryVertex(std::size_t vertex_count, const std::vector<Triangle2>& triangles, const EdgeNeighbours& edges,
+                     std::vector<char>& keep) {
+  std::vector<std::int32_t> uses(vertex_count, 0);
   for (std::size_t t = 0; t < triangles.size(); ++t)
     if (keep[t])
       for (const std::int32_t v : triangles[t]) ++uses[static_cast<std::size_t>(v)];
   auto sharesKeptEdge = [&](std::size_t t) {
     for (int k = 0; k < 3; ++k)
-      for (const std::size_t u : users(t, k))
+      for (const std::size_t u : edges.on(t, k))
         if (u != t && keep[u]) return true;
     return false;
   };
@@ -211,6 +231,20 @@ std::vector<char> keepSupportedTriangles(const std::vector<geometry::Point2>& ve
           break;
         }
     }
+}
+
+}  // namespace
+
+std::vector<char> keepSupportedTriangles(const std::vector<geometry::Point2>& vertices,
+                                         const std::vector<std::array<std::int32_t, 3>>& triangles,
+                                         const std::vector<geometry::Point2>& points, double spacing,
+                                         const TrimOptions& options) {
+  std::vector<char> keep(triangles.size(), 1);
+  if (!(spacing > 0.0) || points.empty()) return keep;
+  const std::vector<char> empty = emptyTriangles(vertices, triangles, points, spacing, options);
+  const EdgeNeighbours edges(triangles);
+  peelFromBoundary(edges, empty, keep);
+  keepEveryVertex(vertices.size(), triangles, edges, keep);
   return keep;
 }
 

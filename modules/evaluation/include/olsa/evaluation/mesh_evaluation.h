@@ -25,10 +25,12 @@
 //  * orientation against the data (when the points carry oriented normals): at each area sample,
 //    the sign of the triangle's normal against the nearest point's normal;
 //  * validity: degenerate triangles (a repeated vertex, or three exactly collinear vertices:
-//    exact orient2d on the three coordinate planes), non-manifold edges (> 2 triangles),
-//    inconsistently oriented edges (a directed edge in two triangles), boundary edges (in one
-//    triangle), boundary loops (connected components of the boundary edges), folded triangles
-//    (projected orientation against the majority; olsa meshes are counter-clockwise seen from +n).
+//    exact orient2d on the three coordinate planes); the edge counts of mesh::edgeStatistics, the
+//    ones the reconstruct report gives too (a triangle with a repeated vertex has no edges):
+//    non-manifold edges (> 2 triangles), inconsistently oriented edges (used twice in one
+//    direction), boundary edges (in one triangle), boundary loops (connected components of the
+//    boundary edges); folded triangles (projected orientation against the majority; olsa meshes
+//    are counter-clockwise seen from +n).
 //
 // Precision: all coordinates are re-centred on the first cloud point (the projection's pivot) in
 // double precision before anything else, so UTM-sized coordinates keep their digits.
@@ -105,7 +107,7 @@ struct Validity {
   std::size_t repeated_vertex_triangles = 0;
   std::size_t edges = 0;                  ///< distinct undirected edges (triangles without a repeated vertex)
   std::size_t non_manifold_edges = 0;     ///< in more than 2 triangles
-  std::size_t inconsistent_edges = 0;     ///< a directed edge used by two or more triangles
+  std::size_t inconsistent_edges = 0;     ///< used twice or more in one direction
   std::size_t boundary_edges = 0;         ///< in exactly one triangle
   std::size_t boundary_loops = 0;         ///< connected components of the boundary edges
   std::size_t unreferenced_vertices = 0;  ///< in no triangle

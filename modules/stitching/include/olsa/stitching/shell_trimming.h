@@ -23,7 +23,7 @@ struct TrimOptions {
   double min_area = 4.0;  ///< only triangles larger than min_area * spacing^2 are candidates
   /// A candidate goes when less than this share of its area is covered by data: the area within
   /// about one spacing of a point (cells of 1.5 spacings holding a point, grown by one cell). 0
-  /// keeps the older rule: only triangles without a single point go.
+  /// takes the point rule instead: only triangles without a single point go.
   double min_coverage = 0.5;
 };
 
