@@ -1,14 +1,12 @@
 #include <olsa/surface/scan_pipeline.h>
 
+#include <olsa/io/kd_tree.h>
 #include <olsa/mesh/boundary_loops.h>
 #include <olsa/mesh/edge_table.h>
 #include <olsa/segmentation/height_field_check.h>
 #include <olsa/triangulation/triangulation.h>
 
 #include <Eigen/Eigenvalues>
-#include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
 
 #include <algorithm>
 #include <chrono>
@@ -40,25 +38,19 @@ class BoundaryIndex {
       for (const auto& loop : mesh::boundaryLoops(shell))
         for (const std::int32_t v : loop) boundary_.push_back(v);
     if (boundary_.empty()) return;
-    pivot_ = vertices[boundary_[0]];
-    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    for (const std::int32_t v : boundary_) {
-      const Eigen::Vector3d p = vertices[v] - pivot_;
-      cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
-    }
-    tree_.setSortedResults(true);
-    tree_.setInputCloud(cloud);
+    std::vector<Eigen::Vector3d> points;
+    points.reserve(boundary_.size());
+    for (const std::int32_t v : boundary_) points.push_back(vertices[v]);
+    tree_.build(points, vertices[boundary_[0]]);
   }
 
   std::int32_t nearest(std::int32_t vertex, std::int32_t shell) const {
     if (boundary_.empty()) return -1;
-    const Eigen::Vector3d q = vertices_[vertex] - pivot_;
-    const pcl::PointXYZ query(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()));
-    std::vector<int> found;
-    std::vector<float> distances;
+    pcl::Indices found;
+    std::vector<double> distances;
     for (int k = 16; k / 4 < static_cast<int>(boundary_.size()); k *= 4) {
       const int want = std::min<int>(k, static_cast<int>(boundary_.size()));
-      tree_.nearestKSearch(query, want, found, distances);
+      tree_.nearest(vertices_[vertex], static_cast<std::size_t>(want), found, distances);
       std::int32_t best = -1;
       double best_d = std::numeric_limits<double>::infinity();
       for (const int f : found) {
@@ -79,8 +71,7 @@ class BoundaryIndex {
   const std::vector<Eigen::Vector3d>& vertices_;
   const std::vector<std::int32_t>& owner_;
   std::vector<std::int32_t> boundary_;
-  Eigen::Vector3d pivot_ = Eigen::Vector3d::Zero();
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
+  io::KdTree tree_{true};  // pivot: the first boundary vertex
 };
 
 /// The cloud in a kd-tree: is a fill triangle on the scanned surface? Its centre and the
@@ -89,19 +80,15 @@ class BoundaryIndex {
 class CloudIndex {
  public:
   CloudIndex(const std::vector<Eigen::Vector3d>& local, const Eigen::Vector3d& pivot) : pivot_(pivot) {
-    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    cloud->reserve(local.size());
-    for (const auto& p : local)
-      cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
-    if (cloud->size() < 2) return;
-    tree_.setInputCloud(cloud);
+    if (local.size() < 2) return;
+    tree_.build(local);  // already pivot-relative
     // The median distance from a point to its nearest other point, over up to 2,000 points.
     std::vector<double> nearest;
-    std::vector<int> found(2);
-    std::vector<float> distances(2);
-    const std::size_t step = std::max<std::size_t>(1, cloud->size() / 2000);
-    for (std::size_t i = 0; i < cloud->size(); i += step)
-      if (tree_.nearestKSearch((*cloud)[i], 2, found, distances) == 2) nearest.push_back(std::sqrt(static_cast<double>(distances[1])));
+    pcl::Indices found;
+    std::vector<double> distances;
+    const std::size_t step = std::max<std::size_t>(1, local.size() / 2000);
+    for (std::size_t i = 0; i < local.size(); i += step)
+      if (tree_.nearest(local[i], 2, found, distances) == 2) nearest.push_back(std::sqrt(distances[1]));
     if (nearest.empty()) return;
     std::nth_element(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(nearest.size() / 2), nearest.end());
     spacing_ = nearest[nearest.size() / 2];
@@ -120,17 +107,13 @@ class CloudIndex {
 
  private:
   double distance(const Eigen::Vector3d& world) const {
-    const Eigen::Vector3d p = world - pivot_;
-    std::vector<int> found(1);
-    std::vector<float> distances(1);
-    if (tree_.nearestKSearch(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())), 1, found,
-                             distances) != 1)
-      return std::numeric_limits<double>::infinity();
-    return std::sqrt(static_cast<double>(distances[0]));
+    double squared = 0.0;
+    if (tree_.nearest(Eigen::Vector3d(world - pivot_), &squared) < 0) return std::numeric_limits<double>::infinity();
+    return std::sqrt(squared);
   }
 
   Eigen::Vector3d pivot_;
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
+  io::KdTree tree_;
   double spacing_ = 0.0;
   bool ready_ = false;
 };
@@ -143,24 +126,19 @@ void mergeStragglers(const std::vector<Eigen::Vector3d>& points, std::vector<seg
   if (selections.size() < 2 || selections.back().cut >= 0 || selections.back().indices.size() > limit) return;
   const std::vector<std::size_t> stragglers = std::move(selections.back().indices);
   selections.pop_back();
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  std::vector<Eigen::Vector3d> tree_points;
   std::vector<std::pair<std::size_t, std::size_t>> where;  // (selection, position) of each tree point
   for (std::size_t s = 0; s < selections.size(); ++s)
     for (const std::size_t i : selections[s].indices) {
-      const Eigen::Vector3d& p = points[i];
-      cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+      tree_points.push_back(points[i]);
       where.push_back({s, i});
     }
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud(cloud);
-  std::vector<int> found;
-  std::vector<float> distances;
+  io::KdTree tree;
+  tree.build(tree_points);
   for (const std::size_t i : stragglers) {
-    const Eigen::Vector3d& p = points[i];
-    if (tree.nearestKSearch(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())), 1,
-                            found, distances) < 1)
-      continue;
-    selections[where[static_cast<std::size_t>(found[0])].first].indices.push_back(i);
+    const std::int32_t found = tree.nearest(points[i]);
+    if (found < 0) continue;
+    selections[where[static_cast<std::size_t>(found)].first].indices.push_back(i);
   }
 }
 
