@@ -8,3 +8,14 @@ target_link_libraries(bench_predicates PRIVATE olsa::geometry benchmark::benchma
 
 add_executable(bench_annealing bench_annealing.cpp)
 target_link_libraries(bench_annealing PRIVATE olsa::annealing benchmark::benchmark_main)
+
+# The grid + edge-collapse peer of the range-scan tables (scripts/benchmark_peer.sh); CGAL is a
+# benchmark dependency only (setup.sh --bench), so the peer is built only where it is found.
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  add_executable(olsa_peer_grid_collapse peer_grid_collapse.cpp)
+  target_link_libraries(olsa_peer_grid_collapse PRIVATE CGAL::CGAL)
+  olsa_target_warnings(olsa_peer_grid_collapse)
+else()
+  message(STATUS "CGAL not found: olsa_peer_grid_collapse is not built (scripts/setup.sh --bench installs libcgal-dev)")
+endif()
