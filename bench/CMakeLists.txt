@@ -19,3 +19,8 @@ if(CGAL_FOUND)
 else()
   message(STATUS "CGAL not found: olsa_peer_grid_collapse is not built (scripts/setup.sh --bench installs libcgal-dev)")
 endif()
+
+# The median nearest-neighbour spacing of a cloud, for scripts/benchmark_peer.sh.
+add_executable(olsa_cloud_spacing cloud_spacing.cpp)
+target_link_libraries(olsa_cloud_spacing PRIVATE olsa::io pcl_common pcl_kdtree)
+olsa_target_warnings(olsa_cloud_spacing)
