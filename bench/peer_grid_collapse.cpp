@@ -5,12 +5,13 @@
 // major). The peer meshes that grid the way the scanner's own software does (every 2x2 block of
 // cells gives two triangles when all four are sampled, split along the shorter diagonal, and one
 // when three are; triangles with an edge over 5x the median candidate edge are dropped), then
-// decimates it with CGAL's edge collapse (Lindstrom-Turk cost and placement) to exactly V
+// decimates it with CGAL's edge collapse (Lindstrom-Turk cost, Lindstrom-Turk placement inside
+// Bounded_normal_change_placement, which refuses a collapse that turns a face normal by more than
+// 90 degrees: plain Lindstrom-Turk folds triangles over at the scans' boundaries) to exactly V
 // vertices and writes a binary PLY.
 //
-// Usage: olsa_peer_grid_collapse scan.ply V out.ply [-bounded]
-//   -bounded  wraps the placement in Bounded_normal_change_placement (refuses collapses that turn
-//             a face normal by more than 90 degrees).
+// Usage: olsa_peer_grid_collapse scan.ply V out.ply [-plain]
+//   -plain  the Lindstrom-Turk placement without the normal-change bound.
 // Exit codes: 0 success, 1 bad input or output error, 2 usage, 3 V could not be reached exactly.
 
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
@@ -300,15 +301,15 @@ class VertexCountStop {
   std::size_t target_;
 };
 
-void collapse(Mesh& mesh, std::size_t target, bool bounded) {
+void collapse(Mesh& mesh, std::size_t target, bool plain) {
   const VertexCountStop stop(mesh, target);
   const SMS::LindstromTurk_cost<Mesh> cost;
   const SMS::LindstromTurk_placement<Mesh> placement;
-  if (bounded) {
+  if (plain) {
+    SMS::edge_collapse(mesh, stop, CGAL::parameters::get_cost(cost).get_placement(placement));
+  } else {
     const SMS::Bounded_normal_change_placement<SMS::LindstromTurk_placement<Mesh>> bounded_placement(placement);
     SMS::edge_collapse(mesh, stop, CGAL::parameters::get_cost(cost).get_placement(bounded_placement));
-  } else {
-    SMS::edge_collapse(mesh, stop, CGAL::parameters::get_cost(cost).get_placement(placement));
   }
   mesh.collect_garbage();
 }
@@ -343,10 +344,11 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: olsa_peer_grid_collapse scan.ply V out.ply [-bounded]\n"
+               "usage: olsa_peer_grid_collapse scan.ply V out.ply [-plain]\n"
                "  Meshes the range grid of an ASCII Stanford range scan (2x2 cells, no edge over 5x the\n"
-               "  median) and decimates it with CGAL edge collapse (Lindstrom-Turk) to exactly V vertices.\n"
-               "  -bounded  Bounded_normal_change_placement around the Lindstrom-Turk placement\n");
+               "  median) and decimates it with CGAL edge collapse (Lindstrom-Turk cost and placement,\n"
+               "  the placement bounded to turn no face normal by more than 90 degrees) to exactly V vertices.\n"
+               "  -plain  the Lindstrom-Turk placement without the bound\n");
   return 2;
 }
 
@@ -354,10 +356,10 @@ int usage() {
 
 int main(int argc, char** argv) {
   if (argc < 4 || argc > 5) return usage();
-  bool bounded = false;
+  bool plain = false;
   if (argc == 5) {
-    if (std::strcmp(argv[4], "-bounded") != 0) return usage();
-    bounded = true;
+    if (std::strcmp(argv[4], "-plain") != 0) return usage();
+    plain = true;
   }
   char* end = nullptr;
   const long long requested = std::strtoll(argv[2], &end, 10);
@@ -386,7 +388,7 @@ int main(int argc, char** argv) {
       return 3;
     }
     const auto collapse_start = std::chrono::steady_clock::now();
-    collapse(mesh, target, bounded);
+    collapse(mesh, target, plain);
     const double collapse_seconds = secondsSince(collapse_start);
     writePly(mesh, argv[3]);
     const double seconds = secondsSince(start);

@@ -12,7 +12,7 @@
 # Usage: scripts/benchmark_peer.sh [V ...]      (default: 400 1000)
 # Environment: OLSA_DATA_DIR (default ../shared/data from the project root), OLSA_BUILD_DIR
 # (default build-rel; configured in Release if new, always brought up to date), OLSA_PEER_ARGS
-# (extra peer options, e.g. -bounded).
+# (extra peer options, e.g. -plain).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
