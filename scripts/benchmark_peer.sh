@@ -2,7 +2,8 @@
 # Both directions of the distance, olsa against the range-grid peer, on the Stanford range scans.
 # For every scan and vertex count it runs
 #   peer: bench/olsa_peer_grid_collapse (the scanner's range grid meshed, 2x2 cells, no edge over
-#         5x the median, then CGAL edge collapse with Lindstrom-Turk cost and placement to exactly V)
+#         5x the median, then CGAL edge collapse with Lindstrom-Turk cost and placement, the
+#         placement refusing to flip a face normal, to exactly V)
 #   olsa: olsa_reconstruct with default options and -seed 1
 # evaluates each mesh with olsa_evaluate and prints one Markdown table: cloud->mesh RMS,
 # mesh->cloud RMS and max, two-sided RMS = sqrt((c2m^2 + m2c^2) / 2), all in % of the cloud's
