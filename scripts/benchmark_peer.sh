@@ -4,7 +4,7 @@
 #   peer: bench/olsa_peer_grid_collapse (the scanner's range grid meshed, 2x2 cells, no edge over
 #         5x the median, then CGAL edge collapse with Lindstrom-Turk cost and placement, the
 #         placement refusing to flip a face normal, to exactly V)
-#   olsa: olsa_reconstruct with default options and -seed 1
+#   olsa: olsa_reconstruct with default options and -seed 1 (each seed of OLSA_SEEDS if set)
 # evaluates each mesh with olsa_evaluate and prints one Markdown table: cloud->mesh RMS,
 # mesh->cloud RMS and max, two-sided RMS = sqrt((c2m^2 + m2c^2) / 2), all in % of the cloud's
 # bounding-box diagonal, the cloud's median nearest-neighbour spacing in % of the diagonal, the
@@ -13,7 +13,7 @@
 # Usage: scripts/benchmark_peer.sh [V ...]      (default: 400 1000)
 # Environment: OLSA_DATA_DIR (default ../shared/data from the project root), OLSA_BUILD_DIR
 # (default build-rel; configured in Release if new, always brought up to date), OLSA_PEER_ARGS
-# (extra peer options, e.g. -plain).
+# (extra peer options, e.g. -plain), OLSA_SEEDS (olsa seeds, default "1"; the peer has none).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -22,8 +22,8 @@ build_dir="${OLSA_BUILD_DIR:-build-rel}"
 data="${OLSA_DATA_DIR:-$root/../shared/data}"
 vertices=("$@")
 if [ ${#vertices[@]} -eq 0 ]; then vertices=(400 1000); fi
-for V in "${vertices[@]}"; do
-  case "$V" in ''|*[!0-9]*) echo "benchmark_peer: vertex count '$V' is not a number" >&2; exit 2 ;; esac
+for n in "${vertices[@]}" ${OLSA_SEEDS:-1}; do
+  case "$n" in ''|*[!0-9]*) echo "benchmark_peer: '$n' is not a number (vertex count or seed)" >&2; exit 2 ;; esac
 done
 scans=(bun045.ply top2.ply dragonStandRight_48.ply happyStandRight_264.ply)
 for scan in "${scans[@]}"; do
@@ -67,8 +67,10 @@ for scan in "${scans[@]}"; do
     evaluate "$cloud" "$work/peer.ply"
     row "${scan%.ply}" "$V" "grid + CGAL edge collapse" "$(awk '$1 == "seconds" { print $2 }' "$work/peer.log")" "$spacing"
 
-    "$build_dir/tools/olsa_reconstruct" "$cloud" "$work/olsa.ply" -vertices "$V" -seed 1 -quiet -report "$work/r.json" >/dev/null
-    evaluate "$cloud" "$work/olsa.ply"
-    row "${scan%.ply}" "$V" "olsa (default, -seed 1)" "$(jq -r .seconds "$work/r.json")" "$spacing"
+    for seed in ${OLSA_SEEDS:-1}; do
+      "$build_dir/tools/olsa_reconstruct" "$cloud" "$work/olsa.ply" -vertices "$V" -seed "$seed" -quiet -report "$work/r.json" >/dev/null
+      evaluate "$cloud" "$work/olsa.ply"
+      row "${scan%.ply}" "$V" "olsa (default, -seed $seed)" "$(jq -r .seconds "$work/r.json")" "$spacing"
+    done
   done
 done
