@@ -2,13 +2,12 @@
 //
 // A Stanford range-scan PLY carries the scanner's own grid (`element range_grid`, one cell per
 // pixel, each listing 0 or 1 vertex index; `obj_info num_cols` / `num_rows` give its size, row
-// major). The peer meshes that grid the way the scanner's own software does (every 2x2 block of
-// cells gives two triangles when all four are sampled, split along the shorter diagonal, and one
-// when three are; triangles with an edge over 5x the median candidate edge are dropped), then
-// decimates it with CGAL's edge collapse (Lindstrom-Turk cost, Lindstrom-Turk placement inside
-// Bounded_normal_change_placement, which refuses a collapse that turns a face normal by more than
-// 90 degrees: plain Lindstrom-Turk folds triangles over at the scans' boundaries) to exactly V
-// vertices and writes a binary PLY.
+// major). The peer meshes that grid (every 2x2 block of cells gives two triangles when all four
+// are sampled, split along the shorter diagonal, and one when three are; triangles with an edge
+// over 5x the median candidate edge are dropped), then decimates it with CGAL's edge collapse
+// (Lindstrom-Turk cost, Lindstrom-Turk placement inside Bounded_normal_change_placement, which
+// refuses a collapse that turns a face normal by 90 degrees or more: plain Lindstrom-Turk folds
+// more triangles over at the scans' outlines) to exactly V vertices and writes a binary PLY.
 //
 // Usage: olsa_peer_grid_collapse scan.ply V out.ply [-plain]
 //   -plain  the Lindstrom-Turk placement without the normal-change bound.
