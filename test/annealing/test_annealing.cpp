@@ -354,3 +354,44 @@ TEST(SplineModel, OptimalHeightMinimizesThePlateletError) {
 
 }  // namespace
 }  // namespace olsa::annealing
+
+namespace olsa::annealing {
+namespace {
+
+// On a regular grid, swaps and moves change the number of triangles (collinear hull sites become
+// vertices or stop being vertices): the statistics must count the triangles returned.
+TEST(AnnealingStatistics, TriangleCountIsThatOfTheResultOnAGrid) {
+  SubDomain grid;
+  for (int j = 0; j < 50; ++j)
+    for (int i = 0; i < 50; ++i) {
+      grid.sites.push_back({static_cast<double>(i), static_cast<double>(j)});
+      grid.heights.push_back(0.01 * i * j + std::sin(0.3 * i));
+    }
+  Options o;
+  o.vertices = 60;
+  o.iterations = 20000;
+  const Result r = approximate(grid, o);
+  EXPECT_EQ(r.stats.triangles, r.triangles.size());
+  EXPECT_EQ(r.stats.vertices, r.sites.size());
+}
+
+// Per-triangle errors come from the model's buckets: one entry per triangle, the points add up to
+// all points, the squared errors to E.
+TEST(AnnealingResult, PerTriangleErrorsAddUpToTheError) {
+  const SubDomain d = terrain(30, 3);
+  const Result r = approximate(d, quick(40, InitMode::Greedy, HeightMode::LeastSquares));
+  ASSERT_EQ(r.triangle_errors.size(), r.triangles.size());
+  ASSERT_EQ(r.triangle_points.size(), r.triangles.size());
+  std::size_t points = 0;
+  double error = 0.0;
+  for (std::size_t t = 0; t < r.triangles.size(); ++t) {
+    points += r.triangle_points[t];
+    error += r.triangle_errors[t];
+    EXPECT_GE(r.triangle_errors[t], 0.0);
+  }
+  EXPECT_EQ(points, d.sites.size());
+  EXPECT_NEAR(error, r.stats.final_error, 1e-9 * std::max(1.0, r.stats.final_error));
+}
+
+}  // namespace
+}  // namespace olsa::annealing

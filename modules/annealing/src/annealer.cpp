@@ -71,8 +71,12 @@ Result extract(const SplineModel& model) {
     r.heights.push_back(model.height(v));
   }
   for (std::int32_t t = 0; t < tri.triangleSlots(); ++t)
-    if (tri.triangleAlive(t))
+    if (tri.triangleAlive(t)) {
       r.triangles.push_back({index[tri.origin(3 * t)], index[tri.origin(3 * t + 1)], index[tri.origin(3 * t + 2)]});
+      const TriangleFit fit = model.fitTriangle(t);
+      r.triangle_errors.push_back(fit.sse);
+      r.triangle_points.push_back(model.buckets().points(t).size());
+    }
   return r;
 }
 
@@ -286,6 +290,7 @@ Result approximate(const SubDomain& domain, const Options& options) {
     temperature = t_factor * mean_bad / std::log(2.0);
   }
   stats.initial_temperature = temperature;
+  stats.requested_iterations = iterations;
   stats.level_errors.push_back(model->error());
 
   const auto t_anneal = Clock::now();
@@ -348,6 +353,9 @@ Result approximate(const SubDomain& domain, const Options& options) {
   stats.final_error = final_error;
   stats.final_rms = std::sqrt(final_error / n);
   stats.final_max = final_max;
+  // What is returned, not the initial triangulation: swaps and moves change the count on gridded data.
+  stats.vertices = result.sites.size();
+  stats.triangles = result.triangles.size();
   stats.seconds = secondsSince(t_start);
   result.stats = std::move(stats);
   return result;

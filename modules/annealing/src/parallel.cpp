@@ -112,11 +112,12 @@ void forEachSubDomain(std::size_t n, unsigned threads, const Job& job) {
     if (e) std::rethrow_exception(e);
 }
 
-/// The options of sub-domain i: its seed, no progress callback (several threads would interleave).
-Options subDomainOptions(const Options& options, std::size_t i) {
+/// The options of sub-domain i of n: its seed; no progress callback unless it is the only one
+/// (several threads would interleave).
+Options subDomainOptions(const Options& options, std::size_t i, std::size_t n) {
   Options o = options;
   o.seed = options.seed + i;
-  o.progress = nullptr;
+  if (n > 1) o.progress = nullptr;
   return o;
 }
 
@@ -127,7 +128,7 @@ std::vector<Result> approximateAll(const std::vector<SubDomain>& domains, const 
   if (budgets.size() != domains.size()) throw std::invalid_argument("olsa: one budget per sub-domain is needed");
   std::vector<Result> results(domains.size());
   forEachSubDomain(domains.size(), threads, [&](std::size_t i) {
-    Options o = subDomainOptions(options, i);
+    Options o = subDomainOptions(options, i, domains.size());
     o.vertices = budgets[i];
     results[i] = approximate(domains[i], o);
   });
@@ -140,7 +141,7 @@ std::vector<std::vector<Result>> approximateAllLevels(const std::vector<SubDomai
   if (levels.size() != domains.size()) throw std::invalid_argument("olsa: one list of levels per sub-domain is needed");
   std::vector<std::vector<Result>> results(domains.size());
   forEachSubDomain(domains.size(), threads,
-                   [&](std::size_t i) { results[i] = approximateLevels(domains[i], subDomainOptions(options, i), levels[i]); });
+                   [&](std::size_t i) { results[i] = approximateLevels(domains[i], subDomainOptions(options, i, domains.size()), levels[i]); });
   return results;
 }
 
@@ -148,7 +149,7 @@ std::vector<Result> approximateAllToError(const std::vector<SubDomain>& domains,
                                           ErrorNorm norm, unsigned threads) {
   std::vector<Result> results(domains.size());
   forEachSubDomain(domains.size(), threads, [&](std::size_t i) {
-    results[i] = approximateToError(domains[i], subDomainOptions(options, i), max_error, norm);
+    results[i] = approximateToError(domains[i], subDomainOptions(options, i, domains.size()), max_error, norm);
   });
   return results;
 }

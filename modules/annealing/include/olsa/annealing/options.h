@@ -4,9 +4,12 @@
 #include <olsa/geometry/predicates.h>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace olsa::annealing {
@@ -77,13 +80,14 @@ std::int64_t defaultIterations(std::int32_t vertices, std::int64_t min_iteration
 struct Statistics {
   std::size_t points = 0;
   std::size_t vertices = 0;
-  std::size_t triangles = 0;
+  std::size_t triangles = 0;  ///< of the result (Result::triangles.size())
   double initial_error = 0.0;  ///< E of the initial configuration (with its heights)
   double final_error = 0.0;
   double initial_rms = 0.0;
   double final_rms = 0.0;
   double final_max = 0.0;      ///< max |residual|
-  std::int64_t iterations = 0;
+  std::int64_t requested_iterations = 0;  ///< steps asked for (Options::iterations or the automatic count)
+  std::int64_t iterations = 0;           ///< steps run (fewer if the annealing froze)
   std::int64_t accepted = 0;
   double initial_temperature = 0.0;
   double seconds = 0.0;
@@ -97,6 +101,10 @@ struct Result {
   std::vector<Point2> sites;                        ///< vertex sites
   std::vector<double> heights;                      ///< vertex heights
   std::vector<std::array<std::int32_t, 3>> triangles;  ///< counter-clockwise vertex indices
+  /// Per triangle (same order): the sum of squared vertical residuals of the points the model's
+  /// buckets give it, and how many points that is (each point belongs to exactly one triangle).
+  std::vector<double> triangle_errors;
+  std::vector<std::size_t> triangle_points;
   Statistics stats;
 };
 
@@ -108,6 +116,16 @@ std::vector<Result> approximateLevels(const SubDomain& domain, const Options& op
                                       const std::vector<std::int32_t>& levels);
 
 enum class ErrorNorm : std::uint8_t { Rms, Max };
+
+/// The words of olsa_reconstruct's options for InitMode (-init: "random", "greedy", "greedy_max"),
+/// HeightMode (-heights: "lsq", "data") and ErrorNorm (-max_error_norm: "rms", "max"); each parse
+/// is the inverse of its toString and gives nothing for any other word.
+const char* toString(InitMode mode);
+const char* toString(HeightMode mode);
+const char* toString(ErrorNorm norm);
+std::optional<InitMode> parseInitMode(std::string_view word);
+std::optional<HeightMode> parseHeightMode(std::string_view word);
+std::optional<ErrorNorm> parseErrorNorm(std::string_view word);
 
 /// Error-bounded mode: the smallest vertex budget whose result has a vertical error (RMS or max
 /// |residual|) of at most `max_error`, found by growing a hierarchy by factors of 1.5 from the

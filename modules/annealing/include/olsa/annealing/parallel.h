@@ -6,6 +6,8 @@
 #include <olsa/annealing/options.h>
 
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 namespace olsa::annealing {
@@ -14,6 +16,9 @@ enum class BudgetRule : std::uint8_t {
   Points,  ///< in proportion to the number of points
   Area,    ///< in proportion to the area of the convex hull of the sites
 };
+/// "points", "area" (olsa_reconstruct -budget); parseBudgetRule is its inverse.
+const char* toString(BudgetRule rule);
+std::optional<BudgetRule> parseBudgetRule(std::string_view word);
 
 /// Splits `total` vertices over the sub-domains: each gets at least its hull corners, the rest in
 /// proportion to `rule` (largest remainders, ties by index: deterministic), and none more than its
