@@ -326,6 +326,27 @@ TEST(CloudIo, NonFinitePcdPointsAreSkipped) {
   EXPECT_EQ(l.report.nonfinite_skipped, 1u);
 }
 
+TEST(CloudIo, SensorViewDirectionIsTheViewpointOrientationAppliedToZ) {
+  const std::string dir = scratchDir();
+  const std::string body = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\n";
+  const std::string data = "POINTS 3\nDATA ascii\n1 2 3\n0 0 0\n4 5 6\n";
+  Eigen::Vector3d view;
+  std::string error;
+  // Identity: the sensor looks along +z.
+  ASSERT_TRUE(readSensorViewDirection(writeFile(dir + "/id.pcd", body + "VIEWPOINT 0 0 0 1 0 0 0\n" + data), view, &error)) << error;
+  EXPECT_NEAR((view - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-12);
+  // A half turn about x (w = 0, x = 1): it looks along -z.
+  ASSERT_TRUE(readSensorViewDirection(writeFile(dir + "/flip.pcd", body + "VIEWPOINT 0 0 0 0 1 0 0\n" + data), view, &error)) << error;
+  EXPECT_NEAR((view + Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-12);
+  // Not a quaternion, not a PCD, no file: false with a message naming the file.
+  EXPECT_FALSE(readSensorViewDirection(writeFile(dir + "/zero.pcd", body + "VIEWPOINT 0 0 0 0 0 0 0\n" + data), view, &error));
+  EXPECT_NE(error.find("zero.pcd"), std::string::npos) << error;
+  EXPECT_FALSE(readSensorViewDirection(dir + "/points.xyz", view, &error));
+  EXPECT_NE(error.find(".pcd"), std::string::npos) << error;
+  EXPECT_FALSE(readSensorViewDirection(dir + "/missing.pcd", view, &error));
+  EXPECT_NE(error.find("missing.pcd"), std::string::npos) << error;
+}
+
 TEST(CloudIo, ExtensionIsCaseInsensitive) {
   EXPECT_EQ(extensionOf("a/b/C.PLY"), ".ply");
   EXPECT_EQ(extensionOf("a.b/c"), "");

@@ -6,6 +6,8 @@
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -428,6 +430,27 @@ bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& out, Loa
   out.width = static_cast<std::uint32_t>(out.size());
   out.height = 1;
   out.is_dense = true;
+  return true;
+}
+
+bool readSensorViewDirection(const std::string& path, Eigen::Vector3d& view, std::string* error) {
+  auto fail = [&](const std::string& what) {
+    if (error) *error = path + ": " + what;
+    return false;
+  };
+  if (extensionOf(path) != ".pcd") return fail("the sensor view needs a .pcd file (its VIEWPOINT header)");
+  pcl::PCDReader reader;
+  pcl::PCLPointCloud2 header;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0, data_type = 0;
+  unsigned int data_index = 0;
+  if (reader.readHeader(path, header, origin, orientation, version, data_type, data_index) != 0)
+    return fail("cannot read the PCD header for the sensor view");
+  const Eigen::Quaterniond q = orientation.cast<double>();
+  if (!(q.norm() > 0.0) || !q.coeffs().allFinite()) return fail("the PCD VIEWPOINT orientation is not a valid quaternion");
+  view = q.normalized() * Eigen::Vector3d::UnitZ();
+  if (!view.allFinite()) return fail("the PCD VIEWPOINT orientation is not a valid quaternion");
   return true;
 }
 

@@ -40,6 +40,11 @@ bool loadPointsWithNormals(const std::string& path, std::vector<Eigen::Vector3d>
 bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& out, LoadReport* report = nullptr,
                std::string* error = nullptr);
 
+/// The view direction of a .pcd file's sensor: its VIEWPOINT orientation applied to (0, 0, 1),
+/// in world coordinates (a sensor looks along its +z). False with a one-line message if the file
+/// is not a .pcd, its header cannot be read, or the orientation is not a valid quaternion.
+bool readSensorViewDirection(const std::string& path, Eigen::Vector3d& view, std::string* error = nullptr);
+
 /// Lower-case extension including the dot ("" if none), e.g. ".ply".
 std::string extensionOf(const std::string& path);
 
