@@ -1,13 +1,21 @@
 # Command-line tools (PCL style: -h prints every default, stages timed with TicToc).
+# olsa_tools_common: what the tools share beyond the header-only helpers: olsa_reconstruct's option
+# table and parsing, its report builder, and the output transaction (all files or none).
+add_library(olsa_tools_common STATIC
+  common/output_transaction.cpp
+  common/reconstruct_settings.cpp
+  common/report.cpp)
+target_include_directories(olsa_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(olsa_tools_common PUBLIC olsa::surface olsa::io pcl_common)
+olsa_target_warnings(olsa_tools_common)
+
 add_executable(olsa_triangulate olsa_triangulate.cpp)
-target_include_directories(olsa_triangulate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(olsa_triangulate PRIVATE olsa::io olsa::surface olsa::triangulation pcl_common)
+target_link_libraries(olsa_triangulate PRIVATE olsa_tools_common olsa::io olsa::surface olsa::triangulation pcl_common)
 olsa_target_warnings(olsa_triangulate)
 install(TARGETS olsa_triangulate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(olsa_reconstruct olsa_reconstruct.cpp)
-target_include_directories(olsa_reconstruct PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(olsa_reconstruct PRIVATE olsa::surface olsa::io pcl_common pcl_io)
+target_link_libraries(olsa_reconstruct PRIVATE olsa_tools_common olsa::surface olsa::io pcl_common pcl_io)
 olsa_target_warnings(olsa_reconstruct)
 install(TARGETS olsa_reconstruct RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -1,13 +1,15 @@
 # olsa_surface: the reconstruction pipeline on top of the optimizer. Two public faces:
-#  - olsa::surface::reconstructHeightField (PCL-free: Eigen points in double precision in, a
-#    triangulated height field out), used by the tools so that text inputs keep their digits;
-#  - olsa::LinearSplineApproximation<PointInT>, a pcl::SurfaceReconstruction, explicitly
-#    instantiated for pcl::PointXYZ, pcl::PointXYZI and pcl::PointNormal.
+#  - olsa::surface::reconstruct (PCL-free: Eigen points in double precision in, every level of
+#    the stitched model out), used by the tools so that text inputs keep their digits;
+#  - olsa::LinearSplineApproximation<PointInT> and olsa::ScanReconstruction<PointInT>
+#    (pcl::SurfaceReconstruction, sharing olsa::ReconstructionBase), explicitly instantiated for
+#    pcl::PointXYZ, pcl::PointXYZI and pcl::PointNormal.
 # <olsa/olsa.h> (the whole public API) lives here because this module depends on all the others.
 olsa_add_module(surface
   SOURCES
     src/height_field_reconstruction.cpp
     src/scan_pipeline.cpp
+    src/reconstruction_base.cpp
     src/linear_spline_approximation.cpp
     src/scan_reconstruction.cpp
   PUBLIC_DEPS olsa::annealing olsa::topology olsa::io Eigen3::Eigen pcl_common pcl_surface pcl_search pcl_kdtree)

@@ -317,13 +317,16 @@ TEST(PointToMeshDistance, ReconstructedBunnyEqualsBruteForce) {
   olsa::annealing::Options ao;
   ao.vertices = 120;
   ao.iterations = 4000;
-  const auto r = olsa::surface::reconstructHeightField(sub, PlaneChoice::leastSquares(), ao);
+  olsa::surface::ReconstructOptions one_field;
+  one_field.annealing = ao;
+  const auto reconstruction = olsa::surface::reconstruct(sub, one_field);
+  const auto& r = reconstruction.finest();
   ASSERT_EQ(r.vertices.size(), 120u);
 
   Options o;
   o.keep_distances = true;
   o.samples = 2000;
-  o.plane = PlaneChoice::fromPlane(r.plane);  // the full scan's own least-squares plane differs
+  o.plane = PlaneChoice::fromPlane(r.shells[0].plane);  // the full scan's own least-squares plane differs
   const Evaluation ev = evaluateMesh(scan, r.vertices, r.triangles, o);
   ASSERT_EQ(ev.distances.size(), scan.size());
   EXPECT_TRUE(ev.pivot == scan.front());
@@ -382,8 +385,11 @@ TEST(MeshEvaluation, VerticalStatisticsAreTheOptimizersError) {
   olsa::annealing::Options ao;
   ao.vertices = 80;
   ao.iterations = 3000;
-  const auto r = olsa::surface::reconstructHeightField(sub, PlaneChoice::leastSquares(), ao);
-  const auto& st = r.statistics();
+  olsa::surface::ReconstructOptions one_field;
+  one_field.annealing = ao;
+  const auto reconstruction = olsa::surface::reconstruct(sub, one_field);
+  const auto& r = reconstruction.finest();
+  const auto& st = r.shells[0].stats;
   Options o;
   o.samples = 0;
   const Evaluation ev = evaluateMesh(sub, r.vertices, r.triangles, o);  // least-squares plane, as olsa_reconstruct
@@ -392,10 +398,10 @@ TEST(MeshEvaluation, VerticalStatisticsAreTheOptimizersError) {
   EXPECT_NEAR(ev.sse_vertical, st.final_error, 1e-9 * st.final_error);
   EXPECT_NEAR(ev.rms_vertical, st.final_rms, 1e-9 * st.final_rms);
   EXPECT_NEAR(ev.max_vertical, st.final_max, 1e-9 * st.final_max);
-  for (int k = 0; k < 4; ++k) EXPECT_NEAR(ev.plane[k], r.plane[k], 1e-12);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(ev.plane[k], r.shells[0].plane[k], 1e-12);
   // The given plane (the one the optimizer reports) measures the same vertical residuals.
   Options g = o;
-  g.plane = PlaneChoice::fromPlane(r.plane);
+  g.plane = PlaneChoice::fromPlane(r.shells[0].plane);
   const Evaluation eg = evaluateMesh(sub, r.vertices, r.triangles, g);
   EXPECT_EQ(eg.covered_points, sub.size());
   EXPECT_NEAR(eg.sse_vertical, st.final_error, 1e-9 * st.final_error);
@@ -548,16 +554,16 @@ TEST(MeshEvaluation, StitchedSphereFacesOutwardLikeItsRadialNormals) {
   centre /= static_cast<double>(points.size());
   Points normals;
   for (const auto& p : points) normals.push_back((p - centre).normalized());
-  olsa::surface::ScanOptions scan;
-  scan.cut_mode = olsa::surface::CutMode::Automatic;
+  olsa::surface::ReconstructOptions scan;
+  scan.split = olsa::surface::Split::HalfSpaces;
   scan.annealing.vertices = 2000;
   scan.annealing.iterations = 20000;
   scan.threads = 2;
-  const olsa::surface::ScanResult r = olsa::surface::reconstructScan(points, scan);
-  ASSERT_EQ(r.stitch.boundary_edges, 0u);
+  const olsa::surface::Reconstruction r = olsa::surface::reconstruct(points, scan);
+  ASSERT_EQ(r.finest().stitch.boundary_edges, 0u);
   Options options;
   options.point_normals = &normals;
-  const Evaluation ev = evaluateMesh(points, r.vertices, r.triangles, options);
+  const Evaluation ev = evaluateMesh(points, r.finest().vertices, r.finest().triangles, options);
   EXPECT_EQ(ev.validity.inconsistent_edges, 0u);
   EXPECT_GT(ev.normal_agreement, 0.9);  // measured 0.96: the fill triangles along the seams are the rest
 }

@@ -1,5 +1,9 @@
-// olsa::surface::reconstructHeightField: the PCL-free pipeline in double precision.
+// surface::reconstruct without a split: one height field, the PCL-free pipeline in double precision.
+// Each mode (one vertex count, a hierarchy, an error bound) gives exactly what the optimizer gives
+// on the projected problem.
+#include <olsa/annealing/options.h>
 #include <olsa/surface/height_field_reconstruction.h>
+#include <olsa/surface/scan_pipeline.h>
 
 #include "test_util.h"
 
@@ -12,7 +16,8 @@
 namespace {
 
 using olsa::surface::PlaneChoice;
-using olsa::surface::reconstructHeightField;
+using olsa::surface::Reconstruction;
+using olsa::surface::ReconstructOptions;
 using olsa::surface::testing::heightFieldPoints;
 
 olsa::annealing::Options smallOptions() {
@@ -23,25 +28,96 @@ olsa::annealing::Options smallOptions() {
   return o;
 }
 
-TEST(HeightFieldReconstruction, VerticesAreTheFramePointsInWorldCoordinates) {
+Reconstruction oneField(const std::vector<Eigen::Vector3d>& points, const PlaneChoice& plane,
+                        const olsa::annealing::Options& annealing, bool force = false) {
+  ReconstructOptions o;
+  o.annealing = annealing;
+  o.plane = plane;
+  o.force = force;
+  return olsa::surface::reconstruct(points, o);
+}
+
+/// The mesh of an optimizer result on the projected problem: what one field must give.
+void expectSameMesh(const olsa::surface::Model& model, const olsa::surface::HeightFieldProblem& problem,
+                    const olsa::annealing::Result& result) {
+  const olsa::surface::HeightFieldResult expected = olsa::surface::toHeightFieldResult(problem, result);
+  ASSERT_EQ(model.vertices.size(), expected.vertices.size());
+  for (std::size_t i = 0; i < model.vertices.size(); ++i) EXPECT_EQ(model.vertices[i], expected.vertices[i]) << i;
+  EXPECT_EQ(model.triangles, expected.triangles);
+  ASSERT_EQ(model.shells.size(), 1u);
+  EXPECT_EQ(model.shells[0].stats.final_error, result.stats.final_error);
+  EXPECT_EQ(model.shells[0].plane, expected.plane);
+}
+
+TEST(OneField, IsTheOptimizerOnTheProjectedProblem) {
   const auto points = heightFieldPoints();
-  const auto r = reconstructHeightField(points, PlaneChoice::leastSquares(), smallOptions());
-  ASSERT_EQ(r.vertices.size(), 50u);
-  EXPECT_EQ(r.triangles.size(), r.result.triangles.size());
-  EXPECT_EQ(r.statistics().points, points.size());
-  for (std::size_t i = 0; i < r.vertices.size(); ++i) {
-    const Eigen::Vector3d expected = r.frame.toWorld(r.result.sites[i].x, r.result.sites[i].y, r.result.heights[i]);
-    EXPECT_LT((r.vertices[i] - expected).norm(), 1e-12);
-    // On the plane n . x + d = h.
-    EXPECT_NEAR(r.plane.head<3>().dot(r.vertices[i]) + r.plane[3], r.result.heights[i], 1e-12);
-  }
-  for (const auto& t : r.triangles) {
-    const Eigen::Vector3d normal = (r.vertices[t[1]] - r.vertices[t[0]]).cross(r.vertices[t[2]] - r.vertices[t[0]]);
-    EXPECT_GT(normal.dot(r.frame.n), 0.0);
+  for (const PlaneChoice& plane : {PlaneChoice::leastSquares(), PlaneChoice::fromPlane({0.1, 0.2, 1.0, -3.0}),
+                                   PlaneChoice::fromViewDirection({0.0, -0.1, -1.0})}) {
+    const auto problem = olsa::surface::projectHeightField(points, plane);
+    const Reconstruction r = oneField(points, plane, smallOptions());
+    ASSERT_EQ(r.levels.size(), 1u);
+    EXPECT_EQ(r.split, olsa::surface::Split::None);
+    expectSameMesh(r.finest(), problem, olsa::annealing::approximate(problem.domain, smallOptions()));
+    ASSERT_TRUE(r.field.has_value());
+    EXPECT_EQ(r.field->points.sites, problem.domain.sites);
+    EXPECT_EQ(r.field->result.triangles.size(), r.finest().triangles.size());
+    EXPECT_EQ(r.requested_iterations, 2000);
+    EXPECT_FALSE(r.iterations_automatic);
   }
 }
 
-TEST(HeightFieldReconstruction, UtmOffsetGivesTheShiftedMesh) {
+TEST(OneField, HierarchyIsTheOptimizersHierarchy) {
+  const auto points = heightFieldPoints(1600, 3);
+  const auto problem = olsa::surface::projectHeightField(points, PlaneChoice::leastSquares());
+  ReconstructOptions o;
+  o.annealing = smallOptions();
+  o.levels = {30, 60, 120};
+  const Reconstruction r = olsa::surface::reconstruct(points, o);
+  const auto expected = olsa::annealing::approximateLevels(problem.domain, smallOptions(), o.levels);
+  ASSERT_EQ(r.levels.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) expectSameMesh(r.levels[k], problem, expected[k]);
+}
+
+TEST(OneField, ErrorBoundIsTheOptimizersErrorBound) {
+  const auto points = heightFieldPoints(1600, 4);
+  const auto problem = olsa::surface::projectHeightField(points, PlaneChoice::leastSquares());
+  ReconstructOptions o;
+  o.annealing = smallOptions();
+  o.annealing.iterations = -1;
+  o.annealing.min_iterations = 3000;
+  o.max_error = 0.02;
+  const Reconstruction r = olsa::surface::reconstruct(points, o);
+  ASSERT_EQ(r.levels.size(), 1u);
+  expectSameMesh(r.finest(), problem,
+                 olsa::annealing::approximateToError(problem.domain, o.annealing, 0.02, olsa::annealing::ErrorNorm::Rms));
+  EXPECT_LE(r.finest().shells[0].stats.final_rms, 0.02);
+  EXPECT_TRUE(r.iterations_automatic);
+  EXPECT_EQ(r.requested_iterations, r.finest().shells[0].stats.requested_iterations);
+  EXPECT_EQ(r.requested_iterations,
+            olsa::annealing::defaultIterations(static_cast<std::int32_t>(r.finest().vertices.size()), 3000));
+}
+
+TEST(OneField, VerticesAreTheFramePointsInWorldCoordinates) {
+  const auto points = heightFieldPoints();
+  const Reconstruction r = oneField(points, PlaneChoice::leastSquares(), smallOptions());
+  const auto& m = r.finest();
+  const auto& field = r.field->result;
+  const auto& frame = m.shells[0].frame;
+  const auto& plane = m.shells[0].plane;
+  ASSERT_EQ(m.vertices.size(), 50u);
+  EXPECT_EQ(m.shells[0].stats.points, points.size());
+  for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+    const Eigen::Vector3d expected = frame.toWorld(field.sites[i].x, field.sites[i].y, field.heights[i]);
+    EXPECT_LT((m.vertices[i] - expected).norm(), 1e-12);
+    EXPECT_NEAR(plane.head<3>().dot(m.vertices[i]) + plane[3], field.heights[i], 1e-12);  // on n . x + d = h
+  }
+  for (const auto& t : m.triangles) {
+    const Eigen::Vector3d normal = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
+    EXPECT_GT(normal.dot(frame.n), 0.0);
+  }
+}
+
+TEST(OneField, UtmOffsetGivesTheShiftedMesh) {
   // Coordinates around (5e6, 5e6, 300) and an un-offset copy; both exactly representable, so the
   // re-centred problems are identical and the meshes must be the same, shifted.
   const auto base = heightFieldPoints(600, 11);
@@ -53,28 +129,28 @@ TEST(HeightFieldReconstruction, UtmOffsetGivesTheShiftedMesh) {
     near.push_back(q);
     far.push_back(q + offset);
   }
-  const auto a = reconstructHeightField(near, PlaneChoice::leastSquares(), smallOptions());
-  const auto b = reconstructHeightField(far, PlaneChoice::leastSquares(), smallOptions());
+  const auto a = oneField(near, PlaneChoice::leastSquares(), smallOptions()).finest();
+  const auto b = oneField(far, PlaneChoice::leastSquares(), smallOptions()).finest();
   ASSERT_EQ(a.vertices.size(), b.vertices.size());
   EXPECT_EQ(a.triangles, b.triangles);
-  for (std::size_t i = 0; i < a.vertices.size(); ++i) {
-    EXPECT_LT((b.vertices[i] - (a.vertices[i] + offset)).norm(), 1e-8) << i;
-  }
+  for (std::size_t i = 0; i < a.vertices.size(); ++i) EXPECT_LT((b.vertices[i] - (a.vertices[i] + offset)).norm(), 1e-8) << i;
   EXPECT_TRUE(olsa::surface::needsFloat64(b.vertices));
   EXPECT_FALSE(olsa::surface::needsFloat64(a.vertices));
 }
 
-TEST(HeightFieldReconstruction, GivenPlaneIsInWorldCoordinates) {
+TEST(OneField, GivenPlaneIsInWorldCoordinates) {
   auto points = heightFieldPoints();
   for (auto& p : points) p += Eigen::Vector3d(1000.0, -2000.0, 50.0);
   // z = 50 as a plane: the heights are z - 50.
-  const auto r = reconstructHeightField(points, PlaneChoice::fromPlane({0, 0, 1, -50}), smallOptions());
-  EXPECT_EQ(r.frame.n, Eigen::Vector3d::UnitZ());
-  EXPECT_NEAR(r.plane[3], -50.0, 1e-9);
-  for (std::size_t i = 0; i < r.vertices.size(); ++i) EXPECT_NEAR(r.vertices[i].z() - 50.0, r.result.heights[i], 1e-9);
+  const Reconstruction r = oneField(points, PlaneChoice::fromPlane({0, 0, 1, -50}), smallOptions());
+  const auto& shell = r.finest().shells[0];
+  EXPECT_EQ(shell.frame.n, Eigen::Vector3d::UnitZ());
+  EXPECT_NEAR(shell.plane[3], -50.0, 1e-9);
+  for (std::size_t i = 0; i < r.finest().vertices.size(); ++i)
+    EXPECT_NEAR(r.finest().vertices[i].z() - 50.0, r.field->result.heights[i], 1e-9);
 }
 
-TEST(HeightFieldReconstruction, SkipsAndCountsNonFinitePoints) {
+TEST(OneField, SkipsAndCountsNonFinitePoints) {
   auto points = heightFieldPoints();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   points.insert(points.begin(), Eigen::Vector3d(nan, 0, 0));
@@ -84,16 +160,30 @@ TEST(HeightFieldReconstruction, SkipsAndCountsNonFinitePoints) {
   EXPECT_EQ(problem.input_points, points.size());
   EXPECT_EQ(problem.domain.sites.size(), points.size() - 2);
   EXPECT_EQ(problem.pivot, points[1]);
-  const auto r = olsa::surface::solveHeightField(problem, smallOptions());
+  const Reconstruction r = oneField(points, PlaneChoice::leastSquares(), smallOptions());
   EXPECT_EQ(r.skipped_points, 2u);
-  EXPECT_EQ(r.vertices.size(), 50u);
+  EXPECT_EQ(r.finest().vertices.size(), 50u);
 }
 
-TEST(HeightFieldReconstruction, ErrorsStartWithOlsa) {
+// On a regular grid the triangle count changes during the annealing: the statistics count the
+// triangles of the mesh returned.
+TEST(OneField, TriangleCountOnAGridIsTheMeshs) {
+  std::vector<Eigen::Vector3d> grid;
+  for (int j = 0; j < 50; ++j)
+    for (int i = 0; i < 50; ++i) grid.push_back({static_cast<double>(i), static_cast<double>(j), 0.02 * i * j - 0.3 * j});
+  olsa::annealing::Options a;
+  a.vertices = 60;
+  a.iterations = 100000;
+  const Reconstruction r = oneField(grid, PlaneChoice::fromPlane({0, 0, 1, 0}), a);
+  EXPECT_EQ(r.finest().shells[0].stats.triangles, r.finest().triangles.size());
+  EXPECT_EQ(r.finest().shells[0].triangles, r.finest().triangles.size());
+}
+
+TEST(OneField, ErrorsStartWithOlsa) {
   auto expectThrow = [](const std::vector<Eigen::Vector3d>& points, const PlaneChoice& plane,
                         const olsa::annealing::Options& o, const std::string& what) {
     try {
-      reconstructHeightField(points, plane, o);
+      oneField(points, plane, o);
       ADD_FAILURE() << "no exception, expected: " << what;
     } catch (const std::invalid_argument& e) {
       const std::string message = e.what();

@@ -27,7 +27,7 @@ namespace {
 
 using olsa::LinearSplineApproximation;
 using olsa::ScanReconstruction;
-using olsa::surface::CutMode;
+using olsa::surface::Split;
 using olsa::surface::testing::heightFieldPoints;
 using olsa::surface::testing::meshPoints;
 using olsa::surface::testing::orientationProblems;
@@ -182,13 +182,13 @@ void expectClosedOutwardMesh(const ScanReconstruction<PointT>& scan, const pcl::
   EXPECT_GT(m.signed_volume, 0.0);           // outward
   // The pipeline's own counts agree.
   const auto& result = scan.getResult();
-  EXPECT_EQ(result.stitch.boundary_edges, 0u);
-  EXPECT_EQ(result.stitch.non_manifold_edges, 0u);
-  EXPECT_EQ(result.stitch.orientation_conflicts, 0u);
-  EXPECT_EQ(result.stitch.components, 1u);
-  EXPECT_EQ(result.triangles.size(), mesh.polygons.size());
+  EXPECT_EQ(result.finest().stitch.boundary_edges, 0u);
+  EXPECT_EQ(result.finest().stitch.non_manifold_edges, 0u);
+  EXPECT_EQ(result.finest().stitch.orientation_conflicts, 0u);
+  EXPECT_EQ(result.finest().stitch.components, 1u);
+  EXPECT_EQ(result.finest().triangles.size(), mesh.polygons.size());
   std::size_t shell_vertices = 0;
-  for (const auto& s : result.shells) shell_vertices += static_cast<std::size_t>(s.vertices);
+  for (const auto& s : result.finest().shells) shell_vertices += static_cast<std::size_t>(s.vertices);
   EXPECT_EQ(shell_vertices, vertices);
   // The float32 cloud equals the double vertices up to float rounding.
   const auto points = meshPoints(mesh);
@@ -235,7 +235,7 @@ TEST(ScanReconstruction, AutomaticCutsGiveAClosedOutwardSphere) {
   ScanReconstruction<pcl::PointNormal> scan;
   configure(scan, 2000, 200000);
   scan.setAutomaticCuts(true);
-  EXPECT_EQ(scan.getCutMode(), CutMode::Automatic);
+  EXPECT_EQ(scan.getSplit(), Split::HalfSpaces);
   scan.setInputCloud(toCloud<pcl::PointNormal>(points));
   pcl::PolygonMesh mesh;
   scan.reconstruct(mesh);
@@ -243,11 +243,11 @@ TEST(ScanReconstruction, AutomaticCutsGiveAClosedOutwardSphere) {
   const auto& result = scan.getResult();
   // One shell per cut, plus the remainder unless the cuts took every point.
   EXPECT_GE(result.cuts.size(), 1u);
-  EXPECT_GE(result.shells.size(), 2u);
-  EXPECT_LE(result.shells.size(), result.cuts.size() + 1);
-  EXPECT_GT(result.stitch.strip_triangles, 0u);
+  EXPECT_GE(result.finest().shells.size(), 2u);
+  EXPECT_LE(result.finest().shells.size(), result.cuts.size() + 1);
+  EXPECT_GT(result.finest().stitch.strip_triangles, 0u);
   std::size_t shell_points = 0;
-  for (const auto& s : result.shells) shell_points += s.points;
+  for (const auto& s : result.finest().shells) shell_points += s.points;
   EXPECT_EQ(shell_points, points.size());
   // Area-weighted vertex normals of an outward sphere: unit, pointing away from the centre. Not
   // all of them: a cap a little larger than a hemisphere overhangs its plane at the rim, and its
@@ -279,7 +279,7 @@ TEST(ScanReconstruction, AutomaticCutsGiveAClosedOutwardChefScan) {
   pcl::PolygonMesh mesh;
   scan.reconstruct(mesh);
   expectClosedOutwardMesh(scan, mesh, points, 2000);
-  EXPECT_GE(scan.getResult().shells.size(), 2u);
+  EXPECT_GE(scan.getResult().finest().shells.size(), 2u);
 }
 
 TEST(ScanReconstruction, SurfacePatchesGiveAClosedSphereFacingOutwardEverywhere) {
@@ -289,7 +289,7 @@ TEST(ScanReconstruction, SurfacePatchesGiveAClosedSphereFacingOutwardEverywhere)
   ScanReconstruction<pcl::PointXYZ> scan;
   configure(scan, 2000, 200000);
   scan.setSurfacePatches(true);
-  EXPECT_EQ(scan.getCutMode(), CutMode::Patches);
+  EXPECT_EQ(scan.getSplit(), Split::Patches);
   EXPECT_TRUE(scan.getSurfacePatches());
   scan.setInputCloud(toCloud<pcl::PointXYZ>(points));
   pcl::PolygonMesh mesh;
@@ -297,9 +297,9 @@ TEST(ScanReconstruction, SurfacePatchesGiveAClosedSphereFacingOutwardEverywhere)
   expectClosedOutwardMesh(scan, mesh, points, 2000);
   const auto& result = scan.getResult();
   EXPECT_TRUE(result.cuts.empty());
-  EXPECT_GE(result.shells.size(), 6u);
+  EXPECT_GE(result.finest().shells.size(), 6u);
   std::size_t shell_points = 0;
-  for (const auto& s : result.shells) {
+  for (const auto& s : result.finest().shells) {
     shell_points += s.points;
     EXPECT_EQ(s.cut, -1);
   }
@@ -307,38 +307,38 @@ TEST(ScanReconstruction, SurfacePatchesGiveAClosedSphereFacingOutwardEverywhere)
   // Unlike a hemisphere cap (AutomaticCutsGiveAClosedOutwardSphere: up to 10 % of the vertex
   // normals inward), no shell has a steep rim: every triangle faces away from the centre.
   double area = 0.0, inward = 0.0;
-  for (const auto& t : result.triangles) {
-    const Eigen::Vector3d& a = result.vertices[t[0]];
-    const Eigen::Vector3d n = (result.vertices[t[1]] - a).cross(result.vertices[t[2]] - a);
+  for (const auto& t : result.finest().triangles) {
+    const Eigen::Vector3d& a = result.finest().vertices[t[0]];
+    const Eigen::Vector3d n = (result.finest().vertices[t[1]] - a).cross(result.finest().vertices[t[2]] - a);
     area += n.norm();
-    if (n.dot(a + result.vertices[t[1]] + result.vertices[t[2]]) <= 0.0) inward += n.norm();
+    if (n.dot(a + result.finest().vertices[t[1]] + result.finest().vertices[t[2]]) <= 0.0) inward += n.norm();
   }
   EXPECT_LT(inward, 0.01 * area) << inward / area;
 }
 
-/// The model CutMode::Best kept is byte for byte what its split gives alone.
+/// The model Split::Auto kept is byte for byte what its split gives alone.
 template <typename PointT>
-void expectSameAsItsSplitAlone(const olsa::surface::ScanResult& result, const typename pcl::PointCloud<PointT>::Ptr& cloud,
+void expectSameAsItsSplitAlone(const olsa::surface::Reconstruction& result, const typename pcl::PointCloud<PointT>::Ptr& cloud,
                                int vertices, std::int64_t iterations) {
   ScanReconstruction<PointT> alone;
   configure(alone, vertices, iterations);
-  if (result.cut_mode == CutMode::Patches) alone.setSurfacePatches(true);
+  if (result.split == Split::Patches) alone.setSurfacePatches(true);
   else alone.setAutomaticCuts(true);
   alone.setInputCloud(cloud);
   pcl::PolygonMesh mesh;
   alone.reconstruct(mesh);
-  EXPECT_EQ(alone.getResult().vertices, result.vertices);
-  EXPECT_EQ(alone.getResult().triangles, result.triangles);
+  EXPECT_EQ(alone.getResult().finest().vertices, result.finest().vertices);
+  EXPECT_EQ(alone.getResult().finest().triangles, result.finest().triangles);
 }
 
 TEST(ScanReconstruction, BestSplitKeepsCleanPatchesWithoutTryingTheCaps) {
-  // CutMode::Best on the sphere: the surface patches give one closed component, which nothing can
+  // Split::Auto on the sphere: the surface patches give one closed component, which nothing can
   // beat (and a tie keeps them), so the half-space cuts do not run.
   const auto& points = spherePoints();
   ScanReconstruction<pcl::PointXYZ> scan;
   configure(scan, 600, 20000);
   scan.setBestSplit(true);
-  EXPECT_EQ(scan.getCutMode(), CutMode::Best);
+  EXPECT_EQ(scan.getSplit(), Split::Auto);
   EXPECT_TRUE(scan.getBestSplit());
   scan.setInputCloud(toCloud<pcl::PointXYZ>(points));
   pcl::PolygonMesh mesh;
@@ -346,14 +346,14 @@ TEST(ScanReconstruction, BestSplitKeepsCleanPatchesWithoutTryingTheCaps) {
   expectClosedOutwardMesh(scan, mesh, points, 600);
   const auto& result = scan.getResult();
   ASSERT_EQ(result.trials.size(), 1u);
-  EXPECT_EQ(result.trials[0].mode, CutMode::Patches);
+  EXPECT_EQ(result.trials[0].split, Split::Patches);
   EXPECT_TRUE(result.trials[0].kept);
-  EXPECT_EQ(result.cut_mode, CutMode::Patches);
+  EXPECT_EQ(result.split, Split::Patches);
   EXPECT_EQ(result.trials[0].components, 1u);
   EXPECT_EQ(result.trials[0].boundary_edges, 0u);
   expectSameAsItsSplitAlone<pcl::PointXYZ>(result, toCloud<pcl::PointXYZ>(points), 600, 20000);
   scan.setBestSplit(false);
-  EXPECT_EQ(scan.getCutMode(), CutMode::None);
+  EXPECT_EQ(scan.getSplit(), Split::None);
 }
 
 TEST(ScanReconstruction, BestSplitTriesTheCapsWhenThePatchesAreNotClean) {
@@ -379,37 +379,37 @@ TEST(ScanReconstruction, BestSplitTriesTheCapsWhenThePatchesAreNotClean) {
   scan.reconstruct(mesh);
   const auto& result = scan.getResult();
   ASSERT_EQ(result.trials.size(), 2u);
-  EXPECT_EQ(result.trials[0].mode, CutMode::Patches);
-  EXPECT_EQ(result.trials[1].mode, CutMode::Automatic);
+  EXPECT_EQ(result.trials[0].split, Split::Patches);
+  EXPECT_EQ(result.trials[1].split, Split::HalfSpaces);
   EXPECT_NE(result.trials[0].kept, result.trials[1].kept);
   const std::size_t kept = result.trials[0].kept ? 0 : 1;
   EXPECT_EQ(olsa::surface::keptSplit(result.trials), kept);
-  EXPECT_EQ(result.cut_mode, result.trials[kept].mode);
-  EXPECT_EQ(result.trials[kept].components, result.stitch.components);
-  EXPECT_EQ(result.trials[kept].boundary_edges, result.stitch.boundary_edges);
-  EXPECT_EQ(result.vertices.size(), 600u);
+  EXPECT_EQ(result.split, result.trials[kept].split);
+  EXPECT_EQ(result.trials[kept].components, result.finest().stitch.components);
+  EXPECT_EQ(result.trials[kept].boundary_edges, result.finest().stitch.boundary_edges);
+  EXPECT_EQ(result.finest().vertices.size(), 600u);
   expectSameAsItsSplitAlone<pcl::PointNormal>(result, cloud, 600, 20000);
 }
 
 TEST(ScanReconstruction, KeptSplitPrefersFewerComponentsThenFewerBoundaryEdgesThenPatches) {
   using olsa::surface::keptSplit;
   using olsa::surface::SplitTrial;
-  auto trial = [](CutMode mode, std::size_t components, std::size_t boundary, bool failed = false) {
+  auto trial = [](Split mode, std::size_t components, std::size_t boundary, bool failed = false) {
     SplitTrial t;
-    t.mode = mode;
+    t.split = mode;
     t.components = components;
     t.boundary_edges = boundary;
     t.failed = failed;
     return t;
   };
-  EXPECT_EQ(keptSplit({trial(CutMode::Patches, 5, 3), trial(CutMode::Automatic, 2, 0)}), 1u);
-  EXPECT_EQ(keptSplit({trial(CutMode::Patches, 1, 30), trial(CutMode::Automatic, 2, 0)}), 0u);
-  EXPECT_EQ(keptSplit({trial(CutMode::Patches, 1, 4), trial(CutMode::Automatic, 1, 3)}), 1u);
-  EXPECT_EQ(keptSplit({trial(CutMode::Patches, 1, 3), trial(CutMode::Automatic, 1, 3)}), 0u);
-  EXPECT_EQ(keptSplit({trial(CutMode::Automatic, 1, 3), trial(CutMode::Patches, 1, 3)}), 1u);
-  EXPECT_EQ(keptSplit({trial(CutMode::Patches, 0, 0, true), trial(CutMode::Automatic, 9, 9)}), 1u);
-  EXPECT_EQ(keptSplit({trial(CutMode::Patches, 2, 0), trial(CutMode::Automatic, 0, 0, true)}), 0u);
-  EXPECT_EQ(keptSplit({trial(CutMode::Patches, 0, 0, true), trial(CutMode::Automatic, 0, 0, true)}), 2u);
+  EXPECT_EQ(keptSplit({trial(Split::Patches, 5, 3), trial(Split::HalfSpaces, 2, 0)}), 1u);
+  EXPECT_EQ(keptSplit({trial(Split::Patches, 1, 30), trial(Split::HalfSpaces, 2, 0)}), 0u);
+  EXPECT_EQ(keptSplit({trial(Split::Patches, 1, 4), trial(Split::HalfSpaces, 1, 3)}), 1u);
+  EXPECT_EQ(keptSplit({trial(Split::Patches, 1, 3), trial(Split::HalfSpaces, 1, 3)}), 0u);
+  EXPECT_EQ(keptSplit({trial(Split::HalfSpaces, 1, 3), trial(Split::Patches, 1, 3)}), 1u);
+  EXPECT_EQ(keptSplit({trial(Split::Patches, 0, 0, true), trial(Split::HalfSpaces, 9, 9)}), 1u);
+  EXPECT_EQ(keptSplit({trial(Split::Patches, 2, 0), trial(Split::HalfSpaces, 0, 0, true)}), 0u);
+  EXPECT_EQ(keptSplit({trial(Split::Patches, 0, 0, true), trial(Split::HalfSpaces, 0, 0, true)}), 2u);
   EXPECT_EQ(keptSplit({}), 0u);
 }
 
@@ -427,10 +427,10 @@ TEST(ScanReconstruction, BestSplitLeavesAHeightFieldOneField) {
   const auto& result = scan.getResult();
   ASSERT_EQ(result.trials.size(), 1u);
   EXPECT_TRUE(result.trials[0].kept);
-  EXPECT_EQ(result.cut_mode, CutMode::Automatic);
+  EXPECT_EQ(result.split, Split::HalfSpaces);
   EXPECT_TRUE(result.cuts.empty());
-  EXPECT_EQ(result.shells.size(), 1u);
-  EXPECT_EQ(result.vertices.size(), 100u);
+  EXPECT_EQ(result.finest().shells.size(), 1u);
+  EXPECT_EQ(result.finest().vertices.size(), 100u);
   EXPECT_EQ(mesh.cloud.width * mesh.cloud.height, 100u);
 }
 
@@ -454,7 +454,7 @@ TEST(ScanReconstruction, SurfacePatchesFollowTheInputNormals) {
   ASSERT_TRUE(scan.getLastError().empty()) << scan.getLastError();
   const auto& world = scan.getWorldVertices();
   std::size_t first = 0;
-  for (const auto& s : scan.getResult().shells) {
+  for (const auto& s : scan.getResult().finest().shells) {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (std::size_t i = first; i < first + static_cast<std::size_t>(s.vertices); ++i) centre += world[i];
     EXPECT_LT(s.normal.dot(centre), 0.0);
@@ -466,14 +466,14 @@ TEST(ScanReconstruction, SurfacePatchesFollowTheInputNormals) {
   scan.reconstruct(mesh);
   ASSERT_TRUE(scan.getLastError().empty()) << scan.getLastError();
   first = 0;
-  for (const auto& s : scan.getResult().shells) {
+  for (const auto& s : scan.getResult().finest().shells) {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (std::size_t i = first; i < first + static_cast<std::size_t>(s.vertices); ++i) centre += scan.getWorldVertices()[i];
     EXPECT_GT(s.normal.dot(centre), 0.0);
     first += static_cast<std::size_t>(s.vertices);
   }
   scan.setSurfacePatches(false);
-  EXPECT_EQ(scan.getCutMode(), CutMode::None);
+  EXPECT_EQ(scan.getSplit(), Split::None);
 }
 
 TEST(ScanReconstruction, GivenCutThroughTheCentreGivesAClosedOutwardSphere) {
@@ -481,7 +481,7 @@ TEST(ScanReconstruction, GivenCutThroughTheCentreGivesAClosedOutwardSphere) {
   ScanReconstruction<pcl::PointXYZ> scan;
   configure(scan, 2000, 200000);
   scan.setCuts(equatorCut());
-  EXPECT_EQ(scan.getCutMode(), CutMode::Given);
+  EXPECT_EQ(scan.getSplit(), Split::Given);
   ASSERT_EQ(scan.getCuts().size(), 1u);
   scan.setInputCloud(toCloud<pcl::PointXYZ>(points));
   pcl::PolygonMesh mesh;
@@ -494,15 +494,15 @@ TEST(ScanReconstruction, GivenCutThroughTheCentreGivesAClosedOutwardSphere) {
   // The upper half projected along the cut's normal, the remainder (the lower half) along its
   // least-squares normal pointing away from the centre: -z. Half the points each, so half the
   // budget each (BudgetRule::Points).
-  ASSERT_EQ(result.shells.size(), 2u);
-  EXPECT_EQ(result.shells[0].cut, 0);
-  EXPECT_EQ(result.shells[1].cut, -1);
-  EXPECT_GT(result.shells[0].normal.z(), 0.999);
-  EXPECT_LT(result.shells[1].normal.z(), -0.999);
-  EXPECT_EQ(result.shells[0].points, 1500u);
-  EXPECT_EQ(result.shells[1].points, 1500u);
-  EXPECT_EQ(result.shells[0].vertices, 1000);
-  EXPECT_EQ(result.shells[1].vertices, 1000);
+  ASSERT_EQ(result.finest().shells.size(), 2u);
+  EXPECT_EQ(result.finest().shells[0].cut, 0);
+  EXPECT_EQ(result.finest().shells[1].cut, -1);
+  EXPECT_GT(result.finest().shells[0].normal.z(), 0.999);
+  EXPECT_LT(result.finest().shells[1].normal.z(), -0.999);
+  EXPECT_EQ(result.finest().shells[0].points, 1500u);
+  EXPECT_EQ(result.finest().shells[1].points, 1500u);
+  EXPECT_EQ(result.finest().shells[0].vertices, 1000);
+  EXPECT_EQ(result.finest().shells[1].vertices, 1000);
 }
 
 TEST(ScanReconstruction, AnOpenSheetCutInTwoFacesOneWayEverywhere) {
@@ -521,34 +521,34 @@ TEST(ScanReconstruction, AnOpenSheetCutInTwoFacesOneWayEverywhere) {
   for (const auto& p : points) centre += p;
   centre /= static_cast<double>(points.size());
   cut.offset = -cut.normal.dot(centre);
-  olsa::surface::ScanOptions options;
-  options.cut_mode = CutMode::Given;
+  olsa::surface::ReconstructOptions options;
+  options.split = Split::Given;
   options.cuts = {cut};
   options.annealing.vertices = 300;
   options.annealing.iterations = 5000;
   options.threads = 2;
-  const olsa::surface::ScanResult r = olsa::surface::reconstructScan(points, options);
+  const olsa::surface::Reconstruction r = olsa::surface::reconstruct(points, options);
   EXPECT_TRUE(r.open_sheet);
-  ASSERT_EQ(r.shells.size(), 2u);
-  for (const auto& shell : r.shells) EXPECT_GT(shell.normal.z(), 0.9);
+  ASSERT_EQ(r.finest().shells.size(), 2u);
+  for (const auto& shell : r.finest().shells) EXPECT_GT(shell.normal.z(), 0.9);
   // The shells' area faces up: at least 95 % (measured 98.8 %: near-vertical skirt triangles of
   // the cap along the cut, projected along its tilted plane, face down; a turned shell puts
   // half the area there, measured 51 %).
   double up = 0.0, down = 0.0;
-  for (std::size_t t = 0; t < r.stitch.shell_triangles; ++t) {
-    const auto& tr = r.triangles[t];
-    const Eigen::Vector3d n = (r.vertices[tr[1]] - r.vertices[tr[0]]).cross(r.vertices[tr[2]] - r.vertices[tr[0]]);
+  for (std::size_t t = 0; t < r.finest().stitch.shell_triangles; ++t) {
+    const auto& tr = r.finest().triangles[t];
+    const Eigen::Vector3d n = (r.finest().vertices[tr[1]] - r.finest().vertices[tr[0]]).cross(r.finest().vertices[tr[2]] - r.finest().vertices[tr[0]]);
     (n.z() > 0.0 ? up : down) += 0.5 * n.norm();
   }
   EXPECT_GT(up, 19.0 * down) << "area facing up " << up << ", down " << down;
-  EXPECT_GT(r.stitch.boundary_edges, 0u);  // open, not glued into a bag
-  EXPECT_EQ(r.stitch.orientation_conflicts, 0u);
-  EXPECT_EQ(r.stitch.non_manifold_edges, 0u);
+  EXPECT_GT(r.finest().stitch.boundary_edges, 0u);  // open, not glued into a bag
+  EXPECT_EQ(r.finest().stitch.orientation_conflicts, 0u);
+  EXPECT_EQ(r.finest().stitch.non_manifold_edges, 0u);
   // A closed model is no sheet: the sphere's remainder still faces away from the centre.
-  olsa::surface::ScanOptions sphere = options;
+  olsa::surface::ReconstructOptions sphere = options;
   sphere.cuts = equatorCut();
   sphere.annealing.vertices = 400;
-  EXPECT_FALSE(olsa::surface::reconstructScan(spherePoints(), sphere).open_sheet);
+  EXPECT_FALSE(olsa::surface::reconstruct(spherePoints(), sphere).open_sheet);
 }
 
 TEST(ScanReconstruction, ErrorsGiveAnEmptyMeshAndAPclError) {
@@ -565,20 +565,20 @@ TEST(ScanReconstruction, ErrorsGiveAnEmptyMeshAndAPclError) {
   struct Case {
     std::string name;
     Cloud::Ptr cloud;
-    CutMode cuts;
+    Split cuts;
     int vertices;
     double cooling;
     std::string expected;
   };
   const std::vector<Case> cases = {
-      {"no input", nullptr, CutMode::Given, 200, 0.95, "no input cloud"},
-      {"empty cloud", Cloud::Ptr(new Cloud), CutMode::Given, 200, 0.95, ""},
-      {"two points", two, CutMode::Given, 200, 0.95, "at least 3 usable points"},
-      {"only two finite points", nan_mostly, CutMode::Automatic, 200, 0.95, "at least 3 usable points"},
-      {"budget below the hull corners", sphere, CutMode::Given, 6, 0.95, "below"},
-      {"budget above the distinct sites", sphere, CutMode::Given, 3001, 0.95, "distinct sites"},
-      {"the sphere without cuts is not a height field", sphere, CutMode::None, 200, 0.95, "not a height field"},
-      {"bad cooling", sphere, CutMode::Given, 200, 2.0, "cooling"},
+      {"no input", nullptr, Split::Given, 200, 0.95, "no input cloud"},
+      {"empty cloud", Cloud::Ptr(new Cloud), Split::Given, 200, 0.95, ""},
+      {"two points", two, Split::Given, 200, 0.95, "at least 3 usable points"},
+      {"only two finite points", nan_mostly, Split::HalfSpaces, 200, 0.95, "at least 3 usable points"},
+      {"budget below the hull corners", sphere, Split::Given, 6, 0.95, "below"},
+      {"budget above the distinct sites", sphere, Split::Given, 3001, 0.95, "distinct sites"},
+      {"the sphere without cuts is not a height field", sphere, Split::None, 200, 0.95, "not a height field"},
+      {"bad cooling", sphere, Split::Given, 200, 2.0, "cooling"},
   };
   // A mesh left over from a success must be emptied.
   ScanReconstruction<pcl::PointXYZ> ok;
@@ -589,8 +589,8 @@ TEST(ScanReconstruction, ErrorsGiveAnEmptyMeshAndAPclError) {
     SCOPED_TRACE(c.name);
     ScanReconstruction<pcl::PointXYZ> scan;
     configure(scan, c.vertices, 2000);
-    if (c.cuts == CutMode::Given) scan.setCuts(equatorCut());
-    if (c.cuts == CutMode::Automatic) scan.setAutomaticCuts(true);
+    if (c.cuts == Split::Given) scan.setCuts(equatorCut());
+    if (c.cuts == Split::HalfSpaces) scan.setAutomaticCuts(true);
     scan.setCooling(c.cooling);
     if (c.cloud) scan.setInputCloud(c.cloud);
     pcl::PolygonMesh mesh;
@@ -604,8 +604,7 @@ TEST(ScanReconstruction, ErrorsGiveAnEmptyMeshAndAPclError) {
     EXPECT_FALSE(scan.getLastError().empty());
     EXPECT_EQ(scan.getLastError().rfind("olsa: ", 0), std::string::npos) << scan.getLastError();
     EXPECT_TRUE(scan.getWorldVertices().empty());
-    EXPECT_TRUE(scan.getResult().shells.empty());
-    EXPECT_TRUE(scan.getResult().triangles.empty());
+    EXPECT_TRUE(scan.getResult().levels.empty());
 
     // The points + polygons form too.
     pcl::PointCloud<pcl::PointXYZ> vertices;
@@ -628,7 +627,7 @@ TEST(ScanReconstruction, ErrorsGiveAnEmptyMeshAndAPclError) {
   ::testing::internal::GetCapturedStderr();
   expectEmpty(mesh);
   EXPECT_TRUE(ok.getWorldVertices().empty());
-  EXPECT_TRUE(ok.getResult().shells.empty());
+  EXPECT_TRUE(ok.getResult().levels.empty());
   EXPECT_FALSE(ok.getLastError().empty());
 }
 
@@ -661,7 +660,7 @@ TEST(ScanReconstruction, SkipsNonFinitePoints) {
   EXPECT_EQ(b.getSkippedPoints(), 4u);
   EXPECT_EQ(b.getResult().skipped_points, 4u);
   std::size_t shell_points = 0;
-  for (const auto& s : b.getResult().shells) shell_points += s.points;
+  for (const auto& s : b.getResult().finest().shells) shell_points += s.points;
   EXPECT_EQ(shell_points, points.size());
   for (const auto& v : b.getWorldVertices()) EXPECT_TRUE(v.allFinite());
   // The non-finite points are simply not there: the same cuts and the same mesh as without them.
@@ -698,7 +697,7 @@ TEST(ScanReconstruction, HonoursSetIndices) {
   ASSERT_EQ(alone.getWorldVertices().size(), 300u) << alone.getLastError();
   ASSERT_EQ(part.getWorldVertices().size(), 300u) << part.getLastError();
   std::size_t shell_points = 0;
-  for (const auto& s : part.getResult().shells) shell_points += s.points;
+  for (const auto& s : part.getResult().finest().shells) shell_points += s.points;
   EXPECT_EQ(shell_points, points.size());
   for (const auto& v : part.getWorldVertices()) EXPECT_LT(v.norm(), 1.1);  // the selected sphere only
   expectSameVertices(alone.getWorldVertices(), part.getWorldVertices());
@@ -717,7 +716,7 @@ TEST(ScanReconstruction, SameSeedSameMeshForEveryThreadCount) {
     pcl::PolygonMesh mesh;
     scan.reconstruct(mesh);
     EXPECT_TRUE(scan.getLastError().empty()) << scan.getLastError();
-    EXPECT_GE(scan.getResult().shells.size(), 2u);
+    EXPECT_GE(scan.getResult().finest().shells.size(), 2u);
     world = scan.getWorldVertices();
     return mesh;
   };
@@ -740,7 +739,7 @@ TEST(ScanReconstruction, WithoutCutsFollowsLinearSplineApproximation) {
   const auto cloud = toCloud<pcl::PointXYZ>(heightFieldPoints());
   ScanReconstruction<pcl::PointXYZ> scan;
   configure(scan, 60, 3000);
-  EXPECT_EQ(scan.getCutMode(), CutMode::None);
+  EXPECT_EQ(scan.getSplit(), Split::None);
   scan.setInputCloud(cloud);
   LinearSplineApproximation<pcl::PointXYZ> lsa;
   lsa.setNumberOfVertices(60);
@@ -754,15 +753,15 @@ TEST(ScanReconstruction, WithoutCutsFollowsLinearSplineApproximation) {
   ASSERT_EQ(lsa.getWorldVertices().size(), 60u) << lsa.getLastError();
   const auto& result = scan.getResult();
   EXPECT_TRUE(result.cuts.empty());
-  ASSERT_EQ(result.shells.size(), 1u);
-  EXPECT_EQ(result.shells[0].cut, -1);
-  EXPECT_EQ(result.shells[0].points, cloud->size());
-  EXPECT_EQ(result.stitch.strip_triangles + result.stitch.hole_triangles, 0u);
-  EXPECT_GT(result.stitch.boundary_edges, 0u);  // an open disc
+  ASSERT_EQ(result.finest().shells.size(), 1u);
+  EXPECT_EQ(result.finest().shells[0].cut, -1);
+  EXPECT_EQ(result.finest().shells[0].points, cloud->size());
+  EXPECT_EQ(result.finest().stitch.strip_triangles + result.finest().stitch.hole_triangles, 0u);
+  EXPECT_GT(result.finest().stitch.boundary_edges, 0u);  // an open disc
   const Eigen::Vector3d n = lsa.getProjectionFrame().n;
-  EXPECT_LT((result.shells[0].normal - n).norm(), 1e-12);
+  EXPECT_LT((result.finest().shells[0].normal - n).norm(), 1e-12);
   EXPECT_EQ(orientationProblems(scan.getWorldVertices(), mesh_scan.polygons, n), 0);
-  EXPECT_EQ(result.shells[0].stats.final_error, lsa.getStatistics().final_error);
+  EXPECT_EQ(result.finest().shells[0].stats.final_error, lsa.getStatistics().final_error);
   ASSERT_EQ(mesh_scan.polygons.size(), mesh_lsa.polygons.size());
   for (std::size_t i = 0; i < mesh_scan.polygons.size(); ++i)
     EXPECT_EQ(mesh_scan.polygons[i].vertices, mesh_lsa.polygons[i].vertices);
@@ -796,10 +795,10 @@ TEST(ScanReconstruction, PointCloudAndPolygonsFormAndOtherPointTypes) {
 
 TEST(ScanReconstruction, SettersAndGetters) {
   ScanReconstruction<pcl::PointXYZ> scan;
-  const olsa::surface::ScanOptions defaults;
+  const olsa::surface::ReconstructOptions defaults;
   EXPECT_EQ(scan.getNumberOfVertices(), defaults.annealing.vertices);
   EXPECT_EQ(scan.getIterations(), defaults.annealing.iterations);
-  EXPECT_EQ(scan.getCutMode(), CutMode::None);
+  EXPECT_EQ(scan.getSplit(), Split::None);
   EXPECT_FALSE(scan.getAutomaticCuts());
   EXPECT_EQ(scan.getBudgetRule(), olsa::annealing::BudgetRule::Points);
   EXPECT_EQ(scan.getNumberOfThreads(), 0u);
@@ -834,19 +833,19 @@ TEST(ScanReconstruction, SettersAndGetters) {
   EXPECT_EQ(scan.getHeightMode(), olsa::annealing::HeightMode::Data);
   EXPECT_EQ(scan.getHeightPrior(), 0.25);
   EXPECT_EQ(scan.getOptions().vertices, 1234);
-  EXPECT_EQ(scan.getScanOptions().annealing.cooling, 0.9);
+  EXPECT_EQ(scan.getReconstructOptions().annealing.cooling, 0.9);
 
   // Cut modes: given, automatic, and back.
   scan.setCuts(equatorCut());
-  EXPECT_EQ(scan.getCutMode(), CutMode::Given);
+  EXPECT_EQ(scan.getSplit(), Split::Given);
   scan.setAutomaticCuts(false);  // the cuts were not automatic: no change
-  EXPECT_EQ(scan.getCutMode(), CutMode::Given);
+  EXPECT_EQ(scan.getSplit(), Split::Given);
   scan.setAutomaticCuts(true);
-  EXPECT_EQ(scan.getCutMode(), CutMode::Automatic);
+  EXPECT_EQ(scan.getSplit(), Split::HalfSpaces);
   EXPECT_TRUE(scan.getAutomaticCuts());
-  EXPECT_EQ(scan.getCuts().size(), 1u);  // kept for a later setScanOptions / getScanOptions
+  EXPECT_EQ(scan.getCuts().size(), 1u);  // kept for a later setReconstructOptions / getReconstructOptions
   scan.setAutomaticCuts(false);
-  EXPECT_EQ(scan.getCutMode(), CutMode::None);
+  EXPECT_EQ(scan.getSplit(), Split::None);
 
   olsa::topology::AutoCutOptions auto_cuts;
   auto_cuts.max_cuts = 3;
@@ -863,12 +862,12 @@ TEST(ScanReconstruction, SettersAndGetters) {
   EXPECT_EQ(scan.getNumberOfThreads(), 3u);
   EXPECT_TRUE(scan.getForce());
 
-  olsa::surface::ScanOptions options;
-  options.cut_mode = CutMode::Automatic;
+  olsa::surface::ReconstructOptions options;
+  options.split = Split::HalfSpaces;
   options.annealing.vertices = 77;
   options.threads = 1;
-  scan.setScanOptions(options);
-  EXPECT_EQ(scan.getCutMode(), CutMode::Automatic);
+  scan.setReconstructOptions(options);
+  EXPECT_EQ(scan.getSplit(), Split::HalfSpaces);
   EXPECT_EQ(scan.getNumberOfVertices(), 77);
   EXPECT_EQ(scan.getNumberOfThreads(), 1u);
   EXPECT_FALSE(scan.getForce());
@@ -876,21 +875,22 @@ TEST(ScanReconstruction, SettersAndGetters) {
   annealing.vertices = 88;
   scan.setOptions(annealing);
   EXPECT_EQ(scan.getNumberOfVertices(), 88);
-  EXPECT_EQ(scan.getCutMode(), CutMode::Automatic);  // the annealing parameters only
+  EXPECT_EQ(scan.getSplit(), Split::HalfSpaces);  // the annealing parameters only
 }
 
 }  // namespace
 
-// The whole-model hierarchy (surface::reconstructScanLevels): every level has exactly its vertex
+// The whole-model hierarchy (surface::reconstruct (levels)): every level has exactly its vertex
 // count, is closed, its error falls, and it contains the previous level's vertices: in every
 // shell the coarse vertices come first, at the same sites (least squares refits their heights,
 // so a coarse vertex may only have moved along its shell's projection normal).
 TEST(ScanReconstructionLevels, LevelsAreNestedClosedAndTheErrorFalls) {
-  olsa::surface::ScanOptions options;
-  options.cut_mode = olsa::surface::CutMode::Automatic;
+  olsa::surface::ReconstructOptions options;
+  options.split = olsa::surface::Split::HalfSpaces;
   options.annealing.iterations = 20000;
   const std::vector<std::int32_t> levels = {300, 600, 1000};
-  const auto hierarchy = olsa::surface::reconstructScanLevels(spherePoints(), options, levels);
+  options.levels = levels;
+  const auto hierarchy = olsa::surface::reconstruct(spherePoints(), options).levels;
   ASSERT_EQ(hierarchy.size(), levels.size());
   for (std::size_t k = 0; k < levels.size(); ++k) {
     const auto& level = hierarchy[k];
@@ -917,27 +917,30 @@ TEST(ScanReconstructionLevels, LevelsAreNestedClosedAndTheErrorFalls) {
 }
 
 TEST(ScanReconstructionLevels, LevelsThatDoNotIncreaseAreRefused) {
-  olsa::surface::ScanOptions options;
-  options.cut_mode = olsa::surface::CutMode::Automatic;
-  EXPECT_THROW(olsa::surface::reconstructScanLevels(spherePoints(), options, {600, 300}), std::invalid_argument);
-  EXPECT_THROW(olsa::surface::reconstructScanLevels(spherePoints(), options, {2, 300}), std::invalid_argument);
+  olsa::surface::ReconstructOptions options;
+  options.split = olsa::surface::Split::HalfSpaces;
+  options.levels = {600, 300};
+  EXPECT_THROW(olsa::surface::reconstruct(spherePoints(), options), std::invalid_argument);
+  options.levels = {2, 300};
+  EXPECT_THROW(olsa::surface::reconstruct(spherePoints(), options), std::invalid_argument);
 }
 
 // Error-bounded mode for a whole model: every sub-domain meets the bound, so the model's vertical
 // RMS does; the mesh is still one closed model.
 TEST(ScanReconstructionToError, TheBoundHoldsForTheWholeModel) {
-  olsa::surface::ScanOptions options;
-  options.cut_mode = olsa::surface::CutMode::Automatic;
+  olsa::surface::ReconstructOptions options;
+  options.split = olsa::surface::Split::HalfSpaces;
   options.annealing.iterations = 20000;
   const double bound = 0.01;
-  const auto result = olsa::surface::reconstructScanToError(spherePoints(), options, bound, olsa::annealing::ErrorNorm::Rms);
+  options.max_error = bound;
+  const auto result = olsa::surface::reconstruct(spherePoints(), options);
   std::size_t points = 0;
-  for (const auto& shell : result.shells) {
+  for (const auto& shell : result.finest().shells) {
     EXPECT_LE(shell.stats.final_rms, bound);
     points += shell.points;
   }
-  EXPECT_LE(std::sqrt(result.finalError() / static_cast<double>(points)), bound);
-  EXPECT_LT(result.vertices.size(), spherePoints().size());
-  EXPECT_EQ(result.stitch.boundary_edges, 0u);
-  EXPECT_EQ(result.stitch.non_manifold_edges, 0u);
+  EXPECT_LE(std::sqrt(result.finest().finalError() / static_cast<double>(points)), bound);
+  EXPECT_LT(result.finest().vertices.size(), spherePoints().size());
+  EXPECT_EQ(result.finest().stitch.boundary_edges, 0u);
+  EXPECT_EQ(result.finest().stitch.non_manifold_edges, 0u);
 }

@@ -44,7 +44,7 @@ case "$mode" in
     if [ "$svg" != "-" ]; then
       xmllint --noout "$svg" || problem "$svg is not well-formed XML"
       polygons=$(grep -c '<polygon ' "$svg")
-      triangles=$(sed -n 's/.*"triangles": *\([0-9]*\).*/\1/p' "$report")
+      triangles=$(sed -n 's/^  "triangles": *\([0-9]*\).*/\1/p' "$report" | head -n 1)
       [ -n "$triangles" ] || problem "no triangle count in $report"
       [ "$polygons" -eq "$triangles" ] || problem "$svg has $polygons polygons for $triangles triangles"
       grep -q 'class="colorbar"' "$svg" || problem "$svg has no colour bar"

@@ -82,23 +82,6 @@ HeightFieldProblem projectHeightField(const std::vector<Eigen::Vector3d>& points
   return problem;
 }
 
-HeightFieldResult solveHeightField(const HeightFieldProblem& problem, const annealing::Options& options) {
-  return toHeightFieldResult(problem, annealing::approximate(problem.domain, options));
-}
-
-std::vector<HeightFieldResult> solveHeightFieldLevels(const HeightFieldProblem& problem, const annealing::Options& options,
-                                                      const std::vector<std::int32_t>& levels) {
-  std::vector<HeightFieldResult> out;
-  for (annealing::Result& r : annealing::approximateLevels(problem.domain, options, levels))
-    out.push_back(toHeightFieldResult(problem, std::move(r)));
-  return out;
-}
-
-HeightFieldResult solveHeightFieldToError(const HeightFieldProblem& problem, const annealing::Options& options,
-                                          double max_error, annealing::ErrorNorm norm) {
-  return toHeightFieldResult(problem, annealing::approximateToError(problem.domain, options, max_error, norm));
-}
-
 HeightFieldResult toHeightFieldResult(const HeightFieldProblem& problem, annealing::Result result) {
   HeightFieldResult out;
   out.result = std::move(result);
@@ -133,13 +116,6 @@ void requireHeightField(const HeightFieldProblem& problem, const topology::Heigh
                               " % of the occupied cells, limit " +
                               std::to_string(static_cast<int>(100.0 * max_folded_share + 0.5)) + " %), " + where +
                               "; cut the cloud into height fields, choose another plane, or force it");
-}
-
-HeightFieldResult reconstructHeightField(const std::vector<Eigen::Vector3d>& points, const PlaneChoice& plane,
-                                         const annealing::Options& options, bool force) {
-  const HeightFieldProblem problem = projectHeightField(points, plane);
-  if (!force) requireHeightField(problem, topology::kMaxFoldedShare);
-  return solveHeightField(problem, options);
 }
 
 bool needsFloat64(const std::vector<Eigen::Vector3d>& vertices) {

@@ -163,36 +163,87 @@ void mergeStragglers(const std::vector<Eigen::Vector3d>& points, std::vector<top
 
 }  // namespace
 
-double ScanResult::initialError() const {
+const char* toString(Split split) {
+  switch (split) {
+    case Split::None: return "none";
+    case Split::Given: return "given";
+    case Split::HalfSpaces: return "halfspaces";
+    case Split::Patches: return "patches";
+    case Split::Auto: return "auto";
+  }
+  return "?";
+}
+
+std::optional<Split> parseSplit(std::string_view word) {
+  for (const Split s : {Split::None, Split::Given, Split::HalfSpaces, Split::Patches, Split::Auto})
+    if (word == toString(s)) return s;
+  return std::nullopt;
+}
+
+namespace {
+const char* defaultOffOn(std::uint8_t value) {
+  static const char* const words[] = {"default", "off", "on"};
+  return value < 3 ? words[value] : "?";
+}
+template <class Enum>
+std::optional<Enum> parseDefaultOffOn(std::string_view word) {
+  for (std::uint8_t v = 0; v < 3; ++v)
+    if (word == defaultOffOn(v)) return static_cast<Enum>(v);
+  return std::nullopt;
+}
+}  // namespace
+
+const char* toString(Trim trim) { return defaultOffOn(static_cast<std::uint8_t>(trim)); }
+std::optional<Trim> parseTrim(std::string_view word) { return parseDefaultOffOn<Trim>(word); }
+const char* toString(FrontFill fill) { return defaultOffOn(static_cast<std::uint8_t>(fill)); }
+std::optional<FrontFill> parseFrontFill(std::string_view word) { return parseDefaultOffOn<FrontFill>(word); }
+
+double Model::initialError() const {
   double e = 0.0;
   for (const auto& s : shells) e += s.stats.initial_error;
   return e;
 }
-double ScanResult::finalError() const {
+double Model::finalError() const {
   double e = 0.0;
   for (const auto& s : shells) e += s.stats.final_error;
   return e;
 }
-std::int64_t ScanResult::iterations() const {
+std::int64_t Model::iterations() const {
   std::int64_t n = 0;
   for (const auto& s : shells) n += s.stats.iterations;
   return n;
 }
-std::int64_t ScanResult::accepted() const {
+std::int64_t Model::accepted() const {
   std::int64_t n = 0;
   for (const auto& s : shells) n += s.stats.accepted;
   return n;
 }
+std::size_t Model::points() const {
+  std::size_t n = 0;
+  for (const auto& s : shells) n += s.points;
+  return n;
+}
+double Model::finalMax() const {
+  double m = 0.0;
+  for (const auto& s : shells) m = std::max(m, s.stats.final_max);
+  return m;
+}
+double Model::annealSeconds() const {
+  double t = 0.0;
+  for (const auto& s : shells) t += s.stats.anneal_seconds;
+  return t;
+}
 
 namespace {
 
-/// Steps 1 and 2: the cuts, the projected sub-domains and their summaries (in out).
+/// Steps 1 and 2: the split, the projected sub-domains and what every level's assembly needs.
 struct Prepared {
-  ScanResult out;
+  Reconstruction out;                     ///< cuts, skipped points, open sheet, split, cutting time
+  std::vector<ShellSummary> shells;       ///< one per sub-domain, before optimization
   std::vector<HeightFieldProblem> problems;
   std::vector<annealing::SubDomain> domains;
-  bool patches = false;  ///< the sub-domains are surface patches (CutMode::Patches)
-  bool trim = false, front_fill = false;  ///< what assemble() does (ScanOptions::trim, front_fill)
+  bool patches = false;  ///< the sub-domains are surface patches (Split::Patches)
+  bool trim = false, front_fill = false;  ///< what assemble() does (ReconstructOptions::trim, front_fill)
   std::vector<double> spacings;           ///< with trim: each sub-domain's median site spacing
   std::shared_ptr<const CloudIndex> cloud;  ///< with front_fill: the cloud, for its surface test
 };
@@ -213,68 +264,74 @@ std::vector<Eigen::Vector3d> recentred(const std::vector<Eigen::Vector3d>& point
   return local;
 }
 
-Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  Prepared prepared;
-  ScanResult& out = prepared.out;
-  out.cut_mode = options.cut_mode;
-  std::vector<HeightFieldProblem>& problems = prepared.problems;
-  std::vector<annealing::SubDomain>& domains = prepared.domains;
+/// The re-centred finite points and, for the patches, their normals (zero where not finite).
+struct LocalCloud {
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> points, normals;
+  std::size_t skipped = 0;
+};
 
-  // Re-centre on the first finite point, in double precision.
-  const bool given_normals = options.cut_mode == CutMode::Patches && !options.normals.empty();
+/// Re-centres, and refuses fewer than 3 points or a line.
+LocalCloud localCloud(const std::vector<Eigen::Vector3d>& points, const ReconstructOptions& options) {
+  LocalCloud cloud;
+  const bool given_normals = options.split == Split::Patches && !options.normals.empty();
   if (given_normals && options.normals.size() != points.size())
     throw std::invalid_argument("olsa: " + std::to_string(options.normals.size()) + " normals for " +
                                 std::to_string(points.size()) + " points");
-  Eigen::Vector3d pivot;
   std::vector<std::size_t> kept;
-  const std::vector<Eigen::Vector3d> local = recentred(points, pivot, given_normals ? &kept : nullptr);
-  out.skipped_points = points.size() - local.size();
-  std::vector<Eigen::Vector3d> local_normals;
-  local_normals.reserve(kept.size());
+  cloud.points = recentred(points, cloud.pivot, given_normals ? &kept : nullptr);
+  cloud.skipped = points.size() - cloud.points.size();
+  cloud.normals.reserve(kept.size());
   for (const std::size_t i : kept)
-    local_normals.push_back(options.normals[i].allFinite() ? options.normals[i] : Eigen::Vector3d::Zero());
-  if (local.size() < 3)
-    throw std::invalid_argument("olsa: need at least 3 usable points, got " + std::to_string(local.size()));
-
-  // A line is no surface, whatever the cuts: the second principal spread vanishes next to the
+    cloud.normals.push_back(options.normals[i].allFinite() ? options.normals[i] : Eigen::Vector3d::Zero());
+  if (cloud.points.size() < 3)
+    throw std::invalid_argument("olsa: need at least 3 usable points, got " + std::to_string(cloud.points.size()) +
+                                (cloud.skipped > 0 ? " (" + std::to_string(cloud.skipped) + " non-finite skipped)" : std::string()));
+  // A line is no surface, whatever the split: the second principal spread vanishes next to the
   // first (up to rounding; exact predicates would find the rounded projection non-collinear).
-  {
-    const Eigen::Vector3d c = io::centroid(local);
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const auto& p : local) cov.noalias() += (p - c) * (p - c).transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-    if (!(eig.eigenvalues()[1] > 1e-20 * eig.eigenvalues()[2]))
-      throw std::invalid_argument("olsa: the points are collinear up to rounding (they span a line, not a surface)");
-  }
+  const Eigen::Vector3d c = io::centroid(cloud.points);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : cloud.points) cov.noalias() += (p - c) * (p - c).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  // (One field with all points at one place: the optimizer names that, "fewer than 3 distinct sites".)
+  const bool one_place = options.split == Split::None && !(eig.eigenvalues()[2] > 0.0);
+  if (!one_place && !(eig.eigenvalues()[1] > 1e-20 * eig.eigenvalues()[2]))
+    throw std::invalid_argument("olsa: the points are collinear up to rounding (they span a line, not a surface)");
+  return cloud;
+}
 
-  // 1. Cuts (pivot-relative: n . (q + pivot) + d = n . q + (d + n . pivot)).
+/// Step 1: the points of every sub-domain (and, for half-space splits, the cuts used, world
+/// coordinates, into out.cuts).
+std::vector<topology::SubDomainSelection> selectSubDomains(const LocalCloud& cloud, const ReconstructOptions& options,
+                                                           Prepared& prepared) {
+  const std::vector<Eigen::Vector3d>& local = cloud.points;
+  // Cuts are applied pivot-relative: n . (q + pivot) + d = n . q + (d + n . pivot).
   std::vector<topology::HalfSpace> cuts;
-  if (options.cut_mode == CutMode::Given) {
+  if (options.split == Split::Given) {
     for (topology::HalfSpace c : options.cuts) {
-      c.offset += c.normal.dot(pivot);
+      c.offset += c.normal.dot(cloud.pivot);
       cuts.push_back(c);
     }
-  } else if (options.cut_mode == CutMode::Automatic) {
+  } else if (options.split == Split::HalfSpaces) {
     const topology::AutoCutResult chosen = topology::chooseCuts(local, options.auto_cuts);
     if (!chosen.complete && !options.force)
       throw std::invalid_argument("olsa: automatic cutting gave up: " + chosen.message + " (-force optimizes anyway)");
     cuts = chosen.cuts;
   }
   for (topology::HalfSpace c : cuts) {
-    c.offset -= c.normal.dot(pivot);
-    out.cuts.push_back(c);
+    c.offset -= c.normal.dot(cloud.pivot);
+    prepared.out.cuts.push_back(c);
   }
   std::vector<topology::SubDomainSelection> selections;
-  if (options.cut_mode == CutMode::Patches) {
+  if (options.split == Split::Patches) {
     topology::PatchOptions patch_options = options.patches;
     if (patch_options.threads == 0) patch_options.threads = options.threads;  // the pipeline's count
-    topology::PatchResult chosen = topology::choosePatches(local, local_normals, patch_options);
+    topology::PatchResult chosen = topology::choosePatches(local, cloud.normals, patch_options);
     if (!chosen.complete && !options.force)
       throw std::invalid_argument("olsa: surface patches: " + chosen.message + " (-force optimizes anyway)");
     selections = std::move(chosen.patches);
     prepared.patches = true;
-  } else if (options.cut_mode == CutMode::None) {
+  } else if (options.split == Split::None) {
     topology::SubDomainSelection all;
     all.indices.resize(local.size());
     std::iota(all.indices.begin(), all.indices.end(), std::size_t{0});
@@ -283,48 +340,64 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
     selections = topology::applyCuts(local, cuts);
     mergeStragglers(local, selections, std::max<std::size_t>(options.auto_cuts.min_points, local.size() / 200));
   }
-  const Eigen::Vector3d centre = io::centroid(local);
-  // An open sheet (the whole cloud is one height field over its least-squares plane, as a single
-  // scan is) has one "up": every sub-domain faces it, and the stitching keeps that orientation.
-  // A closed model has none: the remainder faces away from the centre, the seams orient the rest.
-  // Only given cuts need the check: automatic cutting makes no cut in a cloud that passes it.
-  Eigen::Vector3d sheet_up = Eigen::Vector3d::Zero();
-  if (options.cut_mode == CutMode::Given && selections.size() > 1) {
-    std::vector<std::size_t> everything(local.size());
-    std::iota(everything.begin(), everything.end(), std::size_t{0});
-    topology::AutoCutOptions single_scan = options.auto_cuts;
-    single_scan.max_folded_share = single_scan.scan_folded_share;
-    if (topology::isHeightFieldAlong(local, everything, Eigen::Vector3d::Zero(), single_scan))
-      sheet_up = io::fitLeastSquaresPlane(local).n;  // the frame a single-field run would use
-  }
-  out.open_sheet = sheet_up.squaredNorm() > 0.0;
+  return selections;
+}
 
-  // 2. Project every sub-domain; refuse folds unless forced.
+/// An open sheet (the whole cloud is one height field over its least-squares plane, as a single
+/// scan is) has one "up": every sub-domain faces it, and the stitching keeps that orientation. A
+/// closed model has none (zero). Only given cuts need the check: automatic cutting makes no cut in
+/// a cloud that passes it.
+Eigen::Vector3d sheetUp(const std::vector<Eigen::Vector3d>& local, std::size_t sub_domains, const ReconstructOptions& options) {
+  if (options.split != Split::Given || sub_domains < 2) return Eigen::Vector3d::Zero();
+  std::vector<std::size_t> everything(local.size());
+  std::iota(everything.begin(), everything.end(), std::size_t{0});
+  topology::AutoCutOptions single_scan = options.auto_cuts;
+  single_scan.max_folded_share = single_scan.scan_folded_share;
+  if (!topology::isHeightFieldAlong(local, everything, Eigen::Vector3d::Zero(), single_scan)) return Eigen::Vector3d::Zero();
+  return io::fitLeastSquaresPlane(local).n;  // the frame a single-field run would use
+}
+
+/// The projection plane of a sub-domain in pivot-relative coordinates: Split::None the given
+/// choice; a cut's piece along the cut's normal; the remainder along its least-squares normal,
+/// pointing away from the cloud's centre; on an open sheet every piece faces its up.
+PlaneChoice subDomainPlane(const topology::SubDomainSelection& selection, const std::vector<Eigen::Vector3d>& subset,
+                           const Eigen::Vector3d& centre, const Eigen::Vector3d& sheet_up, const Eigen::Vector3d& pivot,
+                           const ReconstructOptions& options) {
+  if (options.split == Split::None) {
+    PlaneChoice plane = options.plane;
+    if (plane.kind == PlaneChoice::Kind::Plane && plane.plane.allFinite()) plane.plane[3] += plane.plane.head<3>().dot(pivot);
+    return plane;
+  }
+  Eigen::Vector3d n;
+  if (selection.has_plane) {
+    n = selection.normal;
+  } else {
+    const io::ProjectionFrame f = io::fitLeastSquaresPlane(subset);
+    n = f.n.dot(f.origin - centre) >= 0.0 ? f.n : Eigen::Vector3d(-f.n);
+  }
+  if (n.dot(sheet_up) < 0.0) n = -n;
+  return PlaneChoice::fromNormal(n);
+}
+
+/// Step 2: projects every sub-domain; refuses folds unless forced.
+void projectSubDomains(const LocalCloud& cloud, const std::vector<topology::SubDomainSelection>& selections,
+                       const ReconstructOptions& options, Prepared& prepared) {
+  const Eigen::Vector3d centre = io::centroid(cloud.points);
+  const Eigen::Vector3d sheet_up = sheetUp(cloud.points, selections.size(), options);
+  prepared.out.open_sheet = sheet_up.squaredNorm() > 0.0;
   for (std::size_t s = 0; s < selections.size(); ++s) {
     const auto& sel = selections[s];
     std::vector<Eigen::Vector3d> subset;
     subset.reserve(sel.indices.size());
-    for (const std::size_t i : sel.indices) subset.push_back(local[i]);
+    for (const std::size_t i : sel.indices) subset.push_back(cloud.points[i]);
     if (subset.size() < 3) {
       if (options.force) continue;
       throw std::invalid_argument("olsa: sub-domain " + std::to_string(s) + " has only " + std::to_string(subset.size()) +
                                   " points");
     }
-    PlaneChoice plane = options.plane;
-    if (options.cut_mode != CutMode::None) {
-      Eigen::Vector3d n;
-      if (sel.has_plane) {
-        n = sel.normal;
-      } else {
-        // The remainder: its least-squares normal, pointing away from the cloud's centre.
-        const io::ProjectionFrame f = io::fitLeastSquaresPlane(subset);
-        n = f.n.dot(f.origin - centre) >= 0.0 ? f.n : Eigen::Vector3d(-f.n);
-      }
-      if (n.dot(sheet_up) < 0.0) n = -n;  // an open sheet: every piece faces its up
-      plane = PlaneChoice::fromNormal(n);
-    }
-    HeightFieldProblem problem = projectHeightField(subset, plane);
-    problem.pivot += pivot;
+    HeightFieldProblem problem =
+        projectHeightField(subset, subDomainPlane(sel, subset, centre, sheet_up, cloud.pivot, options));
+    problem.pivot += cloud.pivot;
     ShellSummary summary;
     summary.points = subset.size();
     summary.cut = sel.cut;
@@ -335,56 +408,79 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ScanOptions& 
       try {
         requireHeightField(problem, check, topology::kMaxFoldedShare);
       } catch (const std::invalid_argument& e) {
+        if (selections.size() == 1) throw;
         throw std::invalid_argument(std::string(e.what()) + " [sub-domain " + std::to_string(s) + " of " +
                                     std::to_string(selections.size()) + "]");
       }
     }
-    domains.push_back(problem.domain);
-    problems.push_back(std::move(problem));
-    out.shells.push_back(summary);
+    prepared.domains.push_back(problem.domain);
+    prepared.problems.push_back(std::move(problem));
+    prepared.shells.push_back(summary);
   }
-  // What every assemble() (one per level of a hierarchy) needs of the points, made once.
-  prepared.trim = options.trim == ScanOptions::Trim::Always || (options.trim == ScanOptions::Trim::Default && prepared.patches);
-  prepared.front_fill = options.front_fill == ScanOptions::FrontFill::Always ||
-                        (options.front_fill == ScanOptions::FrontFill::Default && prepared.patches);
+}
+
+/// Steps 1 and 2, and what every assemble() (one per level of a hierarchy) needs of the points.
+Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ReconstructOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Prepared prepared;
+  prepared.out.split = options.split;
+  const LocalCloud cloud = localCloud(points, options);
+  prepared.out.skipped_points = cloud.skipped;
+  projectSubDomains(cloud, selectSubDomains(cloud, options, prepared), options, prepared);
+  prepared.trim = options.trim == Trim::Always || (options.trim == Trim::Default && prepared.patches);
+  prepared.front_fill = options.front_fill == FrontFill::Always || (options.front_fill == FrontFill::Default && prepared.patches);
   if (prepared.trim)
-    for (const auto& d : domains) prepared.spacings.push_back(topology::medianSpacing(d.sites));
-  if (prepared.front_fill && domains.size() > 1 && !options.stitch.front.on_surface)
-    prepared.cloud = std::make_shared<const CloudIndex>(local, pivot);
-  out.seconds_cutting = secondsSince(start);
+    for (const auto& d : prepared.domains) prepared.spacings.push_back(topology::medianSpacing(d.sites));
+  if (prepared.front_fill && prepared.domains.size() > 1 && !options.stitch.front.on_surface)
+    prepared.cloud = std::make_shared<const CloudIndex>(cloud.points, cloud.pivot);
+  prepared.out.seconds_cutting = secondsSince(start);
   return prepared;
 }
 
-/// Steps 4 and 5 for one set of shell results (one per sub-domain of `prepared`): trimmed,
-/// mapped to 3D, stitched.
-ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> results, const ScanOptions& options) {
-  ScanResult out = prepared.out;
-  const auto& problems = prepared.problems;
-  const auto& domains = prepared.domains;
-  auto start = std::chrono::steady_clock::now();
-  // 4. Trim the webbing of every shell.
-  if (prepared.trim)
-    for (std::size_t s = 0; s < results.size(); ++s) {
-      auto& r = results[s];
-      const double spacing = prepared.spacings[s];
-      const std::vector<char> keep = topology::keepSupportedTriangles(r.sites, r.triangles, domains[s].sites, spacing,
-                                                                      options.trim_options);
-      std::size_t kept = 0;
-      for (std::size_t t = 0; t < r.triangles.size(); ++t)
-        if (keep[t]) r.triangles[kept++] = r.triangles[t];
-      out.shells[s].trimmed_triangles = r.triangles.size() - kept;
-      r.triangles.resize(kept);
+/// Step 4: removes the hull triangles of every shell that its data does not cover (and their
+/// per-triangle errors); counts them in `shells`.
+void trimShells(const Prepared& prepared, std::vector<annealing::Result>& results, const ReconstructOptions& options,
+                std::vector<ShellSummary>& shells) {
+  for (std::size_t s = 0; s < results.size(); ++s) {
+    auto& r = results[s];
+    const std::vector<char> keep = topology::keepSupportedTriangles(r.sites, r.triangles, prepared.domains[s].sites,
+                                                                    prepared.spacings[s], options.trim_options);
+    std::size_t kept = 0;
+    const bool errors = r.triangle_errors.size() == r.triangles.size() && r.triangle_points.size() == r.triangles.size();
+    for (std::size_t t = 0; t < r.triangles.size(); ++t) {
+      if (!keep[t]) continue;
+      r.triangles[kept] = r.triangles[t];
+      if (errors) {
+        r.triangle_errors[kept] = r.triangle_errors[t];
+        r.triangle_points[kept] = r.triangle_points[t];
+      }
+      ++kept;
     }
+    shells[s].trimmed_triangles = r.triangles.size() - kept;
+    r.triangles.resize(kept);
+    if (errors) {
+      r.triangle_errors.resize(kept);
+      r.triangle_points.resize(kept);
+    }
+  }
+}
 
-  // 5. Shells in world coordinates, then stitched.
+/// Step 5: the shells in world coordinates, stitched into one model.
+Model stitchModel(const Prepared& prepared, const std::vector<annealing::Result>& results, const ReconstructOptions& options,
+                  std::vector<ShellSummary> summaries) {
+  Model out;
+  out.shells = std::move(summaries);
   std::vector<std::vector<topology::Triangle>> shells;
   std::vector<std::int32_t> owner;
   for (std::size_t s = 0; s < results.size(); ++s) {
-    HeightFieldResult shell = toHeightFieldResult(problems[s], std::move(results[s]));
+    const HeightFieldResult shell = toHeightFieldResult(prepared.problems[s], results[s]);
     const auto base = static_cast<std::int32_t>(out.vertices.size());
-    out.shells[s].vertices = static_cast<std::int32_t>(shell.vertices.size());
-    out.shells[s].triangles = shell.triangles.size();
-    out.shells[s].stats = shell.result.stats;
+    ShellSummary& summary = out.shells[s];
+    summary.vertices = static_cast<std::int32_t>(shell.vertices.size());
+    summary.triangles = shell.triangles.size();
+    summary.stats = shell.result.stats;
+    summary.frame = shell.frame;
+    summary.plane = shell.plane;
     out.vertices.insert(out.vertices.end(), shell.vertices.begin(), shell.vertices.end());
     owner.insert(owner.end(), shell.vertices.size(), static_cast<std::int32_t>(s));
     std::vector<topology::Triangle> tris;
@@ -397,54 +493,53 @@ ScanResult assemble(const Prepared& prepared, std::vector<annealing::Result> res
     out.stitch.shell_triangles = out.triangles.size();
     out.stitch.components = 1;
     out.stitch.boundary_edges = topology::countEdges(out.triangles).boundary;
-  } else {
-    const BoundaryIndex index(out.vertices, owner, shells);
-    topology::StitchOptions stitch = options.stitch;
-    // Patches face their points' oriented normals: the orientation is known, not voted.
-    stitch.keep_orientation = stitch.keep_orientation || out.open_sheet || prepared.patches;
-    stitch.front_fill = prepared.front_fill;
-    if (const CloudIndex* cloud = prepared.cloud.get())
-      stitch.front.on_surface = [cloud](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-        return cloud->onSurface(a, b, c);
-      };
-    out.stitch = topology::stitchShells(
-        out.vertices, shells, [&index](std::int32_t v, std::int32_t s) { return index.nearest(v, s); }, stitch);
-    out.triangles = std::move(out.stitch.triangles);
-    out.stitch.triangles.clear();
+    return out;
   }
-  out.seconds_stitching = secondsSince(start);
+  const BoundaryIndex index(out.vertices, owner, shells);
+  topology::StitchOptions stitch = options.stitch;
+  // Patches face their points' oriented normals: the orientation is known, not voted.
+  stitch.keep_orientation = stitch.keep_orientation || prepared.out.open_sheet || prepared.patches;
+  stitch.front_fill = prepared.front_fill;
+  if (const CloudIndex* cloud = prepared.cloud.get())
+    stitch.front.on_surface = [cloud](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+      return cloud->onSurface(a, b, c);
+    };
+  out.stitch = topology::stitchShells(
+      out.vertices, shells, [&index](std::int32_t v, std::int32_t s) { return index.nearest(v, s); }, stitch);
+  out.triangles = std::move(out.stitch.triangles);
+  out.stitch.triangles.clear();
   return out;
 }
 
+/// Steps 4 and 5 for one set of shell results (one per sub-domain of `prepared`).
+Model assemble(const Prepared& prepared, std::vector<annealing::Result>& results, const ReconstructOptions& options) {
+  std::vector<ShellSummary> shells = prepared.shells;
+  if (prepared.trim) trimShells(prepared, results, options, shells);
+  return stitchModel(prepared, results, options, std::move(shells));
+}
+
 /// The annealing options of the sub-domains: a part of a model gets its own floor of steps.
-annealing::Options subDomainAnnealing(const Prepared& prepared, const ScanOptions& options) {
+annealing::Options subDomainAnnealing(const Prepared& prepared, const ReconstructOptions& options) {
   annealing::Options a = options.annealing;
   if (prepared.domains.size() > 1) a.min_iterations = options.sub_domain_min_iterations;
   return a;
 }
 
-ScanResult reconstructOne(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
-  Prepared prepared = prepare(points, options);
-  // 3. Budgets (each at most its sub-domain's distinct sites); optimize in parallel.
-  const auto optimize = std::chrono::steady_clock::now();
-  const std::vector<std::int32_t> budgets =
-      annealing::splitBudget(prepared.domains, options.annealing.vertices, options.budget_rule);
-  std::vector<annealing::Result> results =
-      annealing::approximateAll(prepared.domains, subDomainAnnealing(prepared, options), budgets, options.threads);
-  prepared.out.seconds_optimizing = secondsSince(optimize);
-  return assemble(prepared, std::move(results), options);
+/// Each sub-domain's share of `total` vertices (annealing::splitBudget); one field gets them all,
+/// so that the optimizer itself says why a budget does not fit.
+std::vector<std::int32_t> budgets(const Prepared& prepared, std::int32_t total, const ReconstructOptions& options) {
+  if (options.split == Split::None) return {total};
+  return annealing::splitBudget(prepared.domains, total, options.budget_rule);
 }
 
-std::vector<ScanResult> levelsOne(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
-                                  const std::vector<std::int32_t>& levels) {
-  Prepared prepared = prepare(points, options);
-  const auto optimize = std::chrono::steady_clock::now();
+/// Budgets per level, nested: no sub-domain gets fewer vertices than at the level before; the
+/// excess this causes comes off the sub-domains that grew most.
+std::vector<std::vector<std::int32_t>> nestedBudgets(const Prepared& prepared, const ReconstructOptions& options) {
+  const std::vector<std::int32_t>& levels = options.levels;
   const std::size_t n = prepared.domains.size();
-  // Budgets per level, nested: no sub-domain gets fewer vertices than at the level before; the
-  // excess this causes comes off the sub-domains that grew most.
   std::vector<std::vector<std::int32_t>> budget(levels.size());
   for (std::size_t k = 0; k < levels.size(); ++k) {
-    budget[k] = annealing::splitBudget(prepared.domains, levels[k], options.budget_rule);
+    budget[k] = budgets(prepared, levels[k], options);
     if (k == 0) continue;
     std::int64_t excess = -static_cast<std::int64_t>(levels[k]);
     for (std::size_t i = 0; i < n; ++i) {
@@ -461,34 +556,64 @@ std::vector<ScanResult> levelsOne(const std::vector<Eigen::Vector3d>& points, co
       --excess;
     }
   }
-  // Each sub-domain's own hierarchy over its distinct budgets (seed + i), in parallel.
+  return budget;
+}
+
+/// Step 3 for a hierarchy: each sub-domain's own hierarchy over its distinct budgets (seed + i),
+/// in parallel; the results of every level, [level][sub-domain].
+std::vector<std::vector<annealing::Result>> optimizeLevels(const Prepared& prepared, const ReconstructOptions& options) {
+  const std::size_t n = prepared.domains.size();
+  const std::vector<std::vector<std::int32_t>> budget = nestedBudgets(prepared, options);
   std::vector<std::vector<std::int32_t>> own(n);
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = 0; k < levels.size(); ++k)
+    for (std::size_t k = 0; k < budget.size(); ++k)
       if (own[i].empty() || budget[k][i] > own[i].back()) own[i].push_back(budget[k][i]);
   const std::vector<std::vector<annealing::Result>> hierarchies =
       annealing::approximateAllLevels(prepared.domains, subDomainAnnealing(prepared, options), own, options.threads);
-  prepared.out.seconds_optimizing = secondsSince(optimize);
-  std::vector<ScanResult> out;
-  for (std::size_t k = 0; k < levels.size(); ++k) {
-    std::vector<annealing::Result> results(n);
+  std::vector<std::vector<annealing::Result>> out(budget.size(), std::vector<annealing::Result>(n));
+  for (std::size_t k = 0; k < budget.size(); ++k)
     for (std::size_t i = 0; i < n; ++i) {
       const auto at = std::find(own[i].begin(), own[i].end(), budget[k][i]) - own[i].begin();
-      results[i] = hierarchies[i][static_cast<std::size_t>(at)];
+      out[k][i] = hierarchies[i][static_cast<std::size_t>(at)];
     }
-    out.push_back(assemble(prepared, std::move(results), options));
-  }
   return out;
 }
 
-ScanResult toErrorOne(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options, double max_error,
-                      annealing::ErrorNorm norm) {
+/// Step 3: every sub-domain optimized, in parallel; [level][sub-domain].
+std::vector<std::vector<annealing::Result>> optimize(const Prepared& prepared, const ReconstructOptions& options) {
+  const annealing::Options annealing = subDomainAnnealing(prepared, options);
+  if (options.max_error)
+    return {annealing::approximateAllToError(prepared.domains, annealing, *options.max_error, options.max_error_norm,
+                                             options.threads)};
+  if (!options.levels.empty()) return optimizeLevels(prepared, options);
+  return {annealing::approximateAll(prepared.domains, annealing, budgets(prepared, options.annealing.vertices, options),
+                                    options.threads)};
+}
+
+/// The steps each sub-domain was asked for (see Reconstruction::requested_iterations).
+void setRequestedIterations(const ReconstructOptions& options, Reconstruction& out) {
+  out.iterations_automatic = options.annealing.iterations < 0;
+  if (!out.iterations_automatic)
+    out.requested_iterations = options.annealing.iterations;
+  else if (out.finest().shells.size() == 1)
+    out.requested_iterations = out.finest().shells[0].stats.requested_iterations;
+  else
+    out.requested_iterations = -1;
+}
+
+/// The pipeline for one split (not Auto).
+Reconstruction reconstructSplit(const std::vector<Eigen::Vector3d>& points, const ReconstructOptions& options) {
   Prepared prepared = prepare(points, options);
-  const auto optimize = std::chrono::steady_clock::now();
-  std::vector<annealing::Result> results =
-      annealing::approximateAllToError(prepared.domains, subDomainAnnealing(prepared, options), max_error, norm, options.threads);
-  prepared.out.seconds_optimizing = secondsSince(optimize);
-  return assemble(prepared, std::move(results), options);
+  const auto optimizing = std::chrono::steady_clock::now();
+  std::vector<std::vector<annealing::Result>> results = optimize(prepared, options);
+  Reconstruction out = std::move(prepared.out);
+  out.seconds_optimizing = secondsSince(optimizing);
+  const auto stitching = std::chrono::steady_clock::now();
+  for (auto& level : results) out.levels.push_back(assemble(prepared, level, options));
+  out.seconds_stitching = secondsSince(stitching);
+  if (prepared.domains.size() == 1) out.field = FieldView{prepared.domains[0], results.back()[0]};
+  setRequestedIterations(options, out);
+  return out;
 }
 
 /// Whether chooseCuts would leave the cloud uncut (one height field at a single scan's fold
@@ -504,51 +629,49 @@ bool isOneHeightField(const std::vector<Eigen::Vector3d>& points, const topology
   return topology::isHeightFieldAlong(local, all, Eigen::Vector3d::Zero(), scan);
 }
 
-/// CutMode::Best (see CutMode): one field if the cloud is one; else the surface patches, kept at
-/// once if every level is one closed component (nothing can be cleaner, and a tie keeps them);
-/// else the half-space cuts too, and the cleaner of the two.
-std::vector<ScanResult> bestSplit(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
-                                  const std::function<std::vector<ScanResult>(const ScanOptions&)>& run) {
+/// Split::Auto (see Split): one field if the cloud is one; else the surface patches, kept at once
+/// if every level is one closed component (nothing can be cleaner, and a tie keeps them); else
+/// the half-space cuts too, and the cleaner of the two.
+Reconstruction bestSplit(const std::vector<Eigen::Vector3d>& points, const ReconstructOptions& options) {
   std::vector<SplitTrial> trials;
-  std::vector<std::vector<ScanResult>> results;
-  auto attempt = [&](CutMode mode) {
-    ScanOptions one = options;
-    one.cut_mode = mode;
+  std::vector<Reconstruction> results;
+  auto attempt = [&](Split split) {
+    ReconstructOptions one = options;
+    one.split = split;
     SplitTrial trial;
-    trial.mode = mode;
-    std::vector<ScanResult> levels;
+    trial.split = split;
+    Reconstruction r;
     try {
-      levels = run(one);
+      r = reconstructSplit(points, one);
     } catch (const std::invalid_argument& e) {
       trial.failed = true;
       trial.message = e.what();
     }
-    for (const ScanResult& r : levels) {
-      trial.components += r.stitch.components;
-      trial.boundary_edges += r.stitch.boundary_edges;
+    for (const Model& m : r.levels) {
+      trial.components += m.stitch.components;
+      trial.boundary_edges += m.stitch.boundary_edges;
     }
     trials.push_back(trial);
-    results.push_back(std::move(levels));
+    results.push_back(std::move(r));
   };
   if (isOneHeightField(points, options.auto_cuts)) {
-    attempt(CutMode::Automatic);
+    attempt(Split::HalfSpaces);
   } else {
-    attempt(CutMode::Patches);
-    const bool clean = !trials[0].failed && trials[0].components == results[0].size() && trials[0].boundary_edges == 0;
-    if (!clean) attempt(CutMode::Automatic);
+    attempt(Split::Patches);
+    const bool clean = !trials[0].failed && trials[0].components == results[0].levels.size() && trials[0].boundary_edges == 0;
+    if (!clean) attempt(Split::HalfSpaces);
   }
   const std::size_t keep = keptSplit(trials);
   if (keep >= trials.size()) {
     // Every split refused the cloud: each distinct reason, the split it came from named.
     const bool same = trials.size() == 1 || trials[0].message == trials[1].message;
     std::string message = trials[0].message;
-    if (!same)
-      message = trials[0].message + " (surface patches); " + trials[1].message + " (half-space cuts)";
+    if (!same) message = trials[0].message + " (surface patches); " + trials[1].message + " (half-space cuts)";
     throw std::invalid_argument(message);
   }
   trials[keep].kept = true;
-  std::vector<ScanResult> out = std::move(results[keep]);
-  for (ScanResult& r : out) r.trials = trials;
+  Reconstruction out = std::move(results[keep]);
+  out.trials = std::move(trials);
   return out;
 }
 
@@ -564,32 +687,19 @@ std::size_t keptSplit(const std::vector<SplitTrial>& trials) {
     }
     const auto a = std::make_pair(trials[i].components, trials[i].boundary_edges);
     const auto b = std::make_pair(trials[keep].components, trials[keep].boundary_edges);
-    if (a < b || (a == b && trials[i].mode == CutMode::Patches)) keep = i;
+    if (a < b || (a == b && trials[i].split == Split::Patches)) keep = i;
   }
   return keep;
 }
 
-ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options) {
-  if (options.cut_mode != CutMode::Best) return reconstructOne(points, options);
-  return bestSplit(points, options, [&](const ScanOptions& one) { return std::vector<ScanResult>{reconstructOne(points, one)}; }).front();
-}
-
-std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
-                                              const std::vector<std::int32_t>& levels) {
-  for (std::size_t k = 0; k < levels.size(); ++k)
-    if (levels[k] < 3 || (k > 0 && levels[k] <= levels[k - 1]))
+Reconstruction reconstruct(const std::vector<Eigen::Vector3d>& points, const ReconstructOptions& options) {
+  for (std::size_t k = 0; k < options.levels.size(); ++k)
+    if (options.levels[k] < 3 || (k > 0 && options.levels[k] <= options.levels[k - 1]))
       throw std::invalid_argument("olsa: levels must be strictly increasing vertex counts >= 3");
-  if (levels.empty()) return {};
-  if (options.cut_mode != CutMode::Best) return levelsOne(points, options, levels);
-  return bestSplit(points, options, [&](const ScanOptions& one) { return levelsOne(points, one, levels); });
-}
-
-ScanResult reconstructScanToError(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
-                                  double max_error, annealing::ErrorNorm norm) {
-  if (options.cut_mode != CutMode::Best) return toErrorOne(points, options, max_error, norm);
-  return bestSplit(points, options, [&](const ScanOptions& one) {
-           return std::vector<ScanResult>{toErrorOne(points, one, max_error, norm)};
-         }).front();
+  if (options.max_error && !options.levels.empty())
+    throw std::invalid_argument("olsa: an error bound chooses the vertex count itself: give no levels with it");
+  if (options.split != Split::Auto) return reconstructSplit(points, options);
+  return bestSplit(points, options);
 }
 
 }  // namespace olsa::surface

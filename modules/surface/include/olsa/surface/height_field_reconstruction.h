@@ -1,7 +1,7 @@
 #pragma once
-// The PCL-free part of the reconstruction pipeline: 3D points (double precision) + a choice of
-// projection plane + annealing options -> the optimized triangulated height field, its vertices
-// mapped back to 3D in double precision.
+// One height field of the reconstruction pipeline (surface::reconstruct, scan_pipeline.h): 3D
+// points (double precision) + a choice of projection plane -> the projected problem the optimizer
+// sees; the optimizer's result -> its vertices mapped back to 3D in double precision.
 //
 // Precision: before anything else every point is re-centred on a pivot (the first finite point),
 // in double precision; the plane fit, the projection and the optimization all work on the
@@ -89,19 +89,6 @@ struct HeightFieldResult {
   const annealing::Statistics& statistics() const { return result.stats; }
 };
 
-/// Runs the optimizer on a projected problem and maps its vertices back to 3D. Throws (see above).
-HeightFieldResult solveHeightField(const HeightFieldProblem& problem, const annealing::Options& options);
-
-/// The nested hierarchy (annealing::approximateLevels): one result per budget in `levels`
-/// (strictly increasing), each level's vertices a superset of the previous level's.
-std::vector<HeightFieldResult> solveHeightFieldLevels(const HeightFieldProblem& problem, const annealing::Options& options,
-                                                      const std::vector<std::int32_t>& levels);
-
-/// Error-bounded mode (annealing::approximateToError): the smallest budget whose vertical error
-/// (RMS or max |residual|) is at most `max_error`; options.vertices is ignored.
-HeightFieldResult solveHeightFieldToError(const HeightFieldProblem& problem, const annealing::Options& options,
-                                          double max_error, annealing::ErrorNorm norm);
-
 /// Maps an optimizer result on `problem` back to 3D.
 HeightFieldResult toHeightFieldResult(const HeightFieldProblem& problem, annealing::Result result);
 
@@ -111,10 +98,6 @@ HeightFieldResult toHeightFieldResult(const HeightFieldProblem& problem, anneali
 void requireHeightField(const HeightFieldProblem& problem, double max_folded_share);
 /// The same with the check already made (topology::checkHeightField of problem.domain).
 void requireHeightField(const HeightFieldProblem& problem, const topology::HeightFieldCheck& check, double max_folded_share);
-
-/// projectHeightField, requireHeightField (unless `force`), solveHeightField.
-HeightFieldResult reconstructHeightField(const std::vector<Eigen::Vector3d>& points, const PlaneChoice& plane,
-                                         const annealing::Options& options, bool force = false);
 
 /// True when float32 would visibly quantize `vertices`: the largest coordinate magnitude exceeds
 /// 100 times the extent (e.g. UTM coordinates). Writers should then use float64.

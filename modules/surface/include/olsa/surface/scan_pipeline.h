@@ -1,11 +1,14 @@
 #pragma once
-// The whole pipeline of the paper on a general cloud: cut (section 2), optimize every sub-domain
-// in parallel (section 3), stitch the shells (section 4). PCL-free interface (Eigen points in
-// double precision); olsa::ScanReconstruction is the PCL face.
+// The one reconstruction pipeline: surface::reconstruct(points, options). The paper's steps on a
+// general cloud: split (section 2), optimize every sub-domain in parallel (section 3), stitch the
+// shells (section 4); a single height field is the case without a split. Each run gives one
+// vertex count, a hierarchy (ReconstructOptions::levels) or the smallest model within an error
+// bound (ReconstructOptions::max_error). PCL-free interface (Eigen points in double precision);
+// olsa::LinearSplineApproximation and olsa::ScanReconstruction are the PCL faces.
 //
-//   cuts: none (one sub-domain, the given plane choice), given half-spaces, automatic
+//   split: none (one sub-domain, the given plane choice), given half-spaces, automatic
 //         half-spaces (topology::chooseCuts), surface patches (topology::choosePatches), or the
-//         cleaner stitched model of the last two (CutMode::Best);
+//         cleaner stitched model of the last two (Split::Auto);
 //   each sub-domain: its points, projected along its cut's normal (the remainder: its
 //         least-squares plane, normal pointing away from the cloud's centroid), checked for
 //         fold-over unless `force`;
@@ -32,14 +35,17 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace olsa::surface {
 
-/// How the cloud is split: not at all, by given half-spaces, by half-spaces chosen automatically
-/// (topology::chooseCuts), into surface patches grown from the normals (topology::choosePatches),
-/// or the better of the last two (Best):
+/// How the cloud is split (the words of olsa_reconstruct -cuts, see toString): not at all (one
+/// height field), by given half-spaces, by half-spaces chosen automatically (topology::chooseCuts),
+/// into surface patches grown from the normals (topology::choosePatches), or the better of the
+/// last two (Auto):
 ///   - a cloud that is one height field (chooseCuts makes no cut) stays one field;
 ///   - otherwise the surface patches run first; if their model is one closed component (at
 ///     every level of a hierarchy) it is kept: nothing can be cleaner, and a tie keeps them;
@@ -47,49 +53,69 @@ namespace olsa::surface {
 ///     then fewer boundary edges (summed over the levels), is kept (keptSplit). At a tie, or if
 ///     the half-space cutting gives up, the patches: they were closer to the data on every
 ///     closed object measured (docs/benchmarks.md). The caps win where a few small patches close
-///     on their own (the dragon). If both refuse the cloud, the error gives both reasons (one if
-///     they are the same).
-///   Up to twice the time on a closed object; ScanResult::trials tells how each split did.
-enum class CutMode : std::uint8_t { None, Given, Automatic, Patches, Best };
+///     on their own. If both refuse the cloud, the error gives both reasons (one if they are the
+///     same).
+///   Up to twice the time on a closed object; Reconstruction::trials tells how each split did.
+enum class Split : std::uint8_t { None, Given, HalfSpaces, Patches, Auto };
+/// "none", "given", "halfspaces", "patches", "auto".
+const char* toString(Split split);
+/// The inverse of toString; nothing for any other word.
+std::optional<Split> parseSplit(std::string_view word);
 
-/// How one split of CutMode::Best did.
+/// Removing the hull triangles of each shell that its data does not cover
+/// (topology::keepSupportedTriangles), before stitching: by default for surface patches only.
+enum class Trim : std::uint8_t { Default, Never, Always };
+/// "default", "off", "on".
+const char* toString(Trim trim);
+std::optional<Trim> parseTrim(std::string_view word);
+
+/// Growing fill triangles over the whole boundary before closing gaps loop by loop
+/// (topology::fillFront): by default for surface patches only.
+enum class FrontFill : std::uint8_t { Default, Never, Always };
+/// "default", "off", "on".
+const char* toString(FrontFill fill);
+std::optional<FrontFill> parseFrontFill(std::string_view word);
+
+/// How one split of Split::Auto did.
 struct SplitTrial {
-  CutMode mode = CutMode::Automatic;  ///< Automatic or Patches
-  bool failed = false;                ///< it refused the cloud (message says why)
+  Split split = Split::HalfSpaces;  ///< HalfSpaces or Patches
+  bool failed = false;              ///< it refused the cloud (message says why)
   std::string message;
   std::size_t components = 0, boundary_edges = 0;  ///< summed over the levels
   bool kept = false;
 };
 
-struct ScanOptions {
+struct ReconstructOptions {
   annealing::Options annealing;                 ///< annealing.vertices is the whole model's budget
-  CutMode cut_mode = CutMode::None;
-  std::vector<topology::HalfSpace> cuts;        ///< CutMode::Given, world coordinates
-  topology::AutoCutOptions auto_cuts;           ///< CutMode::Automatic
-  topology::PatchOptions patches;               ///< CutMode::Patches (threads 0: ScanOptions::threads)
-  /// CutMode::Patches (and the patch trial of Best): the scan's own normals, one per input point
+  Split split = Split::None;
+  /// Non-empty: a hierarchy, one model per vertex count (strictly increasing, each >= 3; every
+  /// level's vertices contain the previous level's); annealing.vertices is then ignored.
+  std::vector<std::int32_t> levels;
+  /// Set: the error-bounded mode, every sub-domain with the smallest budget whose own vertical
+  /// error (max_error_norm) is at most this; annealing.vertices is then ignored.
+  std::optional<double> max_error;
+  annealing::ErrorNorm max_error_norm = annealing::ErrorNorm::Rms;
+  PlaneChoice plane = PlaneChoice::leastSquares();  ///< Split::None: the projection plane
+  std::vector<topology::HalfSpace> cuts;        ///< Split::Given, world coordinates
+  topology::AutoCutOptions auto_cuts;           ///< Split::HalfSpaces
+  topology::PatchOptions patches;               ///< Split::Patches (threads 0: ReconstructOptions::threads)
+  /// Split::Patches (and the patch trial of Auto): the scan's own normals, one per input point
   /// (oriented consistently, outward on a closed object); empty: estimated and oriented by
   /// propagation.
   std::vector<Eigen::Vector3d> normals;
-  PlaneChoice plane = PlaneChoice::leastSquares();  ///< CutMode::None
   annealing::BudgetRule budget_rule = annealing::BudgetRule::Points;
   topology::StitchOptions stitch;
-  /// Remove the hull triangles of each shell that its data does not cover, from the outline
-  /// inwards (topology::keepSupportedTriangles), before stitching. Default: for surface patches
-  /// only. Caps of automatic cuts keep their hulls: their skirts hold points (they span steep
-  /// walls, not empty space), and trimming them opened seams the stitching could not close
-  /// (docs/benchmarks.md).
-  enum class Trim : std::uint8_t { Default, Never, Always } trim = Trim::Default;
+  /// Default: for surface patches only. Caps of automatic cuts keep their hulls: their skirts
+  /// hold points (they span steep walls, not empty space), and trimming them opened seams the
+  /// stitching could not close (docs/benchmarks.md).
+  Trim trim = Trim::Default;
   topology::TrimOptions trim_options;
-  /// Grow fill triangles over the whole boundary before closing gaps loop by loop
-  /// (topology::fillFront, each triangle checked against a kd-tree of the cloud: it must lie on
-  /// the scanned surface). Default: for surface patches only (measured, docs/benchmarks.md: the
-  /// dragon's patches have 3 boundary edges with it and trimming, 222 in a run with neither; on
-  /// caps it left the chef with 9).
-  enum class FrontFill : std::uint8_t { Default, Never, Always } front_fill = FrontFill::Default;
+  /// Default: for surface patches only (each fill triangle checked against a kd-tree of the
+  /// cloud: it must lie on the scanned surface; docs/benchmarks.md, "front fill").
+  FrontFill front_fill = FrontFill::Default;
   /// With more than one sub-domain, each one's automatic step count is at least this (instead of
   /// annealing.min_iterations): 5,000 steps per vertex of its share, so the whole model takes
-  /// about what one field of its size would, not 2M per part (34 surface patches of the dragon).
+  /// about what one field of its size would, not 2M per part.
   std::int64_t sub_domain_min_iterations = 200000;
   bool force = false;       ///< optimize sub-domains that fail the height-field check
   unsigned threads = 0;     ///< 0: hardware concurrency
@@ -103,56 +129,73 @@ struct ShellSummary {
   std::size_t trimmed_triangles = 0;  ///< hull triangles removed (off the data)
   int cut = -1;                        ///< the cut that selected it, -1 for the remainder
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< projection normal (world)
+  io::ProjectionFrame frame;           ///< projection frame (world coordinates)
+  Eigen::Vector4d plane = Eigen::Vector4d::Zero();  ///< that frame's plane a, b, c, d (unit normal)
   double folded_share = 0.0;           ///< height-field check of its projection
   annealing::Statistics stats;
 };
 
-struct ScanResult {
+/// One stitched model: a level of the hierarchy, or the only one.
+struct Model {
   std::vector<Eigen::Vector3d> vertices;       ///< world coordinates, double precision
   std::vector<topology::Triangle> triangles;   ///< oriented consistently
-  std::vector<topology::HalfSpace> cuts;       ///< the cuts used (world coordinates)
   std::vector<ShellSummary> shells;
   topology::StitchResult stitch;               ///< statistics (its triangle list is moved into `triangles`)
+  /// Sums over the shells (vertical error, each in its own frame).
+  double initialError() const;
+  double finalError() const;
+  std::int64_t iterations() const;
+  std::int64_t accepted() const;
+  std::size_t points() const;
+  double finalMax() const;       ///< the largest |residual| over the shells
+  double annealSeconds() const;  ///< the annealing loops alone, summed
+};
+
+/// A single sub-domain as the optimizer saw it (for pictures): its projected points and the
+/// optimizer's result of the finest level (sites, heights, triangles, per-triangle errors).
+struct FieldView {
+  annealing::SubDomain points;
+  annealing::Result result;
+};
+
+struct Reconstruction {
+  std::vector<Model> levels;                   ///< coarse first; one without ReconstructOptions::levels
+  const Model& finest() const { return levels.back(); }
+  std::vector<topology::HalfSpace> cuts;       ///< the cuts used (world coordinates)
   std::size_t skipped_points = 0;              ///< non-finite input points
   /// The whole cloud is one height field over its least-squares plane (an open sheet, e.g. a
   /// terrain cut by a given plane): every sub-domain faces that plane's normal and the stitching
   /// keeps the orientation (StitchOptions::keep_orientation).
   bool open_sheet = false;
-  /// The split actually used (CutMode::Best: Automatic or Patches) and, for Best, both trials.
-  CutMode cut_mode = CutMode::None;
+  /// The split actually used (Split::Auto: None, HalfSpaces or Patches) and, for Auto, each trial.
+  Split split = Split::None;
   std::vector<SplitTrial> trials;
+  /// Annealing steps each sub-domain was asked for: ReconstructOptions::annealing.iterations if
+  /// set, else the automatic count (annealing::defaultIterations) of the finest level's single
+  /// sub-domain; -1 when several sub-domains each had their own automatic count (see their
+  /// ShellSummary::stats.requested_iterations).
+  std::int64_t requested_iterations = -1;
+  bool iterations_automatic = true;
+  /// With a single sub-domain: what the optimizer saw and gave (empty otherwise).
+  std::optional<FieldView> field;
   double seconds_cutting = 0.0, seconds_optimizing = 0.0, seconds_stitching = 0.0;
-  /// Sum over the shells (vertical error, each in its own frame).
-  double initialError() const;
-  double finalError() const;
-  std::int64_t iterations() const;
-  std::int64_t accepted() const;
 };
 
-/// The trial CutMode::Best keeps: of those that did not fail, the fewest components, then the
+/// The trial Split::Auto keeps: of those that did not fail, the fewest components, then the
 /// fewest boundary edges, Patches at a tie; trials.size() if all failed.
 std::size_t keptSplit(const std::vector<SplitTrial>& trials);
 
 /// Runs the pipeline. Throws std::invalid_argument ("olsa: ...") on bad input, a sub-domain that
-/// is not a height field (unless force), automatic cutting that gives up, or a budget below the
-/// sub-domains' hull corners.
-ScanResult reconstructScan(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options);
-
-/// The nested hierarchy of a whole model (paper, Figure 6, for every sub-domain): one stitched
-/// result per vertex count in `levels` (strictly increasing). The cuts are chosen once; each level's
-/// budget is split over the sub-domains so that no sub-domain gets fewer vertices than at the
-/// level before, and each sub-domain runs its own hierarchy (annealing::approximateLevels, seed +
-/// its index), so every level's vertices contain the previous level's. The shells of each level
-/// are stitched on their own (the fill triangles use shell vertices only). Throws as
-/// reconstructScan, and for levels that are not strictly increasing counts >= 3.
-std::vector<ScanResult> reconstructScanLevels(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
-                                              const std::vector<std::int32_t>& levels);
-
-/// Error-bounded mode for a whole model: every sub-domain gets the smallest budget whose own
-/// vertical error (RMS or max |residual|, in its frame) is at most `max_error`
-/// (annealing::approximateAllToError), so the model's does too; options.annealing.vertices is
-/// ignored (the result says how many vertices it took). Throws as reconstructScan.
-ScanResult reconstructScanToError(const std::vector<Eigen::Vector3d>& points, const ScanOptions& options,
-                                  double max_error, annealing::ErrorNorm norm);
+/// is not a height field (unless force), automatic cutting that gives up, a budget below the
+/// sub-domains' hull corners, levels that are not strictly increasing counts >= 3, or an error
+/// bound that cannot be met.
+///
+/// Hierarchy: the split is chosen once; each level's budget is split over the sub-domains so that
+/// no sub-domain gets fewer vertices than at the level before, and each sub-domain runs its own
+/// hierarchy (annealing::approximateLevels, seed + its index), so every level's vertices contain
+/// the previous level's; each level is stitched on its own. Error bound: every sub-domain gets the
+/// smallest budget whose own vertical error is at most max_error (annealing::approximateAllToError),
+/// so the model's does too.
+Reconstruction reconstruct(const std::vector<Eigen::Vector3d>& points, const ReconstructOptions& options);
 
 }  // namespace olsa::surface

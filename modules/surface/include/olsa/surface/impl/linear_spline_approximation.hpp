@@ -25,53 +25,35 @@ template <typename PointInT>
 LinearSplineApproximation<PointInT>::LinearSplineApproximation() = default;
 
 template <typename PointInT>
-void LinearSplineApproximation<PointInT>::resetResults() {
-  stats_ = Statistics{};
-  world_vertices_.clear();
-  frame_ = io::ProjectionFrame{};
+const annealing::Statistics& LinearSplineApproximation<PointInT>::getStatistics() const {
+  static const Statistics none;
+  return this->result_.levels.empty() ? none : this->result_.finest().shells.front().stats;
 }
 
 template <typename PointInT>
-bool LinearSplineApproximation<PointInT>::compute(pcl::PointCloud<PointInT>& points,
-                                                  std::vector<pcl::Vertices>& polygons) {
-  // The selected points in double precision; the pipeline drops (and counts) non-finite ones.
-  std::size_t nonfinite = 0;
-  const std::vector<Eigen::Vector3d> xyz = selectedPoints(nonfinite);
-  skipped_points_ = nonfinite;
+const io::ProjectionFrame& LinearSplineApproximation<PointInT>::getProjectionFrame() const {
+  static const io::ProjectionFrame none;
+  return this->result_.levels.empty() ? none : this->result_.finest().shells.front().frame;
+}
 
-  surface::PlaneChoice plane;
+template <typename PointInT>
+surface::ReconstructOptions LinearSplineApproximation<PointInT>::pipelineOptions() const {
+  surface::ReconstructOptions options = this->options_;
+  options.split = surface::Split::None;
   switch (plane_source_) {
     case PlaneSource::LeastSquares:
-      plane = surface::PlaneChoice::leastSquares();
+      options.plane = surface::PlaneChoice::leastSquares();
       break;
     case PlaneSource::Given:
-      plane = surface::PlaneChoice::fromPlane(plane_);
+      options.plane = surface::PlaneChoice::fromPlane(plane_);
       break;
     case PlaneSource::SensorViewpoint: {
       const Eigen::Quaterniond orientation = input_->sensor_orientation_.template cast<double>();
-      const Eigen::Vector3d view = orientation.normalized() * Eigen::Vector3d::UnitZ();
-      plane = surface::PlaneChoice::fromViewDirection(view);
+      options.plane = surface::PlaneChoice::fromViewDirection(orientation.normalized() * Eigen::Vector3d::UnitZ());
       break;
     }
   }
-
-  surface::HeightFieldResult result;
-  try {
-    result = surface::reconstructHeightField(xyz, plane, options_, force_);
-  } catch (const std::exception& e) {
-    fail("reconstruct", e.what());
-    return false;
-  }
-
-  // Triangles counter-clockwise seen from +n: a vertex without area gets +n as its normal.
-  const Eigen::Vector3d n = result.frame.n;
-  fillMesh(result.vertices, result.triangles, [&n](std::size_t) { return n; }, points, polygons);
-
-  stats_ = result.result.stats;
-  skipped_points_ = result.skipped_points;
-  world_vertices_ = std::move(result.vertices);
-  frame_ = result.frame;
-  return true;
+  return options;
 }
 
 }  // namespace olsa

@@ -12,6 +12,8 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <exception>
 #include <utility>
 
 namespace olsa {
@@ -33,7 +35,7 @@ template <typename PointInT>
 bool ReconstructionBase<PointInT>::begin(pcl::PCLHeader& header) {
   skipped_points_ = 0;
   last_error_.clear();
-  resetResults();
+  result_ = surface::Reconstruction{};
   // pcl::SurfaceReconstruction::reconstruct dereferences input_ before checking it.
   if (!input_) {
     fail("reconstruct", "no input cloud given (setInputCloud)");
@@ -90,6 +92,43 @@ void ReconstructionBase<PointInT>::performReconstruction(pcl::PointCloud<PointIn
     points.clear();
     polygons.clear();
   }
+}
+
+template <typename PointInT>
+const std::vector<Eigen::Vector3d>& ReconstructionBase<PointInT>::getWorldVertices() const {
+  static const std::vector<Eigen::Vector3d> none;
+  return result_.levels.empty() ? none : result_.finest().vertices;
+}
+
+template <typename PointInT>
+bool ReconstructionBase<PointInT>::compute(pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons) {
+  // The selected points in double precision; the pipeline drops (and counts) non-finite ones.
+  std::size_t nonfinite = 0;
+  const std::vector<Eigen::Vector3d> xyz = selectedPoints(nonfinite);
+  skipped_points_ = nonfinite;
+  surface::Reconstruction result;
+  try {
+    result = surface::reconstruct(xyz, pipelineOptions());
+  } catch (const std::exception& e) {
+    fail("reconstruct", e.what());
+    return false;
+  }
+  // A vertex without area around it gets its shell's projection normal (the shells' vertices
+  // come one shell after the other).
+  const surface::Model& model = result.finest();
+  std::vector<std::size_t> shell_end;
+  for (const auto& shell : model.shells)
+    shell_end.push_back((shell_end.empty() ? 0 : shell_end.back()) + static_cast<std::size_t>(shell.vertices));
+  fillMesh(model.vertices, model.triangles,
+           [&](std::size_t i) {
+             const auto it = std::upper_bound(shell_end.begin(), shell_end.end(), i);
+             return it == shell_end.end() ? Eigen::Vector3d(Eigen::Vector3d::UnitZ())
+                                          : model.shells[static_cast<std::size_t>(it - shell_end.begin())].normal;
+           },
+           points, polygons);
+  skipped_points_ = result.skipped_points;
+  result_ = std::move(result);
+  return true;
 }
 
 template <typename PointInT>

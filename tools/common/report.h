@@ -1,0 +1,33 @@
+#pragma once
+// The -report of olsa_reconstruct: one JSON object with every key for every mode (one field or a
+// split, one vertex count, a hierarchy or an error bound). A key that has no single value in a
+// mode (e.g. the projection plane of a split into several sub-domains) is written as null or [].
+#include "reconstruct_settings.h"
+
+#include <olsa/surface/scan_pipeline.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace olsa::tools {
+
+/// What the report describes besides the reconstruction itself.
+struct ReportRun {
+  std::string output;               ///< the finest mesh's path
+  std::size_t loaded_points = 0;    ///< finite points the loader kept
+  std::size_t load_skipped = 0;     ///< non-finite points the loader dropped
+  double load_ms = 0.0, save_ms = 0.0;
+  bool float64 = false;             ///< the finest mesh was written with float64 coordinates
+};
+
+/// The report text (ends with a newline).
+std::string buildReport(const ReconstructSettings& settings, const surface::Reconstruction& result, const ReportRun& run);
+
+/// Every top-level key buildReport writes, in order.
+const std::vector<std::string>& reportKeys();
+
+/// The report's name of a split: "one field", "given cuts", else surface::toString.
+std::string reportSplitName(surface::Split split);
+
+}  // namespace olsa::tools
