@@ -5,7 +5,7 @@
 #include <olsa/annealing/options.h>
 #include <olsa/annealing/parallel.h>
 #include <olsa/io/cloud_io.h>
-#include <olsa/topology/half_space_cuts.h>
+#include <olsa/segmentation/half_space_cuts.h>
 
 #include <cstdio>
 #include <fstream>
@@ -280,7 +280,7 @@ bool completeSettings(ReconstructSettings& s, std::string& error) {
   buffer << in.rdbuf();
   if (!in || isDirectory(s.cuts)) return (error = s.cuts + ": cannot read the cut file", false);
   try {
-    p.cuts = topology::parseCuts(buffer.str());
+    p.cuts = segmentation::parseCuts(buffer.str());
   } catch (const std::invalid_argument& e) {
     return (error = s.cuts + ": " + e.what(), false);
   }
@@ -297,7 +297,7 @@ std::string cutsSource(const ReconstructSettings& s) {
 
 std::string planeSource(const ReconstructSettings& s) {
   if (!s.cuts.empty()) return "per sub-domain";
-  return s.viewpoint ? "viewpoint" : s.options.plane.describe();
+  return s.options.plane.describe();
 }
 
 }  // namespace olsa::tools

@@ -61,7 +61,7 @@ std::string trialsJson(const std::vector<surface::SplitTrial>& trials) {
   return out + "]";
 }
 
-std::string cutsJson(const std::vector<topology::HalfSpace>& cuts) {
+std::string cutsJson(const std::vector<segmentation::HalfSpace>& cuts) {
   std::string out = "[";
   for (std::size_t i = 0; i < cuts.size(); ++i) {
     const auto& c = cuts[i];
@@ -150,7 +150,7 @@ void addStages(JsonObject& json, const ReconstructSettings& s, const surface::Re
 
 /// The split and the stitching.
 void addSplit(JsonObject& json, const ReconstructSettings& s, const surface::Reconstruction& r) {
-  const topology::StitchResult& st = r.finest().stitch;
+  const stitching::StitchResult& st = r.finest().stitch;
   json.add("cuts_source", cutsSource(s))
       .add("split", reportSplitName(r.split))
       .raw("split_trials", trialsJson(r.trials))

@@ -1,5 +1,5 @@
 #include <olsa/surface/scan_pipeline.h>
-#include <olsa/topology/height_field_check.h>
+#include <olsa/segmentation/height_field_check.h>
 #include <olsa/triangulation/triangulation.h>
 
 #include <Eigen/Eigenvalues>
@@ -31,10 +31,10 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 class BoundaryIndex {
  public:
   BoundaryIndex(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::int32_t>& owner,
-                const std::vector<std::vector<topology::Triangle>>& shells)
+                const std::vector<std::vector<stitching::Triangle>>& shells)
       : vertices_(vertices), owner_(owner) {
     for (const auto& shell : shells)
-      for (const auto& loop : topology::boundaryLoops(shell))
+      for (const auto& loop : stitching::boundaryLoops(shell))
         for (const std::int32_t v : loop) boundary_.push_back(v);
     if (boundary_.empty()) return;
     pivot_ = vertices[boundary_[0]];
@@ -135,7 +135,7 @@ class CloudIndex {
 /// A remainder of a few points (what no automatic cap took: points between caps, noise) would be
 /// a shell of its own spanning across the model; each of them joins the sub-domain of its
 /// nearest other point instead.
-void mergeStragglers(const std::vector<Eigen::Vector3d>& points, std::vector<topology::SubDomainSelection>& selections,
+void mergeStragglers(const std::vector<Eigen::Vector3d>& points, std::vector<segmentation::SubDomainSelection>& selections,
                      std::size_t limit) {
   if (selections.size() < 2 || selections.back().cut >= 0 || selections.back().indices.size() > limit) return;
   const std::vector<std::size_t> stragglers = std::move(selections.back().indices);
@@ -248,22 +248,6 @@ struct Prepared {
   std::shared_ptr<const CloudIndex> cloud;  ///< with front_fill: the cloud, for its surface test
 };
 
-/// The finite points re-centred on the first of them, in double precision (`pivot` gets that
-/// point); `kept`, if given, the input index of each.
-std::vector<Eigen::Vector3d> recentred(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& pivot,
-                                       std::vector<std::size_t>* kept = nullptr) {
-  std::vector<Eigen::Vector3d> local;
-  local.reserve(points.size());
-  pivot = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!points[i].allFinite()) continue;
-    if (local.empty()) pivot = points[i];
-    local.push_back(points[i] - pivot);
-    if (kept) kept->push_back(i);
-  }
-  return local;
-}
-
 /// The re-centred finite points and, for the patches, their normals (zero where not finite).
 struct LocalCloud {
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
@@ -278,18 +262,19 @@ LocalCloud localCloud(const std::vector<Eigen::Vector3d>& points, const Reconstr
   if (given_normals && options.normals.size() != points.size())
     throw std::invalid_argument("olsa: " + std::to_string(options.normals.size()) + " normals for " +
                                 std::to_string(points.size()) + " points");
-  std::vector<std::size_t> kept;
-  cloud.points = recentred(points, cloud.pivot, given_normals ? &kept : nullptr);
-  cloud.skipped = points.size() - cloud.points.size();
-  cloud.normals.reserve(kept.size());
-  for (const std::size_t i : kept)
+  geometry::Recentred local = geometry::recentre(points, given_normals);
+  cloud.pivot = local.pivot;
+  cloud.points = std::move(local.points);
+  cloud.skipped = local.skipped;
+  cloud.normals.reserve(local.kept.size());
+  for (const std::size_t i : local.kept)
     cloud.normals.push_back(options.normals[i].allFinite() ? options.normals[i] : Eigen::Vector3d::Zero());
   if (cloud.points.size() < 3)
     throw std::invalid_argument("olsa: need at least 3 usable points, got " + std::to_string(cloud.points.size()) +
                                 (cloud.skipped > 0 ? " (" + std::to_string(cloud.skipped) + " non-finite skipped)" : std::string()));
   // A line is no surface, whatever the split: the second principal spread vanishes next to the
   // first (up to rounding; exact predicates would find the rounded projection non-collinear).
-  const Eigen::Vector3d c = io::centroid(cloud.points);
+  const Eigen::Vector3d c = geometry::centroid(cloud.points);
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (const auto& p : cloud.points) cov.noalias() += (p - c) * (p - c).transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
@@ -302,42 +287,42 @@ LocalCloud localCloud(const std::vector<Eigen::Vector3d>& points, const Reconstr
 
 /// Step 1: the points of every sub-domain (and, for half-space splits, the cuts used, world
 /// coordinates, into out.cuts).
-std::vector<topology::SubDomainSelection> selectSubDomains(const LocalCloud& cloud, const ReconstructOptions& options,
+std::vector<segmentation::SubDomainSelection> selectSubDomains(const LocalCloud& cloud, const ReconstructOptions& options,
                                                            Prepared& prepared) {
   const std::vector<Eigen::Vector3d>& local = cloud.points;
   // Cuts are applied pivot-relative: n . (q + pivot) + d = n . q + (d + n . pivot).
-  std::vector<topology::HalfSpace> cuts;
+  std::vector<segmentation::HalfSpace> cuts;
   if (options.split == Split::Given) {
-    for (topology::HalfSpace c : options.cuts) {
+    for (segmentation::HalfSpace c : options.cuts) {
       c.offset += c.normal.dot(cloud.pivot);
       cuts.push_back(c);
     }
   } else if (options.split == Split::HalfSpaces) {
-    const topology::AutoCutResult chosen = topology::chooseCuts(local, options.auto_cuts);
+    const segmentation::AutoCutResult chosen = segmentation::chooseCuts(local, options.auto_cuts);
     if (!chosen.complete && !options.force)
       throw std::invalid_argument("olsa: automatic cutting gave up: " + chosen.message + " (-force optimizes anyway)");
     cuts = chosen.cuts;
   }
-  for (topology::HalfSpace c : cuts) {
+  for (segmentation::HalfSpace c : cuts) {
     c.offset -= c.normal.dot(cloud.pivot);
     prepared.out.cuts.push_back(c);
   }
-  std::vector<topology::SubDomainSelection> selections;
+  std::vector<segmentation::SubDomainSelection> selections;
   if (options.split == Split::Patches) {
-    topology::PatchOptions patch_options = options.patches;
+    segmentation::PatchOptions patch_options = options.patches;
     if (patch_options.threads == 0) patch_options.threads = options.threads;  // the pipeline's count
-    topology::PatchResult chosen = topology::choosePatches(local, cloud.normals, patch_options);
+    segmentation::PatchResult chosen = segmentation::choosePatches(local, cloud.normals, patch_options);
     if (!chosen.complete && !options.force)
       throw std::invalid_argument("olsa: surface patches: " + chosen.message + " (-force optimizes anyway)");
     selections = std::move(chosen.patches);
     prepared.patches = true;
   } else if (options.split == Split::None) {
-    topology::SubDomainSelection all;
+    segmentation::SubDomainSelection all;
     all.indices.resize(local.size());
     std::iota(all.indices.begin(), all.indices.end(), std::size_t{0});
     selections.push_back(std::move(all));
   } else {
-    selections = topology::applyCuts(local, cuts);
+    selections = segmentation::applyCuts(local, cuts);
     mergeStragglers(local, selections, std::max<std::size_t>(options.auto_cuts.min_points, local.size() / 200));
   }
   return selections;
@@ -351,16 +336,16 @@ Eigen::Vector3d sheetUp(const std::vector<Eigen::Vector3d>& local, std::size_t s
   if (options.split != Split::Given || sub_domains < 2) return Eigen::Vector3d::Zero();
   std::vector<std::size_t> everything(local.size());
   std::iota(everything.begin(), everything.end(), std::size_t{0});
-  topology::AutoCutOptions single_scan = options.auto_cuts;
+  segmentation::AutoCutOptions single_scan = options.auto_cuts;
   single_scan.max_folded_share = single_scan.scan_folded_share;
-  if (!topology::isHeightFieldAlong(local, everything, Eigen::Vector3d::Zero(), single_scan)) return Eigen::Vector3d::Zero();
-  return io::fitLeastSquaresPlane(local).n;  // the frame a single-field run would use
+  if (!segmentation::isHeightFieldAlong(local, everything, Eigen::Vector3d::Zero(), single_scan)) return Eigen::Vector3d::Zero();
+  return geometry::fitLeastSquaresPlane(local).n;  // the frame a single-field run would use
 }
 
 /// The projection plane of a sub-domain in pivot-relative coordinates: Split::None the given
 /// choice; a cut's piece along the cut's normal; the remainder along its least-squares normal,
 /// pointing away from the cloud's centre; on an open sheet every piece faces its up.
-PlaneChoice subDomainPlane(const topology::SubDomainSelection& selection, const std::vector<Eigen::Vector3d>& subset,
+PlaneChoice subDomainPlane(const segmentation::SubDomainSelection& selection, const std::vector<Eigen::Vector3d>& subset,
                            const Eigen::Vector3d& centre, const Eigen::Vector3d& sheet_up, const Eigen::Vector3d& pivot,
                            const ReconstructOptions& options) {
   if (options.split == Split::None) {
@@ -372,7 +357,7 @@ PlaneChoice subDomainPlane(const topology::SubDomainSelection& selection, const 
   if (selection.has_plane) {
     n = selection.normal;
   } else {
-    const io::ProjectionFrame f = io::fitLeastSquaresPlane(subset);
+    const geometry::ProjectionFrame f = geometry::fitLeastSquaresPlane(subset);
     n = f.n.dot(f.origin - centre) >= 0.0 ? f.n : Eigen::Vector3d(-f.n);
   }
   if (n.dot(sheet_up) < 0.0) n = -n;
@@ -380,9 +365,9 @@ PlaneChoice subDomainPlane(const topology::SubDomainSelection& selection, const 
 }
 
 /// Step 2: projects every sub-domain; refuses folds unless forced.
-void projectSubDomains(const LocalCloud& cloud, const std::vector<topology::SubDomainSelection>& selections,
+void projectSubDomains(const LocalCloud& cloud, const std::vector<segmentation::SubDomainSelection>& selections,
                        const ReconstructOptions& options, Prepared& prepared) {
-  const Eigen::Vector3d centre = io::centroid(cloud.points);
+  const Eigen::Vector3d centre = geometry::centroid(cloud.points);
   const Eigen::Vector3d sheet_up = sheetUp(cloud.points, selections.size(), options);
   prepared.out.open_sheet = sheet_up.squaredNorm() > 0.0;
   for (std::size_t s = 0; s < selections.size(); ++s) {
@@ -402,11 +387,11 @@ void projectSubDomains(const LocalCloud& cloud, const std::vector<topology::SubD
     summary.points = subset.size();
     summary.cut = sel.cut;
     summary.normal = problem.local_frame.n;
-    const topology::HeightFieldCheck check = topology::checkHeightField(problem.domain);
+    const segmentation::HeightFieldCheck check = segmentation::checkHeightField(problem.domain);
     summary.folded_share = check.foldedShare();
     if (!options.force) {
       try {
-        requireHeightField(problem, check, topology::kMaxFoldedShare);
+        requireHeightField(problem, check, segmentation::kMaxFoldedShare);
       } catch (const std::invalid_argument& e) {
         if (selections.size() == 1) throw;
         throw std::invalid_argument(std::string(e.what()) + " [sub-domain " + std::to_string(s) + " of " +
@@ -430,7 +415,7 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ReconstructOp
   prepared.trim = options.trim == Trim::Always || (options.trim == Trim::Default && prepared.patches);
   prepared.front_fill = options.front_fill == FrontFill::Always || (options.front_fill == FrontFill::Default && prepared.patches);
   if (prepared.trim)
-    for (const auto& d : prepared.domains) prepared.spacings.push_back(topology::medianSpacing(d.sites));
+    for (const auto& d : prepared.domains) prepared.spacings.push_back(stitching::medianSpacing(d.sites));
   if (prepared.front_fill && prepared.domains.size() > 1 && !options.stitch.front.on_surface)
     prepared.cloud = std::make_shared<const CloudIndex>(cloud.points, cloud.pivot);
   prepared.out.seconds_cutting = secondsSince(start);
@@ -443,7 +428,7 @@ void trimShells(const Prepared& prepared, std::vector<annealing::Result>& result
                 std::vector<ShellSummary>& shells) {
   for (std::size_t s = 0; s < results.size(); ++s) {
     auto& r = results[s];
-    const std::vector<char> keep = topology::keepSupportedTriangles(r.sites, r.triangles, prepared.domains[s].sites,
+    const std::vector<char> keep = stitching::keepSupportedTriangles(r.sites, r.triangles, prepared.domains[s].sites,
                                                                     prepared.spacings[s], options.trim_options);
     std::size_t kept = 0;
     const bool errors = r.triangle_errors.size() == r.triangles.size() && r.triangle_points.size() == r.triangles.size();
@@ -470,7 +455,7 @@ Model stitchModel(const Prepared& prepared, const std::vector<annealing::Result>
                   std::vector<ShellSummary> summaries) {
   Model out;
   out.shells = std::move(summaries);
-  std::vector<std::vector<topology::Triangle>> shells;
+  std::vector<std::vector<stitching::Triangle>> shells;
   std::vector<std::int32_t> owner;
   for (std::size_t s = 0; s < results.size(); ++s) {
     const HeightFieldResult shell = toHeightFieldResult(prepared.problems[s], results[s]);
@@ -483,7 +468,7 @@ Model stitchModel(const Prepared& prepared, const std::vector<annealing::Result>
     summary.plane = shell.plane;
     out.vertices.insert(out.vertices.end(), shell.vertices.begin(), shell.vertices.end());
     owner.insert(owner.end(), shell.vertices.size(), static_cast<std::int32_t>(s));
-    std::vector<topology::Triangle> tris;
+    std::vector<stitching::Triangle> tris;
     tris.reserve(shell.triangles.size());
     for (const auto& t : shell.triangles) tris.push_back({t[0] + base, t[1] + base, t[2] + base});
     shells.push_back(std::move(tris));
@@ -492,11 +477,11 @@ Model stitchModel(const Prepared& prepared, const std::vector<annealing::Result>
     out.triangles = shells[0];
     out.stitch.shell_triangles = out.triangles.size();
     out.stitch.components = 1;
-    out.stitch.boundary_edges = topology::countEdges(out.triangles).boundary;
+    out.stitch.boundary_edges = stitching::countEdges(out.triangles).boundary;
     return out;
   }
   const BoundaryIndex index(out.vertices, owner, shells);
-  topology::StitchOptions stitch = options.stitch;
+  stitching::StitchOptions stitch = options.stitch;
   // Patches face their points' oriented normals: the orientation is known, not voted.
   stitch.keep_orientation = stitch.keep_orientation || prepared.out.open_sheet || prepared.patches;
   stitch.front_fill = prepared.front_fill;
@@ -504,7 +489,7 @@ Model stitchModel(const Prepared& prepared, const std::vector<annealing::Result>
     stitch.front.on_surface = [cloud](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
       return cloud->onSurface(a, b, c);
     };
-  out.stitch = topology::stitchShells(
+  out.stitch = stitching::stitchShells(
       out.vertices, shells, [&index](std::int32_t v, std::int32_t s) { return index.nearest(v, s); }, stitch);
   out.triangles = std::move(out.stitch.triangles);
   out.stitch.triangles.clear();
@@ -618,15 +603,14 @@ Reconstruction reconstructSplit(const std::vector<Eigen::Vector3d>& points, cons
 
 /// Whether chooseCuts would leave the cloud uncut (one height field at a single scan's fold
 /// limit), decided on the finite points re-centred as prepare() does.
-bool isOneHeightField(const std::vector<Eigen::Vector3d>& points, const topology::AutoCutOptions& options) {
-  Eigen::Vector3d pivot;
-  const std::vector<Eigen::Vector3d> local = recentred(points, pivot);
+bool isOneHeightField(const std::vector<Eigen::Vector3d>& points, const segmentation::AutoCutOptions& options) {
+  const std::vector<Eigen::Vector3d> local = geometry::recentre(points).points;
   if (local.size() < 3) return true;  // the half-space run refuses it with the usual message
   std::vector<std::size_t> all(local.size());
   std::iota(all.begin(), all.end(), std::size_t{0});
-  topology::AutoCutOptions scan = options;
+  segmentation::AutoCutOptions scan = options;
   scan.max_folded_share = options.scan_folded_share;
-  return topology::isHeightFieldAlong(local, all, Eigen::Vector3d::Zero(), scan);
+  return segmentation::isHeightFieldAlong(local, all, Eigen::Vector3d::Zero(), scan);
 }
 
 /// Split::Auto (see Split): one field if the cloud is one; else the surface patches, kept at once

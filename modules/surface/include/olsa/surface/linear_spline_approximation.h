@@ -28,7 +28,7 @@
 // define PCL_NO_PRECOMPILE or include <olsa/surface/impl/linear_spline_approximation.hpp>.
 
 #include <olsa/annealing/options.h>
-#include <olsa/io/projection.h>
+#include <olsa/geometry/projection.h>
 
 #include <pcl/PolygonMesh.h>
 #include <pcl/point_cloud.h>
@@ -93,7 +93,7 @@ class LinearSplineApproximation : public ReconstructionBase<PointInT> {
   /// The optimizer's statistics of the last reconstruction (all zero after a failure).
   const Statistics& getStatistics() const;
   /// The projection frame of the last reconstruction (world coordinates).
-  const io::ProjectionFrame& getProjectionFrame() const;
+  const geometry::ProjectionFrame& getProjectionFrame() const;
 
  protected:
   std::string getClassName() const override { return "LinearSplineApproximation"; }

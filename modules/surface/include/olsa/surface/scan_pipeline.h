@@ -7,7 +7,7 @@
 // olsa::LinearSplineApproximation and olsa::ScanReconstruction are the PCL faces.
 //
 //   split: none (one sub-domain, the given plane choice), given half-spaces, automatic
-//         half-spaces (topology::chooseCuts), surface patches (topology::choosePatches), or the
+//         half-spaces (segmentation::chooseCuts), surface patches (segmentation::choosePatches), or the
 //         cleaner stitched model of the last two (Split::Auto);
 //   each sub-domain: its points, projected along its cut's normal (the remainder: its
 //         least-squares plane, normal pointing away from the cloud's centroid), checked for
@@ -17,7 +17,7 @@
 //   optimize: annealing::approximateAll, sub-domain i with seed + i (thread count free);
 //   trim (patches; optional otherwise): each shell loses the hull triangles its data does not
 //         cover (webbing over concavities of its projection);
-//   stitch: topology::stitchShells, nearest boundary vertices by a FLANN kd-tree (patches: with
+//   stitch: stitching::stitchShells, nearest boundary vertices by a FLANN kd-tree (patches: with
 //         the front fill, whose triangles must lie within reach of the cloud, a second kd-tree).
 //
 // Precision: points are re-centred on the first finite point before anything else.
@@ -25,11 +25,11 @@
 #include <olsa/annealing/options.h>
 #include <olsa/annealing/parallel.h>
 #include <olsa/surface/height_field_reconstruction.h>
-#include <olsa/topology/automatic_cuts.h>
-#include <olsa/topology/half_space_cuts.h>
-#include <olsa/topology/patches.h>
-#include <olsa/topology/shell_trimming.h>
-#include <olsa/topology/stitching.h>
+#include <olsa/segmentation/automatic_cuts.h>
+#include <olsa/segmentation/half_space_cuts.h>
+#include <olsa/segmentation/patches.h>
+#include <olsa/stitching/shell_trimming.h>
+#include <olsa/stitching/stitching.h>
 
 #include <Eigen/Core>
 
@@ -43,8 +43,8 @@
 namespace olsa::surface {
 
 /// How the cloud is split (the words of olsa_reconstruct -cuts, see toString): not at all (one
-/// height field), by given half-spaces, by half-spaces chosen automatically (topology::chooseCuts),
-/// into surface patches grown from the normals (topology::choosePatches), or the better of the
+/// height field), by given half-spaces, by half-spaces chosen automatically (segmentation::chooseCuts),
+/// into surface patches grown from the normals (segmentation::choosePatches), or the better of the
 /// last two (Auto):
 ///   - a cloud that is one height field (chooseCuts makes no cut) stays one field;
 ///   - otherwise the surface patches run first; if their model is one closed component (at
@@ -63,14 +63,14 @@ const char* toString(Split split);
 std::optional<Split> parseSplit(std::string_view word);
 
 /// Removing the hull triangles of each shell that its data does not cover
-/// (topology::keepSupportedTriangles), before stitching: by default for surface patches only.
+/// (stitching::keepSupportedTriangles), before stitching: by default for surface patches only.
 enum class Trim : std::uint8_t { Default, Never, Always };
 /// "default", "off", "on".
 const char* toString(Trim trim);
 std::optional<Trim> parseTrim(std::string_view word);
 
 /// Growing fill triangles over the whole boundary before closing gaps loop by loop
-/// (topology::fillFront): by default for surface patches only.
+/// (stitching::fillFront): by default for surface patches only.
 enum class FrontFill : std::uint8_t { Default, Never, Always };
 /// "default", "off", "on".
 const char* toString(FrontFill fill);
@@ -96,20 +96,20 @@ struct ReconstructOptions {
   std::optional<double> max_error;
   annealing::ErrorNorm max_error_norm = annealing::ErrorNorm::Rms;
   PlaneChoice plane = PlaneChoice::leastSquares();  ///< Split::None: the projection plane
-  std::vector<topology::HalfSpace> cuts;        ///< Split::Given, world coordinates
-  topology::AutoCutOptions auto_cuts;           ///< Split::HalfSpaces
-  topology::PatchOptions patches;               ///< Split::Patches (threads 0: ReconstructOptions::threads)
+  std::vector<segmentation::HalfSpace> cuts;        ///< Split::Given, world coordinates
+  segmentation::AutoCutOptions auto_cuts;           ///< Split::HalfSpaces
+  segmentation::PatchOptions patches;               ///< Split::Patches (threads 0: ReconstructOptions::threads)
   /// Split::Patches (and the patch trial of Auto): the scan's own normals, one per input point
   /// (oriented consistently, outward on a closed object); empty: estimated and oriented by
   /// propagation.
   std::vector<Eigen::Vector3d> normals;
   annealing::BudgetRule budget_rule = annealing::BudgetRule::Points;
-  topology::StitchOptions stitch;
+  stitching::StitchOptions stitch;
   /// Default: for surface patches only. Caps of automatic cuts keep their hulls: their skirts
   /// hold points (they span steep walls, not empty space), and trimming them opened seams the
   /// stitching could not close (docs/benchmarks.md).
   Trim trim = Trim::Default;
-  topology::TrimOptions trim_options;
+  stitching::TrimOptions trim_options;
   /// Default: for surface patches only (each fill triangle checked against a kd-tree of the
   /// cloud: it must lie on the scanned surface; docs/benchmarks.md, "front fill").
   FrontFill front_fill = FrontFill::Default;
@@ -129,7 +129,7 @@ struct ShellSummary {
   std::size_t trimmed_triangles = 0;  ///< hull triangles removed (off the data)
   int cut = -1;                        ///< the cut that selected it, -1 for the remainder
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< projection normal (world)
-  io::ProjectionFrame frame;           ///< projection frame (world coordinates)
+  geometry::ProjectionFrame frame;           ///< projection frame (world coordinates)
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();  ///< that frame's plane a, b, c, d (unit normal)
   double folded_share = 0.0;           ///< height-field check of its projection
   annealing::Statistics stats;
@@ -138,9 +138,9 @@ struct ShellSummary {
 /// One stitched model: a level of the hierarchy, or the only one.
 struct Model {
   std::vector<Eigen::Vector3d> vertices;       ///< world coordinates, double precision
-  std::vector<topology::Triangle> triangles;   ///< oriented consistently
+  std::vector<stitching::Triangle> triangles;   ///< oriented consistently
   std::vector<ShellSummary> shells;
-  topology::StitchResult stitch;               ///< statistics (its triangle list is moved into `triangles`)
+  stitching::StitchResult stitch;               ///< statistics (its triangle list is moved into `triangles`)
   /// Sums over the shells (vertical error, each in its own frame).
   double initialError() const;
   double finalError() const;
@@ -161,7 +161,7 @@ struct FieldView {
 struct Reconstruction {
   std::vector<Model> levels;                   ///< coarse first; one without ReconstructOptions::levels
   const Model& finest() const { return levels.back(); }
-  std::vector<topology::HalfSpace> cuts;       ///< the cuts used (world coordinates)
+  std::vector<segmentation::HalfSpace> cuts;       ///< the cuts used (world coordinates)
   std::size_t skipped_points = 0;              ///< non-finite input points
   /// The whole cloud is one height field over its least-squares plane (an open sheet, e.g. a
   /// terrain cut by a given plane): every sub-domain faces that plane's normal and the stitching

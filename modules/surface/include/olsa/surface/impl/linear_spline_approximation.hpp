@@ -31,8 +31,8 @@ const annealing::Statistics& LinearSplineApproximation<PointInT>::getStatistics(
 }
 
 template <typename PointInT>
-const io::ProjectionFrame& LinearSplineApproximation<PointInT>::getProjectionFrame() const {
-  static const io::ProjectionFrame none;
+const geometry::ProjectionFrame& LinearSplineApproximation<PointInT>::getProjectionFrame() const {
+  static const geometry::ProjectionFrame none;
   return this->result_.levels.empty() ? none : this->result_.finest().shells.front().frame;
 }
 
