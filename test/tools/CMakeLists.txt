@@ -637,6 +637,32 @@ if(TARGET olsa_reconstruct)
       MESSAGE "-threads needs an integer >= 0"
       ARGS "${sphere}" "${c}/f_threads_${name}.ply" -cuts auto -threads ${value})
   endforeach()
+  # On a 50x50 grid the annealing changes the number of triangles: the report counts the mesh's.
+  set(grid_points "")
+  foreach(j RANGE 0 49)
+    foreach(i RANGE 0 49)
+      math(EXPR z "(${i} * ${j}) % 7")
+      string(APPEND grid_points "${i} ${j} ${z}\n")
+    endforeach()
+  endforeach()
+  file(WRITE "${out}/grid50.xyz" "${grid_points}")
+  add_test(NAME tools.olsa_reconstruct.grid_report_counts_the_triangles_written
+    COMMAND "${CMAKE_COMMAND}" -DTOOL=$<TARGET_FILE:olsa_reconstruct> -DCHECK_MESH=$<TARGET_FILE:check_mesh>
+      "-DINPUT=${out}/grid50.xyz" "-DOUTPUT=${r}/grid50.ply" "-DREPORT=${r}/grid50.json" -DVERTICES=60
+      "-DARGS=-plane|0,0,1,0|-iterations|100000" -P "${CMAKE_CURRENT_SOURCE_DIR}/check_triangle_count.cmake")
+  set_tests_properties(tools.olsa_reconstruct.grid_report_counts_the_triangles_written PROPERTIES LABELS tools TIMEOUT 300)
+
+  # The tools' shared code: the report builder, the output transaction, the option words.
+  if(NOT TARGET GTest::gtest_main)
+    find_package(GTest REQUIRED)
+  endif()
+  include(GoogleTest)
+  add_executable(test_tools_common test_tools_common.cpp)
+  target_link_libraries(test_tools_common PRIVATE olsa_tools_common GTest::gtest_main)
+  target_compile_definitions(test_tools_common PRIVATE OLSA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/test/data")
+  olsa_target_warnings(test_tools_common)
+  gtest_discover_tests(test_tools_common TEST_PREFIX "tools." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tools)
+
   # Restructurings keep every mesh byte for byte: the fixed set of runs of mesh_fingerprints.sh
   # against the hashes committed beside it (a deliberate change of a mesh updates them).
   add_test(NAME tools.meshes_are_byte_identical
