@@ -1,7 +1,7 @@
 // Triangulation benchmarks: Delaunay build, and the annealer's operations (with re-bucketing of
 // the points they touch) on a 400-vertex triangulation carrying 40,000 points.
-#include <olsa/triangulation/location_hints.h>
-#include <olsa/triangulation/point_buckets.h>
+#include "location_hints.h"
+#include "point_buckets.h"
 #include <olsa/triangulation/triangulation.h>
 
 #include <benchmark/benchmark.h>

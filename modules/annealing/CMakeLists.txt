@@ -3,3 +3,5 @@ olsa_add_module(annealing
   PUBLIC_DEPS olsa::triangulation Eigen3::Eigen)
 find_package(Threads REQUIRED)
 target_link_libraries(olsa_annealing PUBLIC Threads::Threads)
+# SplineModel (src/) builds on the triangulation's internal PointBuckets and LocationHints.
+target_include_directories(olsa_annealing PRIVATE ${PROJECT_SOURCE_DIR}/modules/triangulation/src)

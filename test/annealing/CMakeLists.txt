@@ -2,3 +2,5 @@ add_executable(test_annealing test_annealing.cpp)
 target_link_libraries(test_annealing PRIVATE olsa::annealing GTest::gtest_main)
 olsa_target_warnings(test_annealing)
 gtest_discover_tests(test_annealing DISCOVERY_TIMEOUT 60)
+target_include_directories(test_annealing PRIVATE ${PROJECT_SOURCE_DIR}/modules/annealing/src
+  ${PROJECT_SOURCE_DIR}/modules/triangulation/src)

@@ -1,6 +1,6 @@
 #include <olsa/annealing/options.h>
 #include <olsa/annealing/parallel.h>
-#include <olsa/annealing/spline_model.h>
+#include "spline_model.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include "random_operations.h"
 
-#include <olsa/triangulation/point_buckets.h>
+#include "point_buckets.h"
 
 #include <gtest/gtest.h>
 

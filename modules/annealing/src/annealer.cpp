@@ -1,7 +1,7 @@
 // Simulated annealing of a linear spline (paper section 3, Algorithms 1 and 2).
 #include <olsa/annealing/options.h>
-#include <olsa/annealing/spline_model.h>
-#include <olsa/triangulation/location_hints.h>
+#include "spline_model.h"
+#include "location_hints.h"
 
 #include "initial_configuration.h"
 #include "flat_hull.h"

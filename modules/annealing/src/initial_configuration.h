@@ -1,6 +1,6 @@
 #pragma once
 // Initial configurations (paper 3.1 and greedy insertion) for the annealer.
-#include <olsa/annealing/spline_model.h>
+#include "spline_model.h"
 
 #include "random.h"
 

@@ -1,4 +1,4 @@
-#include <olsa/annealing/spline_model.h>
+#include "spline_model.h"
 
 #include "plane.h"
 

@@ -1,4 +1,4 @@
-#include <olsa/triangulation/point_buckets.h>
+#include "point_buckets.h"
 
 #include "hilbert.h"
 

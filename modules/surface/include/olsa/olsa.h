@@ -7,11 +7,8 @@
 
 #include <olsa/geometry/predicates.h>
 #include <olsa/geometry/point_triangle_distance.h>
-#include <olsa/triangulation/location_hints.h>
-#include <olsa/triangulation/point_buckets.h>
 #include <olsa/triangulation/triangulation.h>
 #include <olsa/annealing/options.h>
-#include <olsa/annealing/spline_model.h>
 #include <olsa/segmentation/half_space_cuts.h>
 #include <olsa/segmentation/automatic_cuts.h>
 #include <olsa/stitching/stitching.h>

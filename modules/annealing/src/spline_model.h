@@ -4,7 +4,7 @@
 // incrementally: a step costs work proportional to the points of the triangles it touches.
 
 #include <olsa/annealing/options.h>
-#include <olsa/triangulation/point_buckets.h>
+#include "point_buckets.h"
 #include <olsa/triangulation/triangulation.h>
 
 #include <cstdint>
