@@ -6,7 +6,7 @@
 // relief and noise, and both runs take the same 500 steps per vertex (the same schedule). On one
 // unit square the 4,000-vertex run would approximate a smoother problem (error near the noise)
 // and accept 24 % of its steps against 67 %, a different mix of work per step.
-#include <olsa/annealing/options.h>
+#include <olsa/annealing/approximate.h>
 
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-#include <olsa/annealing/options.h>
+#include <olsa/annealing/approximate.h>
 #include <olsa/annealing/parallel.h>
 #include "spline_model.h"
 

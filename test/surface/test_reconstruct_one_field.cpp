@@ -1,7 +1,7 @@
 // surface::reconstruct without a split: one height field, the PCL-free pipeline in double precision.
 // Each mode (one vertex count, a hierarchy, an error bound) gives exactly what the optimizer gives
 // on the projected problem.
-#include <olsa/annealing/options.h>
+#include <olsa/annealing/approximate.h>
 #include <olsa/surface/height_field_reconstruction.h>
 #include <olsa/surface/scan_pipeline.h>
 
@@ -83,7 +83,7 @@ TEST(OneField, ErrorBoundIsTheOptimizersErrorBound) {
   const auto problem = olsa::surface::projectHeightField(points, PlaneChoice::leastSquares());
   ReconstructOptions o;
   o.annealing = smallOptions();
-  o.annealing.iterations = -1;
+  o.annealing.iterations = std::nullopt;
   o.annealing.min_iterations = 3000;
   o.max_error = 0.02;
   const Reconstruction r = olsa::surface::reconstruct(points, o);

@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -115,6 +116,17 @@ bool readValue(const Options& options, const char* name, T& out, const Parse& pa
   return false;
 }
 
+/// An option whose absence means "automatic": read into `out` only when given.
+template <class T, class Parse, class Valid>
+bool readOptional(const Options& options, const char* name, std::optional<T>& out, const Parse& parse, const Valid& valid,
+                  const char* need, std::string& error) {
+  T value{};
+  if (!options.has(name)) return true;
+  if (!readValue(options, name, value, parse, valid, need, error)) return false;
+  out = value;
+  return true;
+}
+
 /// An enum option read with its parse function (the CLI words).
 template <class Enum, class Parse>
 bool readWord(const Options& options, const char* name, Enum& out, const Parse& parse, const char* need, std::string& error) {
@@ -136,16 +148,16 @@ bool readAnnealing(const Options& o, annealing::Options& a, std::string& e) {
   auto any = [](const auto&) { return true; };
   return readValue(o, "-vertices", a.vertices, parseInt<std::int32_t>, [](std::int32_t v) { return v >= 3; },
                    "needs an integer >= 3", e) &&
-         readValue(o, "-iterations", a.iterations, parseInt<std::int64_t>, [](std::int64_t v) { return v >= 0; },
+         readOptional(o, "-iterations", a.iterations, parseInt<std::int64_t>, [](std::int64_t v) { return v >= 0; },
                    "needs an integer >= 0", e) &&
          readValue(o, "-seed", a.seed, parseInt<std::uint64_t>, any, "needs an unsigned 64-bit integer", e) &&
          readValue(o, "-move_vertex", a.move_vertex, parseReal, [](double v) { return v >= 0.0 && v <= 1.0; },
                    "needs a probability in [0, 1]", e) &&
-         readValue(o, "-local_factor", a.local_factor, parseReal, [](double v) { return v >= 0.0; }, "needs a number >= 0", e) &&
+         readOptional(o, "-local_factor", a.local_factor, parseReal, [](double v) { return v >= 0.0; }, "needs a number >= 0", e) &&
          readValue(o, "-cooling", a.cooling, parseReal, [](double v) { return v > 0.0 && v < 1.0; }, "needs a number in (0, 1)", e) &&
-         readValue(o, "-steps_per_temperature", a.steps_per_temperature, parseInt<std::int64_t>,
+         readOptional(o, "-steps_per_temperature", a.steps_per_temperature, parseInt<std::int64_t>,
                    [](std::int64_t v) { return v >= 1; }, "needs an integer >= 1", e) &&
-         readValue(o, "-start_temperature_factor", a.start_temperature_factor, parseReal, [](double v) { return v > 0.0; },
+         readOptional(o, "-start_temperature_factor", a.start_temperature_factor, parseReal, [](double v) { return v > 0.0; },
                    "needs a number > 0", e) &&
          readValue(o, "-refit_every", a.refit_every, parseInt<std::int64_t>, [](std::int64_t v) { return v >= 0; },
                    "needs an integer >= 0", e) &&

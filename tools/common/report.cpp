@@ -2,7 +2,7 @@
 
 #include "json.h"
 
-#include <olsa/annealing/options.h>
+#include <olsa/annealing/approximate.h>
 #include <olsa/annealing/parallel.h>
 
 #include <cmath>
@@ -116,10 +116,10 @@ void addParameters(JsonObject& json, const ReconstructSettings& s) {
       .add("max_error", s.options.max_error ? *s.options.max_error : -1.0)  // -1: off
       .add("max_error_norm", annealing::toString(s.options.max_error_norm))
       .add("move_vertex", a.move_vertex)
-      .add("local_factor", a.local_factor)  // -1: automatic
+      .add("local_factor", a.local_factor.value_or(-1.0))  // -1: automatic
       .add("cooling", a.cooling)
-      .add("steps_per_temperature", a.steps_per_temperature)  // -1: automatic
-      .add("start_temperature_factor", a.start_temperature_factor)  // -1: automatic
+      .add("steps_per_temperature", a.steps_per_temperature.value_or(std::int64_t{-1}))  // -1: automatic
+      .add("start_temperature_factor", a.start_temperature_factor.value_or(-1.0))  // -1: automatic
       .add("refit_every", a.refit_every)
       .add("budget", annealing::toString(s.options.budget_rule));
 }

@@ -1,5 +1,5 @@
 // Simulated annealing of a linear spline (paper section 3, Algorithms 1 and 2).
-#include <olsa/annealing/options.h>
+#include <olsa/annealing/approximate.h>
 #include "spline_model.h"
 #include "location_hints.h"
 
@@ -41,13 +41,13 @@ void validate(const SubDomain& d, const Options& o) {
   auto bad = [](const std::string& what) { throw std::invalid_argument("olsa: invalid option: " + what); };
   if (!(o.move_vertex >= 0.0 && o.move_vertex <= 1.0)) bad("move_vertex must lie in [0, 1]");
   if (!(o.cooling > 0.0 && o.cooling < 1.0)) bad("cooling must lie in (0, 1)");
-  if (o.iterations < -1) bad("iterations must be >= 0");
-  if (o.steps_per_temperature == 0 || o.steps_per_temperature < -1) bad("steps_per_temperature must be > 0");
-  if (!(o.local_factor == -1.0 || o.local_factor >= 0.0)) bad("local_factor must be >= 0");
-  if (!(o.start_temperature_factor == -1.0 || o.start_temperature_factor > 0.0)) bad("start_temperature_factor must be > 0");
+  if (o.iterations && *o.iterations < 0) bad("iterations must be >= 0");
+  if (o.steps_per_temperature && *o.steps_per_temperature <= 0) bad("steps_per_temperature must be > 0");
+  if (o.local_factor && !(*o.local_factor >= 0.0)) bad("local_factor must be >= 0");
+  if (o.start_temperature_factor && !(*o.start_temperature_factor > 0.0)) bad("start_temperature_factor must be > 0");
   if (o.trial_steps < 1) bad("trial_steps must be >= 1");
   if (!(o.height_prior >= 0.0) || !std::isfinite(o.height_prior)) bad("height_prior must be a finite value >= 0");
-  if (o.refit_every < -1) bad("refit_every must be >= 0, or -1 for every temperature level");
+  if (o.refit_every < 0 && o.refit_every != kRefitEveryLevel) bad("refit_every must be >= 0, or kRefitEveryLevel");
   if (o.fixed_sites.size() != o.fixed_heights.size()) bad("fixed_sites and fixed_heights differ in size");
   for (std::size_t i = 0; i < o.fixed_sites.size(); ++i)
     if (!std::isfinite(o.fixed_sites[i].x) || !std::isfinite(o.fixed_sites[i].y) || !std::isfinite(o.fixed_heights[i]))
@@ -204,9 +204,11 @@ class Stepper {
 
 }  // namespace
 
-Result approximate(const SubDomain& domain, const Options& options) {
-  const auto t_start = Clock::now();
-  validate(domain, options);
+namespace {
+
+/// The start vertices (hull corners, then the fixed sites) of a budget that fits the data: checks
+/// the sites and the budget.
+StartVertices startVertices(const SubDomain& domain, const Options& options) {
   std::size_t distinct = 0;
   const std::vector<std::int32_t> hull = triangulation::strictConvexHull(domain.sites, &distinct);
   if (hull.empty())
@@ -217,7 +219,6 @@ Result approximate(const SubDomain& domain, const Options& options) {
   if (V < static_cast<std::int32_t>(hull.size()))
     throw std::invalid_argument("olsa: vertex budget " + std::to_string(V) + " is below the " +
                                 std::to_string(hull.size()) + " corners of the convex hull");
-  // Start vertices: the hull corners, then the fixed sites (each inside the closed hull).
   StartVertices start;
   for (const std::int32_t i : hull) {
     start.sites.push_back(domain.sites[i]);
@@ -238,7 +239,112 @@ Result approximate(const SubDomain& domain, const Options& options) {
   if (static_cast<std::size_t>(V) > distinct)
     throw std::invalid_argument("olsa: vertex budget " + std::to_string(V) + " exceeds the " +
                                 std::to_string(distinct) + " distinct sites");
+  return start;
+}
 
+/// The schedule with every automatic value resolved.
+struct Schedule {
+  std::int64_t iterations = 0, per_level = 1;
+  double local_factor = 0.0, start_temperature_factor = 1.0;
+};
+
+Schedule resolveSchedule(const Options& options) {
+  Schedule s;
+  const std::int32_t V = options.vertices;
+  s.iterations = options.iterations ? *options.iterations : defaultIterations(V, options.min_iterations);
+  s.per_level = options.steps_per_temperature ? *options.steps_per_temperature : std::max<std::int64_t>(1, s.iterations / 100);
+  s.local_factor = options.local_factor ? *options.local_factor : 1.0 / V;
+  s.start_temperature_factor = options.start_temperature_factor ? *options.start_temperature_factor
+                               : options.init == InitMode::Random    ? 1.0
+                                                                      : 0.3;
+  return s;
+}
+
+/// Initial temperature: an expected bad step is accepted with probability 1/2 (estimated over
+/// trial_steps rejected steps).
+double initialTemperature(SplineModel& model, Stepper& stepper, const Options& options, const Schedule& schedule) {
+  if (schedule.iterations <= 0) return 0.0;
+  double bad_sum = 0.0;
+  std::int64_t bad = 0;
+  for (std::int64_t i = 0; i < options.trial_steps; ++i) {
+    model.beginStep();
+    std::int32_t moved;
+    if (stepper.change(moved)) {
+      const double delta = model.settle(moved, options.heights);
+      if (delta > 0.0) {
+        bad_sum += delta;
+        ++bad;
+      }
+    }
+    model.reject();
+  }
+  const double mean_bad = bad > 0 ? bad_sum / static_cast<double>(bad) : 1e-12 * std::max(model.error(), 1e-300);
+  return schedule.start_temperature_factor * mean_bad / std::log(2.0);
+}
+
+/// The internal checks of Options::debug_checks at the end of a level.
+void checkModel(const SplineModel& model, const Options& options) {
+  const double fresh = model.recomputeError();
+  if (std::fabs(fresh - model.error()) > 1e-9 * std::max(1.0, fresh))
+    throw std::logic_error("olsa: internal error: incremental error drifted from the recomputed one");
+  std::string why;
+  if (!model.triangulation().isValid(options.move_vertex == 1.0, &why))
+    throw std::logic_error("olsa: internal error: invalid triangulation: " + why);
+}
+
+/// The annealing loop (Algorithm 1): levels of per_level steps at one temperature, cooled after
+/// each, until the steps run out or a level accepts nothing. Fills iterations, accepted,
+/// anneal_seconds and level_errors of `stats`.
+void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options& options, const Schedule& schedule,
+            double temperature, Statistics& stats, Clock::time_point t_start) {
+  const HeightMode mode = options.heights;
+  const auto t_anneal = Clock::now();
+  std::int64_t step = 0, accepted = 0;
+  while (step < schedule.iterations) {
+    std::int64_t accepted_in_level = 0;
+    const std::int64_t level_end = std::min(schedule.iterations, step + schedule.per_level);
+    for (; step < level_end; ++step) {
+      model.beginStep();
+      std::int32_t moved;
+      if (!stepper.change(moved)) {
+        model.reject();
+        continue;
+      }
+      const double delta = model.settle(moved, mode);
+      if (delta <= 0.0 || random.uniform() < std::exp(-delta / temperature)) {
+        model.accept();
+        ++accepted_in_level;
+      } else {
+        model.reject();
+      }
+      if (options.refit_every > 0 && (step + 1) % options.refit_every == 0 && mode == HeightMode::LeastSquares)
+        model.refitHeights();
+    }
+    accepted += accepted_in_level;
+    if (options.refit_every == kRefitEveryLevel && mode == HeightMode::LeastSquares) {
+      model.refitHeights();  // also re-sums E
+    } else {
+      model.resumError();  // re-sum E from the triangles: no rounding drift in the running total
+    }
+    stats.level_errors.push_back(model.error());
+    if (options.debug_checks) checkModel(model, options);
+    if (options.progress)
+      options.progress({step, schedule.iterations, temperature, model.error(), stats.initial_error, secondsSince(t_start)});
+    if (accepted_in_level == 0) break;  // frozen
+    temperature *= options.cooling;
+  }
+  stats.anneal_seconds = secondsSince(t_anneal);  // the loop alone: steps per second
+  stats.iterations = step;
+  stats.accepted = accepted;
+}
+
+}  // namespace
+
+Result approximate(const SubDomain& domain, const Options& options) {
+  const auto t_start = Clock::now();
+  validate(domain, options);
+  const StartVertices start = startVertices(domain, options);
+  const std::int32_t V = options.vertices;
   const HeightMode mode = options.heights;
   Random random(options.seed);
   std::unique_ptr<SplineModel> model =
@@ -249,95 +355,21 @@ Result approximate(const SubDomain& domain, const Options& options) {
 
   Statistics stats;
   stats.points = domain.sites.size();
-  stats.vertices = static_cast<std::size_t>(model->triangulation().vertexCount());
-  stats.triangles = static_cast<std::size_t>(model->triangulation().triangleCount());
   stats.init_seconds = secondsSince(t_start);
   const double n = static_cast<double>(domain.sites.size());
-
   // The start, kept so the result is never worse than it.
   double initial_max = 0.0;
   stats.initial_error = model->recomputeError(&initial_max);
   stats.initial_rms = std::sqrt(stats.initial_error / n);
   Result initial = extract(*model);
 
-  const std::int64_t iterations = options.iterations >= 0 ? options.iterations : defaultIterations(V, options.min_iterations);
-  const std::int64_t per_level =
-      options.steps_per_temperature > 0 ? options.steps_per_temperature : std::max<std::int64_t>(1, iterations / 100);
-  const double local_factor = options.local_factor >= 0.0 ? options.local_factor : 1.0 / V;
-  const double t_factor = options.start_temperature_factor > 0.0 ? options.start_temperature_factor
-                          : options.init == InitMode::Random           ? 1.0
-                                                                       : 0.3;
-  Stepper stepper(*model, domain, options, local_factor, random, static_cast<std::int32_t>(start_count));
-
-  // Initial temperature: an expected bad step is accepted with probability 1/2.
-  double temperature = 0.0;
-  if (iterations > 0) {
-    double bad_sum = 0.0;
-    std::int64_t bad = 0;
-    for (std::int64_t i = 0; i < options.trial_steps; ++i) {
-      model->beginStep();
-      std::int32_t moved;
-      if (stepper.change(moved)) {
-        const double delta = model->settle(moved, mode);
-        if (delta > 0.0) {
-          bad_sum += delta;
-          ++bad;
-        }
-      }
-      model->reject();
-    }
-    const double mean_bad = bad > 0 ? bad_sum / static_cast<double>(bad) : 1e-12 * std::max(model->error(), 1e-300);
-    temperature = t_factor * mean_bad / std::log(2.0);
-  }
+  const Schedule schedule = resolveSchedule(options);
+  Stepper stepper(*model, domain, options, schedule.local_factor, random, static_cast<std::int32_t>(countDistinct(start.sites)));
+  const double temperature = initialTemperature(*model, stepper, options, schedule);
   stats.initial_temperature = temperature;
-  stats.requested_iterations = iterations;
+  stats.requested_iterations = schedule.iterations;
   stats.level_errors.push_back(model->error());
-
-  const auto t_anneal = Clock::now();
-  std::int64_t step = 0, accepted = 0;
-  while (step < iterations) {
-    std::int64_t accepted_in_level = 0;
-    const std::int64_t level_end = std::min(iterations, step + per_level);
-    for (; step < level_end; ++step) {
-      model->beginStep();
-      std::int32_t moved;
-      if (!stepper.change(moved)) {
-        model->reject();
-        continue;
-      }
-      const double delta = model->settle(moved, mode);
-      if (delta <= 0.0 || random.uniform() < std::exp(-delta / temperature)) {
-        model->accept();
-        ++accepted_in_level;
-      } else {
-        model->reject();
-      }
-      if (options.refit_every > 0 && (step + 1) % options.refit_every == 0 && mode == HeightMode::LeastSquares)
-        model->refitHeights();
-    }
-    accepted += accepted_in_level;
-    if (options.refit_every == -1 && mode == HeightMode::LeastSquares) {
-      model->refitHeights();  // also re-sums E
-    } else {
-      model->resumError();  // re-sum E from the triangles: no rounding drift in the running total
-    }
-    stats.level_errors.push_back(model->error());
-    if (options.debug_checks) {
-      const double fresh = model->recomputeError();
-      if (std::fabs(fresh - model->error()) > 1e-9 * std::max(1.0, fresh))
-        throw std::logic_error("olsa: internal error: incremental error drifted from the recomputed one");
-      std::string why;
-      if (!model->triangulation().isValid(options.move_vertex == 1.0, &why))
-        throw std::logic_error("olsa: internal error: invalid triangulation: " + why);
-    }
-    if (options.progress)
-      options.progress({step, iterations, temperature, model->error(), stats.initial_error, secondsSince(t_start)});
-    if (accepted_in_level == 0) break;  // frozen
-    temperature *= options.cooling;
-  }
-  stats.anneal_seconds = secondsSince(t_anneal);  // the loop alone: steps per second
-  stats.iterations = step;
-  stats.accepted = accepted;
+  anneal(*model, stepper, random, options, schedule, temperature, stats, t_start);
   if (mode == HeightMode::LeastSquares) model->refitHeights();
 
   double final_max = 0.0;

@@ -4,6 +4,7 @@
 // incrementally: a step costs work proportional to the points of the triangles it touches.
 
 #include <olsa/annealing/options.h>
+#include <olsa/annealing/result.h>
 #include "point_buckets.h"
 #include <olsa/triangulation/triangulation.h>
 

@@ -577,9 +577,9 @@ std::vector<std::vector<annealing::Result>> optimize(const Prepared& prepared, c
 
 /// The steps each sub-domain was asked for (see Reconstruction::requested_iterations).
 void setRequestedIterations(const ReconstructOptions& options, Reconstruction& out) {
-  out.iterations_automatic = options.annealing.iterations < 0;
+  out.iterations_automatic = !options.annealing.iterations.has_value();
   if (!out.iterations_automatic)
-    out.requested_iterations = options.annealing.iterations;
+    out.requested_iterations = *options.annealing.iterations;
   else if (out.finest().shells.size() == 1)
     out.requested_iterations = out.finest().shells[0].stats.requested_iterations;
   else

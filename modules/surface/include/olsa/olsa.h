@@ -8,7 +8,7 @@
 #include <olsa/geometry/predicates.h>
 #include <olsa/geometry/point_triangle_distance.h>
 #include <olsa/triangulation/triangulation.h>
-#include <olsa/annealing/options.h>
+#include <olsa/annealing/approximate.h>
 #include <olsa/segmentation/half_space_cuts.h>
 #include <olsa/segmentation/automatic_cuts.h>
 #include <olsa/stitching/stitching.h>

@@ -3,7 +3,7 @@
 // Each sub-domain is optimized on its own with seed = options.seed + its index, so the results
 // are the same whatever the number of threads.
 
-#include <olsa/annealing/options.h>
+#include <olsa/annealing/approximate.h>
 
 #include <cstdint>
 #include <optional>

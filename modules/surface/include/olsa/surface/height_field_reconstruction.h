@@ -16,7 +16,7 @@
 // than 3 usable points, a bad plane, collinear or too few distinct sites, a vertex budget below
 // the hull size or above the distinct sites, bad option values).
 
-#include <olsa/annealing/options.h>
+#include <olsa/annealing/approximate.h>
 #include <olsa/geometry/projection.h>
 #include <olsa/segmentation/height_field_check.h>
 

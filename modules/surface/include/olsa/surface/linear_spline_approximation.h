@@ -28,6 +28,7 @@
 // define PCL_NO_PRECOMPILE or include <olsa/surface/impl/linear_spline_approximation.hpp>.
 
 #include <olsa/annealing/options.h>
+#include <olsa/annealing/result.h>
 #include <olsa/geometry/projection.h>
 
 #include <pcl/PolygonMesh.h>

@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,27 +56,27 @@ class ReconstructionBase : public pcl::SurfaceReconstruction<PointInT> {
   /// sub-domains); at least the hull corners, at most the distinct sites.
   void setNumberOfVertices(int vertices) { options_.annealing.vertices = vertices; }
   int getNumberOfVertices() const { return options_.annealing.vertices; }
-  /// Annealing steps (each sub-domain's); -1: automatic (annealing::defaultIterations).
-  void setIterations(std::int64_t iterations) { options_.annealing.iterations = iterations; }
-  std::int64_t getIterations() const { return options_.annealing.iterations; }
+  /// Annealing steps (each sub-domain's); empty (default): automatic (annealing::defaultIterations).
+  void setIterations(std::optional<std::int64_t> iterations) { options_.annealing.iterations = iterations; }
+  std::optional<std::int64_t> getIterations() const { return options_.annealing.iterations; }
   /// The same seed gives the same mesh (sub-domain i uses seed + i).
   void setSeed(std::uint64_t seed) { options_.annealing.seed = seed; }
   std::uint64_t getSeed() const { return options_.annealing.seed; }
   /// Probability that a step moves a vertex (else it swaps an edge).
   void setMoveVertexProbability(double p) { options_.annealing.move_vertex = p; }
   double getMoveVertexProbability() const { return options_.annealing.move_vertex; }
-  /// Move a vertex anywhere when its platelet error < factor * E; -1: automatic (1 / vertices).
-  void setLocalFactor(double factor) { options_.annealing.local_factor = factor; }
-  double getLocalFactor() const { return options_.annealing.local_factor; }
+  /// Move a vertex anywhere when its platelet error < factor * E; empty: automatic (1 / vertices).
+  void setLocalFactor(std::optional<double> factor) { options_.annealing.local_factor = factor; }
+  std::optional<double> getLocalFactor() const { return options_.annealing.local_factor; }
   /// Temperature factor between levels, in (0, 1).
   void setCooling(double cooling) { options_.annealing.cooling = cooling; }
   double getCooling() const { return options_.annealing.cooling; }
-  /// Steps per temperature level; -1: automatic (iterations / 100).
-  void setStepsPerTemperature(std::int64_t steps) { options_.annealing.steps_per_temperature = steps; }
-  std::int64_t getStepsPerTemperature() const { return options_.annealing.steps_per_temperature; }
-  /// Multiplies the estimated start temperature; -1: automatic.
-  void setStartTemperatureFactor(double factor) { options_.annealing.start_temperature_factor = factor; }
-  double getStartTemperatureFactor() const { return options_.annealing.start_temperature_factor; }
+  /// Steps per temperature level; empty: automatic (iterations / 100).
+  void setStepsPerTemperature(std::optional<std::int64_t> steps) { options_.annealing.steps_per_temperature = steps; }
+  std::optional<std::int64_t> getStepsPerTemperature() const { return options_.annealing.steps_per_temperature; }
+  /// Multiplies the estimated start temperature; empty: automatic.
+  void setStartTemperatureFactor(std::optional<double> factor) { options_.annealing.start_temperature_factor = factor; }
+  std::optional<double> getStartTemperatureFactor() const { return options_.annealing.start_temperature_factor; }
   /// Steps sampled to estimate the start temperature.
   void setTrialSteps(std::int64_t steps) { options_.annealing.trial_steps = steps; }
   std::int64_t getTrialSteps() const { return options_.annealing.trial_steps; }
@@ -83,7 +84,8 @@ class ReconstructionBase : public pcl::SurfaceReconstruction<PointInT> {
   InitMode getInitMode() const { return options_.annealing.init; }
   void setHeightMode(HeightMode mode) { options_.annealing.heights = mode; }
   HeightMode getHeightMode() const { return options_.annealing.heights; }
-  /// Global least-squares refit every K steps (0: at the end only; -1: every temperature level).
+  /// Global least-squares refit every K steps (0: at the end only; annealing::kRefitEveryLevel:
+  /// at the end of every temperature level).
   void setRefitEvery(std::int64_t steps) { options_.annealing.refit_every = steps; }
   std::int64_t getRefitEvery() const { return options_.annealing.refit_every; }
   /// Least-squares heights: weight of the pull toward the data heights (annealing::Options).

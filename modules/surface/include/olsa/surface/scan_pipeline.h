@@ -22,7 +22,7 @@
 //
 // Precision: points are re-centred on the first finite point before anything else.
 
-#include <olsa/annealing/options.h>
+#include <olsa/annealing/approximate.h>
 #include <olsa/annealing/parallel.h>
 #include <olsa/surface/height_field_reconstruction.h>
 #include <olsa/segmentation/automatic_cuts.h>
