@@ -14,12 +14,12 @@
 #include <olsa/triangulation/triangulation.h>
 
 #include "command_line.h"
+#include "load_points.h"
 #include "options.h"
+#include "output_transaction.h"
 
 #include <pcl/console/print.h>
 #include <pcl/console/time.h>
-
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <array>
@@ -77,15 +77,11 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  {
-    // Fail before the work if the output directory does not exist (saveMesh checks again).
-    const std::size_t slash = output.find_last_of('/');
-    const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : output.substr(0, slash));
-    struct stat st {};
-    if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
-      print_error("%s: output directory '%s' does not exist\n", output.c_str(), dir.c_str());
-      return 1;
-    }
+  // Fail before the work if the output directory does not exist.
+  olsa::tools::OutputTransaction files;
+  if (!files.plan("output", output, error)) {
+    print_error("%s\n", error.c_str());
+    return 1;
   }
 
   pcl::console::TicToc total;
@@ -93,24 +89,10 @@ int main(int argc, char** argv) {
   pcl::console::TicToc tt;
 
   // --- Load ---
-  tt.tic();
   std::vector<Eigen::Vector3d> points;
   olsa::io::LoadReport load_report;
-  if (!olsa::io::loadPoints(input, points, &load_report, &error)) {
-    print_error("Error loading %s\n", error.c_str());
-    return 1;
-  }
-  if (!quiet) {
-    print_highlight("Loading ");
-    print_value("%s ", input.c_str());
-    print_info("[done, ");
-    print_value("%g", tt.toc());
-    print_info(" ms : ");
-    print_value("%zu", points.size());
-    print_info(" points, ");
-    print_value("%zu", load_report.nonfinite_skipped);
-    print_info(" non-finite skipped]\n");
-  }
+  double load_ms = 0.0;
+  if (!olsa::tools::loadPointsVerbosely(input, points, load_report, quiet, load_ms)) return 1;
 
   // --- Project ---
   tt.tic();
@@ -193,10 +175,12 @@ int main(int argc, char** argv) {
 
   // --- Save ---
   tt.tic();
-  if (!olsa::io::saveMesh(output, mesh, binary, &error)) {
+  if (!files.write(output, [&](const std::string& path, std::string& e) { return olsa::io::saveMesh(path, mesh, binary, &e); },
+                   error)) {
     print_error("Error saving %s\n", error.c_str());
     return 1;
   }
+  files.commit();
   if (!quiet) {
     print_highlight("Saving ");
     print_value("%s ", output.c_str());
