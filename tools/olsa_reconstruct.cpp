@@ -236,6 +236,8 @@ void printSummary(const ReconstructSettings& s, const surface::Reconstruction& r
 
 }  // namespace
 
+// The tool's stages in order (parse, load, reconstruct, save, report), PCL-tool style: one
+// linear sequence of calls; the work is in the library and tools/common.
 int main(int argc, char** argv) {
   olsa::tools::Options options;
   olsa::tools::declareReconstructOptions(options);

@@ -37,8 +37,53 @@ using pcl::console::print_highlight;
 using pcl::console::print_info;
 using pcl::console::print_value;
 
+/// The Delaunay mesh on the input points themselves: vertex v becomes the first input point at
+/// its site (the same as the frame's lift of it up to rounding); false if a vertex has none.
+bool liftToInputPoints(const olsa::triangulation::Triangulation& triangulation, const olsa::triangulation::BuildReport& build,
+                       const std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& vertices,
+                       std::vector<std::array<std::int32_t, 3>>& triangles) {
+  std::vector<std::int32_t> first_point(static_cast<std::size_t>(triangulation.vertexSlots()), -1);
+  for (std::size_t i = 0; i < build.site_to_vertex.size(); ++i) {
+    const std::int32_t v = build.site_to_vertex[i];
+    if (v >= 0 && first_point[static_cast<std::size_t>(v)] < 0) first_point[static_cast<std::size_t>(v)] = static_cast<std::int32_t>(i);
+  }
+  std::vector<std::int32_t> mesh_id(first_point.size(), -1);
+  vertices.reserve(first_point.size());
+  for (std::int32_t v = 0; v < triangulation.vertexSlots(); ++v) {
+    if (!triangulation.vertexAlive(v)) continue;
+    const std::int32_t p = first_point[static_cast<std::size_t>(v)];
+    if (p < 0) return false;
+    mesh_id[static_cast<std::size_t>(v)] = static_cast<std::int32_t>(vertices.size());
+    vertices.push_back(points[static_cast<std::size_t>(p)]);
+  }
+  triangles.reserve(static_cast<std::size_t>(triangulation.triangleCount()));
+  for (std::int32_t t = 0; t < triangulation.triangleSlots(); ++t) {
+    if (!triangulation.triangleAlive(t)) continue;
+    std::array<std::int32_t, 3> tri{};
+    for (int i = 0; i < 3; ++i) tri[static_cast<std::size_t>(i)] = mesh_id[static_cast<std::size_t>(triangulation.origin(3 * t + i))];
+    triangles.push_back(tri);  // counter-clockwise in (u, v): the normal points along +n
+  }
+  return true;
+}
+
+/// -plane a,b,c,d; false (after printing the error) if malformed.
+bool readPlane(const olsa::tools::Options& options, const char* tool, Eigen::Vector4d& plane) {
+  if (!options.has("-plane")) return true;
+  std::vector<double> abcd;
+  if (!olsa::tools::Options::parseDoubleList(options.valueOf("-plane"), 4, abcd) ||
+      (abcd[0] == 0.0 && abcd[1] == 0.0 && abcd[2] == 0.0)) {
+    print_error("%s: -plane needs four finite numbers a,b,c,d with (a,b,c) != 0, got '%s'\n", tool,
+                options.valueOf("-plane").c_str());
+    return false;
+  }
+  plane = Eigen::Vector4d(abcd[0], abcd[1], abcd[2], abcd[3]);
+  return true;
+}
+
 }  // namespace
 
+// The tool's stages in order (parse, load, project, triangulate, save), PCL-tool style: one
+// linear sequence reads better than the same steps split over functions.
 int main(int argc, char** argv) {
   olsa::tools::Options options;
   options.flag("-h", "print this help and exit");
@@ -60,16 +105,7 @@ int main(int argc, char** argv) {
 
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();
   const bool have_plane = options.has("-plane");
-  if (have_plane) {
-    std::vector<double> abcd;
-    if (!olsa::tools::Options::parseDoubleList(options.valueOf("-plane"), 4, abcd) ||
-        (abcd[0] == 0.0 && abcd[1] == 0.0 && abcd[2] == 0.0)) {
-      print_error("%s: -plane needs four finite numbers a,b,c,d with (a,b,c) != 0, got '%s'\n", argv[0],
-                  options.valueOf("-plane").c_str());
-      return 1;
-    }
-    plane = Eigen::Vector4d(abcd[0], abcd[1], abcd[2], abcd[3]);
-  }
+  if (!readPlane(options, argv[0], plane)) return 1;
   const std::string out_ext = olsa::io::extensionOf(output);
   if (out_ext != ".ply" && out_ext != ".obj" && out_ext != ".vtk") {
     print_error("%s: unsupported output extension '%s' (expected .ply, .obj or .vtk)\n", output.c_str(),
@@ -139,34 +175,11 @@ int main(int argc, char** argv) {
 
   // --- Mesh: vertex v -> the first input point with that site ---
   tt.tic();
-  std::vector<std::int32_t> first_point(static_cast<std::size_t>(triangulation.vertexSlots()), -1);
-  for (std::size_t i = 0; i < build_report.site_to_vertex.size(); ++i) {
-    const std::int32_t v = build_report.site_to_vertex[i];
-    if (v >= 0 && first_point[static_cast<std::size_t>(v)] < 0) first_point[static_cast<std::size_t>(v)] = static_cast<std::int32_t>(i);
-  }
-  std::vector<std::int32_t> mesh_id(first_point.size(), -1);
   std::vector<Eigen::Vector3d> vertices;
-  vertices.reserve(first_point.size());
-  for (std::int32_t v = 0; v < triangulation.vertexSlots(); ++v) {
-    if (!triangulation.vertexAlive(v)) continue;
-    const std::int32_t p = first_point[static_cast<std::size_t>(v)];
-    if (p < 0) {
-      print_error("%s: internal error: vertex %d has no input point\n", input.c_str(), v);
-      return 1;
-    }
-    mesh_id[static_cast<std::size_t>(v)] = static_cast<std::int32_t>(vertices.size());
-    // The input point itself: the same as frame.toWorld(site, height) up to rounding.
-    vertices.push_back(points[static_cast<std::size_t>(p)]);
-  }
   std::vector<std::array<std::int32_t, 3>> triangles;
-  triangles.reserve(static_cast<std::size_t>(triangulation.triangleCount()));
-  for (std::int32_t t = 0; t < triangulation.triangleSlots(); ++t) {
-    if (!triangulation.triangleAlive(t)) continue;
-    std::array<std::int32_t, 3> tri{};
-    for (int i = 0; i < 3; ++i) {
-      tri[static_cast<std::size_t>(i)] = mesh_id[static_cast<std::size_t>(triangulation.origin(3 * t + i))];
-    }
-    triangles.push_back(tri);  // counter-clockwise in (u, v): the normal points along +n
+  if (!liftToInputPoints(triangulation, build_report, points, vertices, triangles)) {
+    print_error("%s: internal error: a vertex has no input point\n", input.c_str());
+    return 1;
   }
   // float32 (PCL's convention) unless the coordinates' offset dwarfs the extent (e.g. UTM).
   const bool float64 = olsa::surface::needsFloat64(vertices);
