@@ -49,7 +49,7 @@ struct Options {
   std::int32_t vertices = 400;            ///< exact vertex count of the result
   std::optional<std::int64_t> iterations;  ///< annealing steps; empty: automatic (defaultIterations)
   /// The least automatic step count. A sub-domain of a stitched model is a part of one job, and
-  /// the pipeline lowers this for it (surface::ScanOptions::sub_domain_min_iterations).
+  /// the pipeline lowers this for it (surface::ReconstructOptions::sub_domain_min_iterations).
   std::int64_t min_iterations = 2000000;
   std::uint64_t seed = 1;
   double move_vertex = 0.7;               ///< probability that a step moves a vertex (else: edge swap)

@@ -13,14 +13,14 @@
 //   scan.getResult().finest().stitch.boundary_edges;
 //
 // The input points (all of them, or those of setIndices) are cut in one of five ways
-// (getCutMode()): not at all (Split::None: one sub-domain projected onto the least-squares plane
+// (getSplit()): not at all (Split::None: one sub-domain projected onto the least-squares plane
 // of the input, exactly as olsa::LinearSplineApproximation does), by the given half-spaces
 // (setCuts: Split::Given), by half-spaces chosen automatically (setAutomaticCuts(true):
 // Split::HalfSpaces, segmentation::chooseCuts), or into surface patches (setSurfacePatches(true):
 // Split::Patches, segmentation::choosePatches: connected parts facing one of six directions, each
 // projected along its mean normal and trimmed to its data; for PointInT with normals the input's
 // own, see setUseInputNormals), or the better of the last two (setBestSplit(true): Split::Auto,
-// see surface::CutMode). Cuts are applied in order to what is left; each cut
+// see surface::Split). Cuts are applied in order to what is left; each cut
 // selects the points in its half-space, projected along its normal, and the remainder is projected
 // onto its own least-squares plane (see olsa/segmentation/half_space_cuts.h). Every sub-domain must pass
 // the height-field check unless setForce(true). The vertex budget getNumberOfVertices() is split over
@@ -100,7 +100,7 @@ class ScanReconstruction : public ReconstructionBase<PointInT> {
     options_.cuts = cuts;
     options_.split = Split::Given;
   }
-  /// The given half-spaces (meaningful when getCutMode() == Split::Given).
+  /// The given half-spaces (meaningful when getSplit() == Split::Given).
   const std::vector<HalfSpace>& getCuts() const { return options_.cuts; }
   /// Choose the cuts automatically (segmentation::chooseCuts; a failure to find them is an error unless
   /// setForce(true)). false: back to no cuts, if the cuts were automatic.
