@@ -637,12 +637,18 @@ if(TARGET olsa_reconstruct)
       MESSAGE "-threads needs an integer >= 0"
       ARGS "${sphere}" "${c}/f_threads_${name}.ply" -cuts auto -threads ${value})
   endforeach()
-  # On a 50x50 grid the annealing changes the number of triangles: the report counts the mesh's.
+  # On a 50x50 grid the annealing changes the number of triangles: the report counts the mesh's
+  # (z = (x^2 + y^2) / 100; the count of the start triangulation was reported, 91 for 94 written).
   set(grid_points "")
   foreach(j RANGE 0 49)
     foreach(i RANGE 0 49)
-      math(EXPR z "(${i} * ${j}) % 7")
-      string(APPEND grid_points "${i} ${j} ${z}\n")
+      math(EXPR n "${i} * ${i} + ${j} * ${j}")
+      math(EXPR whole "${n} / 100")
+      math(EXPR hundredths "${n} % 100")
+      if(hundredths LESS 10)
+        set(hundredths "0${hundredths}")
+      endif()
+      string(APPEND grid_points "${i} ${j} ${whole}.${hundredths}\n")
     endforeach()
   endforeach()
   file(WRITE "${out}/grid50.xyz" "${grid_points}")
