@@ -1,8 +1,10 @@
 # Layers, bottom up; an arrow points only downwards (docs/design.md draws the links):
 #   core, C++17 + Eigen: geometry <- triangulation <- annealing; geometry (+ triangulation)
-#     <- segmentation; geometry <- stitching
-#   PCL adapters: io <- surface (annealing, segmentation, stitching, io) ; evaluation (geometry, io)
+#     <- segmentation; geometry, mesh <- stitching
+#   mesh (connectivity: disjoint sets, edge table, boundary loops) depends on nothing
+#   PCL adapters: io <- surface (annealing, segmentation, stitching, io) ; evaluation (geometry, mesh, io)
 add_subdirectory(geometry)
+add_subdirectory(mesh)
 add_subdirectory(triangulation)
 add_subdirectory(annealing)
 add_subdirectory(segmentation)

@@ -150,7 +150,7 @@ void printStages(const ReconstructSettings& s, const surface::Reconstruction& r)
   if (m.shells.size() > 1) {
     print_highlight("Stitching ");
     print_info("[done, %g ms : %zu strip + %zu gap triangles, %zu boundary edges, %zu non-manifold edges, %zu components]\n",
-               1000.0 * r.seconds_stitching, m.stitch.strip_triangles, m.stitch.hole_triangles, m.stitch.boundary_edges,
+               1000.0 * r.seconds_stitching, m.stitch.strip_triangles, m.stitch.gap_triangles, m.stitch.boundary_edges,
                m.stitch.non_manifold_edges, m.stitch.components);
   }
 }

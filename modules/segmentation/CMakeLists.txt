@@ -4,6 +4,6 @@
 olsa_add_module(segmentation
   SOURCES src/half_space_cuts.cpp src/height_field_check.cpp src/automatic_cuts.cpp src/normals.cpp src/patches.cpp
   PUBLIC_DEPS olsa::geometry Eigen3::Eigen
-  PRIVATE_DEPS olsa::triangulation)
+  PRIVATE_DEPS olsa::mesh olsa::triangulation)
 find_package(Threads REQUIRED)
 target_link_libraries(olsa_segmentation PRIVATE Threads::Threads)

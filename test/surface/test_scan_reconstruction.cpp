@@ -756,7 +756,7 @@ TEST(ScanReconstruction, WithoutCutsFollowsLinearSplineApproximation) {
   ASSERT_EQ(result.finest().shells.size(), 1u);
   EXPECT_EQ(result.finest().shells[0].cut, -1);
   EXPECT_EQ(result.finest().shells[0].points, cloud->size());
-  EXPECT_EQ(result.finest().stitch.strip_triangles + result.finest().stitch.hole_triangles, 0u);
+  EXPECT_EQ(result.finest().stitch.strip_triangles + result.finest().stitch.gap_triangles, 0u);
   EXPECT_GT(result.finest().stitch.boundary_edges, 0u);  // an open disc
   const Eigen::Vector3d n = lsa.getProjectionFrame().n;
   EXPECT_LT((result.finest().shells[0].normal - n).norm(), 1e-12);

@@ -155,7 +155,7 @@ void addSplit(JsonObject& json, const ReconstructSettings& s, const surface::Rec
       .add("split", reportSplitName(r.split))
       .raw("split_trials", trialsJson(r.trials))
       .add("strip_triangles", count(st.strip_triangles))
-      .add("gap_triangles", count(st.hole_triangles))
+      .add("gap_triangles", count(st.gap_triangles))
       .add("skipped_fill_triangles", count(st.skipped_triangles))
       .add("open_sheet", r.open_sheet)
       .add("boundary_edges", count(st.boundary_edges))
