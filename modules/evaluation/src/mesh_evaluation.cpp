@@ -350,7 +350,7 @@ void checkInputs(const std::vector<Eigen::Vector3d>& points, const std::vector<E
       (!options.plane.plane.allFinite() || options.plane.plane.head<3>().isZero(0.0))) {
     throw std::invalid_argument("olsa: the projection plane needs finite a, b, c, d with (a, b, c) != 0");
   }
-  if (options.plane.kind == geometry::PlaneChoice::Kind::Normal &&
+  if ((options.plane.kind == geometry::PlaneChoice::Kind::Normal || options.plane.kind == geometry::PlaneChoice::Kind::SensorView) &&
       (!options.plane.normal.allFinite() || options.plane.normal.isZero(0.0))) {
     throw std::invalid_argument("olsa: the projection normal needs to be finite and non-zero");
   }

@@ -114,6 +114,8 @@ std::string PlaneChoice::describe() const {
       return "given";
     case Kind::Normal:
       return "normal";
+    case Kind::SensorView:
+      return "viewpoint";
   }
   return "unknown";
 }
@@ -149,7 +151,8 @@ HeightFieldProblem projectHeightField(const std::vector<Eigen::Vector3d>& points
         problem.local_frame = frameFromPlane(abcd, local.points);
         break;
       }
-      case PlaneChoice::Kind::Normal: {
+      case PlaneChoice::Kind::Normal:
+      case PlaneChoice::Kind::SensorView: {
         const Eigen::Vector4d abcd(plane.normal.x(), plane.normal.y(), plane.normal.z(), 0.0);
         problem.local_frame = frameFromPlane(abcd, local.points);
         break;

@@ -10,23 +10,6 @@
 
 namespace olsa::surface {
 
-HeightFieldResult solveHeightField(const HeightFieldProblem& problem, const annealing::Options& options) {
-  return toHeightFieldResult(problem, annealing::approximate(problem.domain, options));
-}
-
-std::vector<HeightFieldResult> solveHeightFieldLevels(const HeightFieldProblem& problem, const annealing::Options& options,
-                                                      const std::vector<std::int32_t>& levels) {
-  std::vector<HeightFieldResult> out;
-  for (annealing::Result& r : annealing::approximateLevels(problem.domain, options, levels))
-    out.push_back(toHeightFieldResult(problem, std::move(r)));
-  return out;
-}
-
-HeightFieldResult solveHeightFieldToError(const HeightFieldProblem& problem, const annealing::Options& options,
-                                          double max_error, annealing::ErrorNorm norm) {
-  return toHeightFieldResult(problem, annealing::approximateToError(problem.domain, options, max_error, norm));
-}
-
 HeightFieldResult toHeightFieldResult(const HeightFieldProblem& problem, annealing::Result result) {
   HeightFieldResult out;
   out.result = std::move(result);
@@ -61,13 +44,6 @@ void requireHeightField(const HeightFieldProblem& problem, const segmentation::H
                               " % of the occupied cells, limit " +
                               std::to_string(static_cast<int>(100.0 * max_folded_share + 0.5)) + " %), " + where +
                               "; cut the cloud into height fields, choose another plane, or force it");
-}
-
-HeightFieldResult reconstructHeightField(const std::vector<Eigen::Vector3d>& points, const PlaneChoice& plane,
-                                         const annealing::Options& options, bool force) {
-  const HeightFieldProblem problem = projectHeightField(points, plane);
-  if (!force) requireHeightField(problem, segmentation::kMaxFoldedShare);
-  return solveHeightField(problem, options);
 }
 
 bool needsFloat64(const std::vector<Eigen::Vector3d>& vertices) {

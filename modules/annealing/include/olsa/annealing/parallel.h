@@ -3,9 +3,11 @@
 // Each sub-domain is optimized on its own with seed = options.seed + its index, so the results
 // are the same whatever the number of threads.
 
-#include <olsa/annealing/options.h>
+#include <olsa/annealing/approximate.h>
 
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 namespace olsa::annealing {
@@ -14,6 +16,9 @@ enum class BudgetRule : std::uint8_t {
   Points,  ///< in proportion to the number of points
   Area,    ///< in proportion to the area of the convex hull of the sites
 };
+/// "points", "area" (olsa_reconstruct -budget); parseBudgetRule is its inverse.
+const char* toString(BudgetRule rule);
+std::optional<BudgetRule> parseBudgetRule(std::string_view word);
 
 /// Splits `total` vertices over the sub-domains: each gets at least its hull corners, the rest in
 /// proportion to `rule` (largest remainders, ties by index: deterministic), and none more than its

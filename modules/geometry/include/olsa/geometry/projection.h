@@ -72,10 +72,11 @@ struct PlaneChoice {
     LeastSquares,  ///< the least-squares plane of the points (PCA); see fitLeastSquaresPlane
     Plane,         ///< the given plane a*x + b*y + c*z + d = 0; n = (a, b, c) normalized, sign kept
     Normal,        ///< the plane through the centroid with the given normal (sign kept)
+    SensorView,    ///< Normal, the normal facing a sensor (fromViewDirection)
   };
   Kind kind = Kind::LeastSquares;
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();   ///< Kind::Plane, world coordinates
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< Kind::Normal
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< Kind::Normal and Kind::SensorView
 
   static PlaneChoice leastSquares() { return {}; }
   static PlaneChoice fromPlane(const Eigen::Vector4d& abcd) {
@@ -92,8 +93,12 @@ struct PlaneChoice {
   }
   /// A sensor looking along `view_direction` (e.g. sensor_orientation * (0, 0, 1) of a PCD file):
   /// the plane normal is -view_direction, so the mesh faces the sensor.
-  static PlaneChoice fromViewDirection(const Eigen::Vector3d& view_direction) { return fromNormal(-view_direction); }
-  /// "least-squares", "given" (Kind::Plane) or "normal".
+  static PlaneChoice fromViewDirection(const Eigen::Vector3d& view_direction) {
+    PlaneChoice c = fromNormal(-view_direction);
+    c.kind = Kind::SensorView;
+    return c;
+  }
+  /// "least-squares", "given" (Kind::Plane), "normal" or "viewpoint" (Kind::SensorView).
   std::string describe() const;
 };
 
