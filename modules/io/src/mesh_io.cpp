@@ -57,6 +57,16 @@ void appendInt(std::string& out, std::uint64_t value) {
   out.append(buffer, result.ptr);
 }
 
+/// "n i0 i1 ...\n": one face of an ASCII PLY or legacy VTK file.
+void appendAsciiPolygon(std::string& out, const pcl::Vertices& polygon) {
+  appendInt(out, polygon.vertices.size());
+  for (const auto index : polygon.vertices) {
+    out += ' ';
+    appendInt(out, index);
+  }
+  out += '\n';
+}
+
 template <typename T>
 void appendBinary(std::string& out, T value) {
   char bytes[sizeof(T)];
@@ -144,12 +154,7 @@ std::string plyText(const MeshView& view, bool binary) {
       appendBinary(out, static_cast<std::uint8_t>(polygon.vertices.size()));
       for (const auto index : polygon.vertices) appendBinary(out, static_cast<std::int32_t>(index));
     } else {
-      appendInt(out, polygon.vertices.size());
-      for (const auto index : polygon.vertices) {
-        out += ' ';
-        appendInt(out, index);
-      }
-      out += '\n';
+      appendAsciiPolygon(out, polygon);
     }
   }
   return out;
@@ -203,12 +208,7 @@ std::string vtkText(const MeshView& view) {
   appendInt(out, total);
   out += '\n';
   for (const auto& polygon : *view.polygons) {
-    appendInt(out, polygon.vertices.size());
-    for (const auto index : polygon.vertices) {
-      out += ' ';
-      appendInt(out, index);
-    }
-    out += '\n';
+    appendAsciiPolygon(out, polygon);
   }
   return out;
 }

@@ -47,6 +47,15 @@ __attribute__((format(printf, 2, 3))) void put(std::string& out, const char* for
   if (n > 0) out.append(buffer, std::min(static_cast<std::size_t>(n), sizeof buffer - 1));
 }
 
+/// The XML declaration, the <svg> element of the given size and a white background.
+void openSvg(std::string& out, double width, double height) {
+  put(out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+  put(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\" ",
+      width, height, width, height);
+  out += "font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"13\">\n";
+  put(out, "<rect width=\"%.0f\" height=\"%.0f\" fill=\"white\"/>\n", width, height);
+}
+
 // A number for a tick label: 3 significant digits, no trailing zeros.
 std::string label(double v) {
   char buffer[32];
@@ -194,11 +203,7 @@ std::string triangulationSvg(const std::vector<SvgPanel>& panels, const SvgOptio
 
   std::string out;
   out.reserve(1 << 20);
-  put(out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-  put(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\" ",
-      width, height, width, height);
-  out += "font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"13\">\n";
-  put(out, "<rect width=\"%.0f\" height=\"%.0f\" fill=\"white\"/>\n", width, height);
+  openSvg(out, width, height);
   if (!options.title.empty()) {
     put(out, "<text class=\"title\" x=\"%.1f\" y=\"24\" font-size=\"16\" font-weight=\"bold\">", margin);
     out += escape(options.title) + "</text>\n";
@@ -313,104 +318,6 @@ bool writeTriangulationSvg(const std::string& path, const std::vector<SvgPanel>&
   return writeFileAtomically(path, data, error);
 }
 
-// --- Per-triangle errors -------------------------------------------------------------------------------
-
-std::vector<double> triangleRmsErrors(const std::vector<Point2>& sites, const std::vector<double>& heights,
-                                      const std::vector<std::array<std::int32_t, 3>>& triangles,
-                                      const std::vector<Point2>& point_sites, const std::vector<double>& point_heights,
-                                      std::vector<std::size_t>* counts) {
-  if (heights.size() != sites.size() || point_heights.size() != point_sites.size()) {
-    throw std::invalid_argument("olsa: triangleRmsErrors: sites and heights differ in size");
-  }
-  const std::size_t T = triangles.size();
-  std::vector<double> sum(T, 0.0);
-  std::vector<std::size_t> count(T, 0);
-  for (const auto& t : triangles) {
-    for (const std::int32_t v : t) {
-      if (v < 0 || static_cast<std::size_t>(v) >= sites.size()) {
-        throw std::invalid_argument("olsa: triangleRmsErrors: vertex index out of range");
-      }
-    }
-  }
-  if (T > 0 && !point_sites.empty()) {
-    // Grid over the bounding box of the vertices, about one cell per triangle.
-    double min_x = std::numeric_limits<double>::infinity(), min_y = min_x, max_x = -min_x, max_y = -min_x;
-    for (const Point2& q : sites) {
-      min_x = std::min(min_x, q.x);
-      max_x = std::max(max_x, q.x);
-      min_y = std::min(min_y, q.y);
-      max_y = std::max(max_y, q.y);
-    }
-    const double w = std::max(max_x - min_x, 1e-300), h = std::max(max_y - min_y, 1e-300);
-    const std::size_t g = std::clamp<std::size_t>(static_cast<std::size_t>(std::sqrt(static_cast<double>(T))), 1, 2048);
-    auto cellX = [&](double x) {
-      const double c = std::floor((x - min_x) / w * static_cast<double>(g));
-      return static_cast<std::size_t>(std::clamp(c, 0.0, static_cast<double>(g - 1)));
-    };
-    auto cellY = [&](double y) {
-      const double c = std::floor((y - min_y) / h * static_cast<double>(g));
-      return static_cast<std::size_t>(std::clamp(c, 0.0, static_cast<double>(g - 1)));
-    };
-    // Compressed lists: the triangles whose bounding box meets each cell.
-    std::vector<std::size_t> start(g * g + 1, 0);
-    auto forCells = [&](const std::array<std::int32_t, 3>& t, auto&& f) {
-      const Point2& a = sites[static_cast<std::size_t>(t[0])];
-      const Point2& b = sites[static_cast<std::size_t>(t[1])];
-      const Point2& c = sites[static_cast<std::size_t>(t[2])];
-      const std::size_t x0 = cellX(std::min({a.x, b.x, c.x})), x1 = cellX(std::max({a.x, b.x, c.x}));
-      const std::size_t y0 = cellY(std::min({a.y, b.y, c.y})), y1 = cellY(std::max({a.y, b.y, c.y}));
-      for (std::size_t y = y0; y <= y1; ++y) {
-        for (std::size_t x = x0; x <= x1; ++x) f(y * g + x);
-      }
-    };
-    for (const auto& t : triangles) forCells(t, [&](std::size_t cell) { ++start[cell + 1]; });
-    for (std::size_t i = 0; i < g * g; ++i) start[i + 1] += start[i];
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    std::vector<std::int32_t> items(start.back());
-    for (std::size_t i = 0; i < T; ++i) {
-      forCells(triangles[i], [&](std::size_t cell) { items[fill[cell]++] = static_cast<std::int32_t>(i); });
-    }
-    for (std::size_t i = 0; i < point_sites.size(); ++i) {
-      const Point2& q = point_sites[i];
-      if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(point_heights[i])) continue;
-      const std::size_t cell = cellY(q.y) * g + cellX(q.x);
-      // Barycentric coordinates; a small tolerance so that points on edges are found.
-      std::int32_t best = -1;
-      double best_margin = -std::numeric_limits<double>::infinity();
-      double best_value = 0.0;
-      for (std::size_t j = start[cell]; j < start[cell + 1]; ++j) {
-        const auto& t = triangles[static_cast<std::size_t>(items[j])];
-        const Point2& a = sites[static_cast<std::size_t>(t[0])];
-        const Point2& b = sites[static_cast<std::size_t>(t[1])];
-        const Point2& c = sites[static_cast<std::size_t>(t[2])];
-        const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-        if (det == 0.0) continue;
-        const double l1 = ((q.x - a.x) * (c.y - a.y) - (c.x - a.x) * (q.y - a.y)) / det;
-        const double l2 = ((b.x - a.x) * (q.y - a.y) - (q.x - a.x) * (b.y - a.y)) / det;
-        const double l0 = 1.0 - l1 - l2;
-        const double margin = std::min({l0, l1, l2});
-        if (margin > best_margin) {
-          best_margin = margin;
-          best = items[j];
-          best_value = l0 * heights[static_cast<std::size_t>(t[0])] + l1 * heights[static_cast<std::size_t>(t[1])] +
-                       l2 * heights[static_cast<std::size_t>(t[2])];
-          if (margin >= 0.0) break;  // inside (or on the boundary of) this triangle
-        }
-      }
-      if (best < 0 || best_margin < -1e-9) continue;  // outside every triangle
-      const double r = point_heights[i] - best_value;
-      sum[static_cast<std::size_t>(best)] += r * r;
-      ++count[static_cast<std::size_t>(best)];
-    }
-  }
-  std::vector<double> rms(T, kNaN);
-  for (std::size_t i = 0; i < T; ++i) {
-    if (count[i] > 0) rms[i] = std::sqrt(sum[i] / static_cast<double>(count[i]));
-  }
-  if (counts) *counts = std::move(count);
-  return rms;
-}
-
 // --- Error plot ----------------------------------------------------------------------------------------
 
 namespace {
@@ -462,11 +369,7 @@ std::string errorPlotSvg(const std::vector<PlotSeries>& series, const PlotOption
   auto Y = [&](double v) { return top + (static_cast<double>(d1) - std::log10(v)) / static_cast<double>(d1 - d0) * ph; };
 
   std::string out;
-  put(out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-  put(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\" ",
-      width, height, width, height);
-  out += "font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"13\">\n";
-  put(out, "<rect width=\"%.0f\" height=\"%.0f\" fill=\"white\"/>\n", width, height);
+  openSvg(out, width, height);
   if (!options.title.empty()) {
     put(out, "<text class=\"title\" x=\"16\" y=\"26\" font-size=\"14\" font-weight=\"bold\">");
     out += escape(options.title) + "</text>\n";

@@ -47,16 +47,6 @@ std::string triangulationSvg(const std::vector<SvgPanel>& panels, const SvgOptio
 bool writeTriangulationSvg(const std::string& path, const std::vector<SvgPanel>& panels, const SvgOptions& options,
                            std::string* error = nullptr);
 
-/// Per-triangle RMS of the vertical residuals h_i - f(s_i, t_i) of the points inside each triangle,
-/// f the linear interpolation of the vertex heights; NaN for a triangle without points. Every point
-/// counts once (points on shared edges go to one of the triangles). A uniform grid over the
-/// triangles' bounding boxes locates the points: O(N + T + cells covered). `counts` (optional)
-/// receives the points per triangle; points outside every triangle are not counted.
-std::vector<double> triangleRmsErrors(const std::vector<Point2>& sites, const std::vector<double>& heights,
-                                      const std::vector<std::array<std::int32_t, 3>>& triangles,
-                                      const std::vector<Point2>& point_sites, const std::vector<double>& point_heights,
-                                      std::vector<std::size_t>* counts = nullptr);
-
 /// One curve of the error plot.
 struct PlotSeries {
   std::string label;           ///< legend entry (no legend when there is a single unnamed series)
