@@ -13,9 +13,13 @@ add_subdirectory(io)
 add_subdirectory(surface)
 add_subdirectory(evaluation)
 
-# olsa::olsa: everything public.
+# olsa::olsa: every module, and <olsa/olsa.h> (modules/olsa), which includes their public headers.
 add_library(olsa INTERFACE)
 add_library(olsa::olsa ALIAS olsa)
 get_property(olsa_modules GLOBAL PROPERTY OLSA_MODULES)
 target_link_libraries(olsa INTERFACE ${olsa_modules})
+target_include_directories(olsa INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/olsa/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 install(TARGETS olsa EXPORT olsaTargets)
+install(DIRECTORY olsa/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -4,7 +4,6 @@
 #  - olsa::LinearSplineApproximation<PointInT> and olsa::ScanReconstruction<PointInT>
 #    (pcl::SurfaceReconstruction, sharing olsa::ReconstructionBase), explicitly instantiated for
 #    pcl::PointXYZ, pcl::PointXYZI and pcl::PointNormal.
-# <olsa/olsa.h> (the whole public API) lives here because this module depends on all the others.
 olsa_add_module(surface
   SOURCES
     src/height_field_reconstruction.cpp

@@ -10,7 +10,7 @@ include(GoogleTest)
 
 add_executable(test_surface test_linear_spline_approximation.cpp test_reconstruct_one_field.cpp
   test_levels_and_error_bound.cpp test_scan_reconstruction.cpp)
-target_link_libraries(test_surface PRIVATE olsa::surface olsa::evaluation GTest::gtest_main)
+target_link_libraries(test_surface PRIVATE olsa::olsa GTest::gtest_main)
 target_compile_definitions(test_surface PRIVATE OLSA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 olsa_target_warnings(test_surface)
 gtest_discover_tests(test_surface TEST_PREFIX "surface." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS surface)
