@@ -148,6 +148,15 @@ if(TARGET olsa_reconstruct)
     ARGS "${pcd}" "${r}/f_init.ply" -init foo)
   olsa_reconstruct_case(heights_unknown fail "${r}/f_heights.ply" "${r}/f_heights.json"
     ARGS "${pcd}" "${r}/f_heights.ply" -heights median)
+  olsa_reconstruct_case(domain_unknown fail "${r}/f_domain.ply" "${r}/f_domain.json" MESSAGE "-domain needs hull or data"
+    ARGS "${pcd}" "${r}/f_domain.ply" -domain convex)
+  if(TARGET olsa_evaluate)
+    add_test(NAME tools.olsa_reconstruct.domain_data_lies_on_the_bunny
+      COMMAND "${CMAKE_COMMAND}" -DRECONSTRUCT=$<TARGET_FILE:olsa_reconstruct> -DEVALUATE=$<TARGET_FILE:olsa_evaluate>
+              "-DSCAN=${share}/bun045.ply" "-DOUT=${r}/domain" -DVERTICES=300
+              -P "${CMAKE_CURRENT_SOURCE_DIR}/check_data_domain.cmake")
+    set_tests_properties(tools.olsa_reconstruct.domain_data_lies_on_the_bunny PROPERTIES LABELS tools TIMEOUT 600)
+  endif()
   olsa_reconstruct_case(cooling_out_of_range fail "${r}/f_cool.ply" "${r}/f_cool.json"
     ARGS "${pcd}" "${r}/f_cool.ply" -cooling 2)
   olsa_reconstruct_case(move_vertex_out_of_range fail "${r}/f_move.ply" "${r}/f_move.json"

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs a fixed set of olsa_reconstruct / olsa_triangulate jobs and prints the SHA-256 of every mesh
 # they write, one "hash  name" line each. The set covers every mode of the pipeline: one field, a
-# hierarchy, the error bound, the three automatic splits, given cuts, other planes, formats and
-# heights. test/tools/mesh_fingerprints.sha256 holds the hashes of main; the ctest
+# hierarchy, the error bound, the three automatic splits, given cuts, other planes, formats,
+# heights and both domains (-domain hull must give the mesh of the default, the paper's domain). test/tools/mesh_fingerprints.sha256 holds the hashes of main; the ctest
 # tools.meshes_are_byte_identical compares (restructurings must keep every mesh byte for byte).
 # Usage: mesh_fingerprints.sh TOOLS_DIR OUT_DIR
 set -euo pipefail
@@ -19,6 +19,8 @@ run() {
 }
 r="$tools/olsa_reconstruct"
 run "$r" "$share/bun045.ply" "$out/fp_bun045_400.ply" -vertices 400 -iterations 200000
+run "$r" "$share/bun045.ply" "$out/fp_bun045_400_hull.ply" -vertices 400 -iterations 200000 -domain hull
+run "$r" "$share/bun045.ply" "$out/fp_bun045_400_data.ply" -vertices 400 -iterations 200000 -domain data
 run "$r" "$share/bun045.ply" "$out/fp_bun045_plane.obj" -vertices 150 -iterations 60000 -plane 0,0,1,0
 run "$r" "$share/bun0.pcd" "$out/fp_bun0_viewpoint.ply" -vertices 80 -iterations 40000 -viewpoint -ascii
 run "$r" "$share/samp54.txt" "$out/fp_samp54_levels.ply" -levels 60,120,250 -iterations 60000

@@ -57,6 +57,11 @@ void declareAnnealingOptions(Options& options) {
   options.value("-height_prior", "W",
                 "least-squares heights: weight of the pull toward the data heights, 0 = pure least squares (default " +
                     number(defaults.height_prior) + ")");
+  options.value("-domain", "hull|data",
+                "which triangles are surface: the convex hull of the projected points (the paper), or only those "
+                "whose surface lies near the data, with the vertices spent on them: gaps, holes, concave outlines "
+                "and occlusion jumps stay open (default " +
+                    std::string(annealing::toString(defaults.domain)) + ")");
 }
 
 /// The vertex-count modes, the projection and the split.
@@ -164,7 +169,8 @@ bool readAnnealing(const Options& o, annealing::Options& a, std::string& e) {
          readWord(o, "-init", a.init, annealing::parseInitMode, "needs random, greedy or greedy_max", e) &&
          readValue(o, "-height_prior", a.height_prior, parseReal, [](double v) { return v >= 0.0; },
                    "needs a finite number >= 0", e) &&
-         readWord(o, "-heights", a.heights, annealing::parseHeightMode, "needs lsq or data", e);
+         readWord(o, "-heights", a.heights, annealing::parseHeightMode, "needs lsq or data", e) &&
+         readWord(o, "-domain", a.domain, annealing::parseDomainMode, "needs hull or data", e);
 }
 
 /// Comma-separated, strictly increasing vertex counts >= 3.

@@ -111,6 +111,7 @@ void addParameters(JsonObject& json, const ReconstructSettings& s) {
   json.add("seed", static_cast<std::uint64_t>(a.seed))
       .add("init", annealing::toString(a.init))
       .add("heights", annealing::toString(a.heights))
+      .add("domain", annealing::toString(a.domain))
       .add("height_prior", a.height_prior)
       .add("forced", s.options.force)
       .add("max_error", s.options.max_error ? *s.options.max_error : -1.0)  // -1: off
@@ -190,7 +191,7 @@ const std::vector<std::string>& reportKeys() {
       "input", "output", "input_points", "skipped_points", "points", "vertices", "triangles", "initial_error",
       "final_error", "initial_rms", "final_rms", "final_max", "iterations", "requested_iterations",
       "iterations_automatic", "accepted", "seconds", "init_seconds", "anneal_seconds", "iterations_per_second",
-      "initial_temperature", "level_errors", "seed", "init", "heights", "height_prior", "forced", "max_error",
+      "initial_temperature", "level_errors", "seed", "init", "heights", "domain", "height_prior", "forced", "max_error",
       "max_error_norm", "move_vertex", "local_factor", "cooling", "steps_per_temperature", "start_temperature_factor",
       "refit_every", "budget", "plane_source", "plane", "plane_origin", "float64", "load_ms", "project_ms",
       "optimize_ms", "save_ms", "cutting_seconds", "optimizing_seconds", "stitching_seconds", "hierarchy_vertices",

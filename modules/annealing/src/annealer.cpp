@@ -6,9 +6,12 @@
 #include "initial_configuration.h"
 #include "flat_hull.h"
 #include "random.h"
+#include "surface_budget.h"
+#include "surface_support.h"
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -59,19 +62,21 @@ std::size_t countDistinct(std::vector<Point2> sites) {
   return static_cast<std::size_t>(std::unique(sites.begin(), sites.end()) - sites.begin());
 }
 
-/// The output arrays of the model's current state.
-Result extract(const SplineModel& model) {
+/// The output arrays of the model's current state: its surface triangles (all of them with the
+/// hull domain) and the vertices they use.
+Result extract(const SplineModel& model, bool data_domain) {
   Result r;
   const Triangulation& tri = model.triangulation();
+  const std::vector<char> used = data_domain ? usedBySurface(model) : std::vector<char>(tri.vertexSlots(), 1);
   std::vector<std::int32_t> index(tri.vertexSlots(), kNone);
   for (std::int32_t v = 0; v < tri.vertexSlots(); ++v) {
-    if (!tri.vertexAlive(v)) continue;
+    if (!tri.vertexAlive(v) || !used[v]) continue;
     index[v] = static_cast<std::int32_t>(r.sites.size());
     r.sites.push_back(tri.site(v));
     r.heights.push_back(model.height(v));
   }
   for (std::int32_t t = 0; t < tri.triangleSlots(); ++t)
-    if (tri.triangleAlive(t)) {
+    if (tri.triangleAlive(t) && (!data_domain || model.isSurface(t))) {
       r.triangles.push_back({index[tri.origin(3 * t)], index[tri.origin(3 * t + 1)], index[tri.origin(3 * t + 2)]});
       const TriangleFit fit = model.fitTriangle(t);
       r.triangle_errors.push_back(fit.sse);
@@ -338,6 +343,17 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
   stats.accepted = accepted;
 }
 
+/// The data domain's exact vertex count (spendBudgetOnSurface), refitting the heights once (a
+/// refit moves the surface, and so what is near the data) and spending the budget again.
+void spendBudget(SplineModel& model, std::int32_t vertices, std::int32_t fixed, HeightMode mode) {
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1 && mode == HeightMode::LeastSquares) model.refitHeights();
+    if (!spendBudgetOnSurface(model, vertices, fixed, mode))
+      throw std::invalid_argument("olsa: the data domain found no place on the scanned surface for " +
+                                  std::to_string(vertices) + " vertices (fewer vertices, or -domain hull, may do)");
+  }
+}
+
 }  // namespace
 
 Result approximate(const SubDomain& domain, const Options& options) {
@@ -352,6 +368,14 @@ Result approximate(const SubDomain& domain, const Options& options) {
           ? randomConfiguration(domain, start, V, options.height_prior, random)
           : greedyConfiguration(domain, start, V, options.init, mode, options.height_prior, random);
   if (options.init == InitMode::Random && mode == HeightMode::LeastSquares) model->refitHeights();
+  const std::int32_t fixed = static_cast<std::int32_t>(countDistinct(start.sites));
+  // The data domain: the energy knows where the data is, and the start is a valid output too.
+  std::unique_ptr<SurfaceSupport> support;
+  if (options.domain == DomainMode::Data) {
+    support = std::make_unique<SurfaceSupport>(domain, options.support_cell);
+    model->setSupport(support.get(), options);
+    spendBudget(*model, V, fixed, mode);
+  }
 
   Statistics stats;
   stats.points = domain.sites.size();
@@ -361,22 +385,23 @@ Result approximate(const SubDomain& domain, const Options& options) {
   double initial_max = 0.0;
   stats.initial_error = model->recomputeError(&initial_max);
   stats.initial_rms = std::sqrt(stats.initial_error / n);
-  Result initial = extract(*model);
+  Result initial = extract(*model, support != nullptr);
 
   const Schedule schedule = resolveSchedule(options);
-  Stepper stepper(*model, domain, options, schedule.local_factor, random, static_cast<std::int32_t>(countDistinct(start.sites)));
+  Stepper stepper(*model, domain, options, schedule.local_factor, random, fixed);
   const double temperature = initialTemperature(*model, stepper, options, schedule);
   stats.initial_temperature = temperature;
   stats.requested_iterations = schedule.iterations;
   stats.level_errors.push_back(model->error());
   anneal(*model, stepper, random, options, schedule, temperature, stats, t_start);
   if (mode == HeightMode::LeastSquares) model->refitHeights();
+  if (support) spendBudget(*model, V, fixed, mode);
 
   double final_max = 0.0;
   double final_error = model->recomputeError(&final_max);
   Result result;
   if (final_error <= stats.initial_error) {
-    result = extract(*model);
+    result = extract(*model, support != nullptr);
   } else {
     result = std::move(initial);
     final_error = stats.initial_error;

@@ -27,6 +27,7 @@ const char* toString(InitMode mode) {
 
 const char* toString(HeightMode mode) { return mode == HeightMode::Data ? "data" : "lsq"; }
 const char* toString(ErrorNorm norm) { return norm == ErrorNorm::Max ? "max" : "rms"; }
+const char* toString(DomainMode mode) { return mode == DomainMode::Data ? "data" : "hull"; }
 const char* toString(BudgetRule rule) { return rule == BudgetRule::Area ? "area" : "points"; }
 
 std::optional<InitMode> parseInitMode(std::string_view word) {
@@ -34,6 +35,9 @@ std::optional<InitMode> parseInitMode(std::string_view word) {
 }
 std::optional<HeightMode> parseHeightMode(std::string_view word) {
   return parseWord(word, {HeightMode::LeastSquares, HeightMode::Data});
+}
+std::optional<DomainMode> parseDomainMode(std::string_view word) {
+  return parseWord(word, {DomainMode::Hull, DomainMode::Data});
 }
 std::optional<ErrorNorm> parseErrorNorm(std::string_view word) { return parseWord(word, {ErrorNorm::Rms, ErrorNorm::Max}); }
 std::optional<BudgetRule> parseBudgetRule(std::string_view word) {

@@ -1,6 +1,7 @@
 #include "spline_model.h"
 
 #include "plane.h"
+#include "surface_support.h"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -46,12 +47,57 @@ TriangleFit SplineModel::fitTriangle(std::int32_t t) const {
   return fit;
 }
 
+void SplineModel::setSupport(const SurfaceSupport* support, const Options& options) {
+  support_ = support;
+  support_share_ = options.support_share;
+  near_ = options.support_near;
+  chord_ = options.support_chord;
+  const double spacing = support ? support->spacing() : 0.0;
+  reach2_ = (options.support_reach * spacing) * (options.support_reach * spacing);
+  outside2_ = (options.outside_reach * spacing) * (options.outside_reach * spacing);
+  recomputeAll();
+}
+
+namespace {
+double supportShare(const SurfaceSupport& support, const Triangulation& tri, const std::vector<double>& heights,
+                    std::int32_t t, double near, double chord) {
+  const std::int32_t a = tri.origin(3 * t), b = tri.origin(3 * t + 1), c = tri.origin(3 * t + 2);
+  return support.share(tri.site(a), heights[a], tri.site(b), heights[b], tri.site(c), heights[c], near, chord);
+}
+double surfaceArea(const Triangulation& tri, const std::vector<double>& heights, std::int32_t t) {
+  const std::int32_t a = tri.origin(3 * t), b = tri.origin(3 * t + 1), c = tri.origin(3 * t + 2);
+  const geometry::Point2 &pa = tri.site(a), &pb = tri.site(b), &pc = tri.site(c);
+  const double u[3] = {pb.x - pa.x, pb.y - pa.y, heights[b] - heights[a]};
+  const double v[3] = {pc.x - pa.x, pc.y - pa.y, heights[c] - heights[a]};
+  const double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2], z = u[0] * v[1] - u[1] * v[0];
+  return 0.5 * std::sqrt(x * x + y * y + z * z);
+}
+}  // namespace
+
+bool SplineModel::isSurface(std::int32_t t) const {
+  return !support_ || supportShare(*support_, tri_, heights_, t, near_, chord_) >= support_share_;
+}
+
+double SplineModel::triangleEnergy(std::int32_t t) const {
+  const double sse = fitTriangle(t).sse;
+  if (!support_) return sse;
+  const double share = supportShare(*support_, tri_, heights_, t, near_, chord_);
+  if (share >= support_share_) {
+    // The uncovered part of a surface triangle costs like the points it would hold if it were data.
+    const double missing = (1.0 - share) * surfaceArea(tri_, heights_, t) / support_->areaPerPoint();
+    return sse + missing * reach2_;
+  }
+  // Points under a triangle that is not surface are left out: their residual still counts (leaving
+  // a misfit out is never cheaper than fitting it), plus a reach each.
+  return sse + static_cast<double>(buckets_.points(t).size()) * outside2_;
+}
+
 void SplineModel::recomputeAll() {
   tri_error_.assign(tri_.triangleSlots(), 0.0);
   error_ = 0.0;
   for (std::int32_t t = 0; t < tri_.triangleSlots(); ++t) {
     if (!tri_.triangleAlive(t)) continue;
-    tri_error_[t] = fitTriangle(t).sse;
+    tri_error_[t] = triangleEnergy(t);
     error_ += tri_error_[t];
   }
   rebuildFenwick();
@@ -108,9 +154,14 @@ double SplineModel::recomputeError(double* max_abs) const {
   double e = 0.0, m = 0.0;
   for (std::int32_t t = 0; t < tri_.triangleSlots(); ++t) {
     if (!tri_.triangleAlive(t)) continue;
-    const TriangleFit fit = fitTriangle(t);
-    e += fit.sse;
-    m = std::max(m, fit.max_abs);
+    if (!support_) {
+      const TriangleFit fit = fitTriangle(t);
+      e += fit.sse;
+      m = std::max(m, fit.max_abs);
+      continue;
+    }
+    e += triangleEnergy(t);
+    if (isSurface(t)) m = std::max(m, fitTriangle(t).max_abs);
   }
   if (max_abs) *max_abs = m;
   return e;
@@ -232,7 +283,7 @@ double SplineModel::settle(std::int32_t moved, HeightMode mode) {
   double delta = 0.0;
   for (const std::int32_t t : step_triangles_) {
     const double old = tri_error_[t];
-    const double now = tri_.triangleAlive(t) ? fitTriangle(t).sse : 0.0;
+    const double now = tri_.triangleAlive(t) ? triangleEnergy(t) : 0.0;
     old_errors_.push_back({t, old});
     setTriangleError(t, now);
     delta += now - old;

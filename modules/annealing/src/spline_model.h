@@ -13,6 +13,8 @@
 
 namespace olsa::annealing {
 
+class SurfaceSupport;
+
 using triangulation::kNone;
 using triangulation::PointBuckets;
 using triangulation::Triangulation;
@@ -39,12 +41,21 @@ class SplineModel {
   double dataHeight(std::int32_t v) const { return data_heights_[v]; }
   const std::vector<double>& heights() const { return heights_; }
 
+  /// The data domain (DomainMode::Data): from now on a triangle's energy also holds the data
+  /// domain's terms (triangleEnergy); recomputes E. `support` must outlive the model.
+  void setSupport(const SurfaceSupport* support, const Options& options);
+  /// Whether triangle t is output: always with the hull domain, else when enough of it is near data.
+  bool isSurface(std::int32_t t) const;
+  /// Triangle t's energy: its squared residuals; with the data domain plus the uncovered part of
+  /// a surface triangle, or a reach per point of a triangle that is not surface.
+  double triangleEnergy(std::int32_t t) const;
+
   /// Sum of squared residuals over all points, as maintained incrementally.
   double error() const { return error_; }
   double triangleError(std::int32_t t) const { return tri_error_[t]; }
   /// The fit of triangle t's points against the current heights, computed from its bucket.
   TriangleFit fitTriangle(std::int32_t t) const;
-  /// E recomputed from scratch (for checks), and the largest |residual|.
+  /// E recomputed from scratch (for checks), and the largest |residual| (of surface triangles).
   double recomputeError(double* max_abs = nullptr) const;
   /// Sum of the errors of v's star triangles: v's contribution to E.
   double plateletError(std::int32_t v) const;
@@ -88,6 +99,8 @@ class SplineModel {
   std::vector<double> tri_error_;
   double error_ = 0.0;
   double height_prior_ = 0.0;
+  const SurfaceSupport* support_ = nullptr;
+  double support_share_ = 0.5, near_ = 2.0, chord_ = 0.1, reach2_ = 0.0, outside2_ = 0.0;
   std::vector<double> fenwick_;  // prefix sums of tri_error_ (1-based)
 
   void setTriangleError(std::int32_t t, double e);

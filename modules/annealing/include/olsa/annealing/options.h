@@ -30,6 +30,16 @@ enum class HeightMode : std::uint8_t {
 
 using geometry::SubDomain;  ///< a sub-domain's points in its projection frame
 
+/// Which triangles of the optimized triangulation are surface (Options::domain). The paper's
+/// domain is the convex hull of the sites: every hull triangle is output, also over gaps,
+/// concavities of the outline and across occlusion jumps. The data domain keeps only triangles
+/// whose surface lies near the data (at least Options::support_share of it, sampled against the
+/// height ranges of the points around it) and optimizes for that: the points under a triangle that
+/// is not surface cost their residual plus a reach each (leaving data out is never cheaper than
+/// fitting it), the uncovered part of a surface triangle costs like the points it lacks, and the
+/// vertex budget is spent on vertices that surface triangles use.
+enum class DomainMode : std::uint8_t { Hull, Data };
+
 /// The vertical error a bound applies to (approximateToError): RMS or the largest |residual|.
 enum class ErrorNorm : std::uint8_t { Rms, Max };
 
@@ -68,6 +78,20 @@ struct Options {
   /// data instead of shooting off into a spike; w = 0.5 weighs like half a point at the vertex,
   /// negligible wherever a vertex has points around it. 0: pure least squares.
   double height_prior = 0.5;
+  DomainMode domain = DomainMode::Hull;   ///< see DomainMode
+  /// The data domain's geometry, in point spacings (sqrt of the occupied area per point): a
+  /// triangle is surface when `support_share` of its samples lie within `support_near` spacings plus
+  /// `support_chord` times its size (sqrt(2 area): a coarse triangle is a chord of a curved
+  /// surface) of the height ranges of the points in cells of `support_cell` spacings around them.
+  double support_share = 0.5;
+  double support_near = 2.0;
+  double support_chord = 0.1;
+  double support_cell = 1.5;
+  /// The data domain's costs, in point spacings: a missing point of a surface triangle's uncovered
+  /// part costs `support_reach` squared, a point under a triangle that is not surface
+  /// `outside_reach` squared on top of its residual.
+  double support_reach = 2.0;
+  double outside_reach = 3.0;
   bool debug_checks = false;              ///< recompute E from scratch every level and compare
   /// Sites that must be vertices of the result and are never moved or removed: the coarser level
   /// of a hierarchy (see approximateLevels). They must lie in the closed convex hull of the data.
@@ -82,12 +106,15 @@ struct Options {
 std::int64_t defaultIterations(std::int32_t vertices, std::int64_t min_iterations = 2000000);
 
 /// The words of olsa_reconstruct's options for InitMode (-init: "random", "greedy", "greedy_max"),
-/// HeightMode (-heights: "lsq", "data") and ErrorNorm (-max_error_norm: "rms", "max"); each parse
+/// HeightMode (-heights: "lsq", "data"), ErrorNorm (-max_error_norm: "rms", "max") and DomainMode
+/// (-domain: "hull", "data"); each parse
 /// is the inverse of its toString and gives nothing for any other word.
 const char* toString(InitMode mode);
 const char* toString(HeightMode mode);
 const char* toString(ErrorNorm norm);
+const char* toString(DomainMode mode);
 std::optional<InitMode> parseInitMode(std::string_view word);
+std::optional<DomainMode> parseDomainMode(std::string_view word);
 std::optional<HeightMode> parseHeightMode(std::string_view word);
 std::optional<ErrorNorm> parseErrorNorm(std::string_view word);
 

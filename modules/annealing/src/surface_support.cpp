@@ -1,0 +1,127 @@
+#include "surface_support.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace olsa::annealing {
+namespace {
+
+/// Occupied area of the sites on a square grid of cell `c` (cells holding a site, times c^2).
+double occupiedArea(const SubDomain& d, double lo_s, double lo_t, double c) {
+  std::vector<std::int64_t> keys;
+  keys.reserve(d.sites.size());
+  for (const auto& p : d.sites) {
+    const auto i = static_cast<std::int64_t>(std::floor((p.x - lo_s) / c));
+    const auto j = static_cast<std::int64_t>(std::floor((p.y - lo_t) / c));
+    keys.push_back(i * (std::int64_t{1} << 31) + j);
+  }
+  std::sort(keys.begin(), keys.end());
+  const auto cells = static_cast<double>(std::unique(keys.begin(), keys.end()) - keys.begin());
+  return cells * c * c;
+}
+
+}  // namespace
+
+SurfaceSupport::SurfaceSupport(const SubDomain& domain, double cell_spacings) {
+  const auto n = domain.sites.size();
+  if (n == 0) return;
+  double lo_s = domain.sites[0].x, hi_s = lo_s, lo_t = domain.sites[0].y, hi_t = lo_t, lo_h = domain.heights[0];
+  for (std::size_t i = 0; i < n; ++i) {
+    lo_s = std::min(lo_s, domain.sites[i].x);
+    hi_s = std::max(hi_s, domain.sites[i].x);
+    lo_t = std::min(lo_t, domain.sites[i].y);
+    hi_t = std::max(hi_t, domain.sites[i].y);
+    lo_h = std::min(lo_h, domain.heights[i]);
+  }
+  // Spacing: from the bounding box first, then twice from the area the points occupy.
+  const double box = std::max((hi_s - lo_s) * (hi_t - lo_t), 1e-300);
+  spacing_ = std::sqrt(box / static_cast<double>(n));
+  for (int round = 0; round < 2; ++round)
+    spacing_ = std::sqrt(occupiedArea(domain, lo_s, lo_t, 1.5 * spacing_) / static_cast<double>(n));
+  cell_ = cell_spacings * spacing_;
+  // At most 2^26 cells: coarser cells for very sparse domains.
+  auto cells = [&](double c) { return (std::floor((hi_s - lo_s) / c) + 5) * (std::floor((hi_t - lo_t) / c) + 5); };
+  while (cells(cell_) > 67108864.0) cell_ *= 1.25;
+  // A margin of two cells on every side: a point's cell and its neighbours always lie inside.
+  s0_ = lo_s - 2.0 * cell_;
+  t0_ = lo_t - 2.0 * cell_;
+  h0_ = lo_h;
+  ns_ = static_cast<std::int64_t>(std::floor((hi_s - lo_s) / cell_)) + 5;
+  nt_ = static_cast<std::int64_t>(std::floor((hi_t - lo_t) / cell_)) + 5;
+  const auto total = static_cast<std::size_t>(ns_ * nt_);
+
+  // 1. Every point counts in its cell and the 8 around it: (cell, height) pairs, sorted.
+  std::vector<std::pair<std::uint32_t, float>> entries;
+  entries.reserve(9 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto a = std::clamp<std::int64_t>(static_cast<std::int64_t>((domain.sites[i].x - s0_) / cell_), 1, ns_ - 2);
+    const auto b = std::clamp<std::int64_t>(static_cast<std::int64_t>((domain.sites[i].y - t0_) / cell_), 1, nt_ - 2);
+    const auto h = static_cast<float>(domain.heights[i] - h0_);
+    for (std::int64_t x = a - 1; x <= a + 1; ++x)
+      for (std::int64_t y = b - 1; y <= b + 1; ++y) entries.push_back({static_cast<std::uint32_t>(x * nt_ + y), h});
+  }
+  std::sort(entries.begin(), entries.end());
+  // 2. Per cell, its heights merged into ranges wherever two are less than two cells apart.
+  const auto gap = static_cast<float>(2.0 * cell_);
+  offsets_.assign(total + 1, 0);
+  for (std::size_t k = 0; k < entries.size();) {
+    const std::uint32_t cell = entries[k].first;
+    float lo = entries[k].second, hi = lo;
+    for (++k; k < entries.size() && entries[k].first == cell; ++k) {
+      if (entries[k].second - hi > gap) {
+        lo_.push_back(lo);
+        hi_.push_back(hi);
+        ++offsets_[cell + 1];
+        lo = entries[k].second;
+      }
+      hi = entries[k].second;
+    }
+    lo_.push_back(lo);
+    hi_.push_back(hi);
+    ++offsets_[cell + 1];
+  }
+  for (std::size_t c = 0; c < total; ++c) offsets_[c + 1] += offsets_[c];
+}
+
+double SurfaceSupport::distance(double s, double t, double h) const {
+  const double fa = (s - s0_) / cell_, fb = (t - t0_) / cell_;
+  if (!(fa >= 0.0 && fb >= 0.0)) return std::numeric_limits<double>::infinity();
+  const auto a = static_cast<std::int64_t>(fa), b = static_cast<std::int64_t>(fb);
+  if (a >= ns_ || b >= nt_) return std::numeric_limits<double>::infinity();
+  const auto cell = static_cast<std::size_t>(a * nt_ + b);
+  const double q = h - h0_;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::uint32_t k = offsets_[cell]; k < offsets_[cell + 1]; ++k) {
+    const double d = q < lo_[k] ? lo_[k] - q : (q > hi_[k] ? q - hi_[k] : 0.0);
+    best = std::min(best, d);
+  }
+  return best;
+}
+
+double SurfaceSupport::share(const geometry::Point2& a, double ha, const geometry::Point2& b, double hb,
+                             const geometry::Point2& c, double hc, double reach_spacings, double chord_share) const {
+  if (offsets_.empty()) return 1.0;
+  auto len = [](double ds, double dt, double dh) { return std::sqrt(ds * ds + dt * dt + dh * dh); };
+  const double longest = std::max({len(b.x - a.x, b.y - a.y, hb - ha), len(c.x - b.x, c.y - b.y, hc - hb),
+                                   len(a.x - c.x, a.y - c.y, ha - hc)});
+  // The chord term grows with the triangle's size, not its length: a long sliver over a gap gains
+  // no reach.
+  const double ux = b.x - a.x, uy = b.y - a.y, uz = hb - ha, vx = c.x - a.x, vy = c.y - a.y, vz = hc - ha;
+  const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+  const double size = std::sqrt(std::sqrt(cx * cx + cy * cy + cz * cz));  // sqrt(2 * area)
+  const double reach = reach_spacings * spacing_ + chord_share * size;
+  // n x n sub-triangles, each sampled at its centroid: n^2 samples spread evenly over the surface.
+  const int n = std::clamp(static_cast<int>(std::ceil(longest / (2.0 * cell_))), 1, 12);
+  int near = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; i + j < n; ++j)
+      for (int down = 0; down < (i + j + 1 < n ? 2 : 1); ++down) {
+        const double u = (i + (down ? 2.0 : 1.0) / 3.0) / n, v = (j + (down ? 2.0 : 1.0) / 3.0) / n, w = 1.0 - u - v;
+        if (distance(w * a.x + u * b.x + v * c.x, w * a.y + u * b.y + v * c.y, w * ha + u * hb + v * hc) <= reach) ++near;
+      }
+  return static_cast<double>(near) / static_cast<double>(n * n);
+}
+
+}  // namespace olsa::annealing

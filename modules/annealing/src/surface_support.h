@@ -1,0 +1,48 @@
+#pragma once
+// Where the data is, for a domain that follows it: per cell of a grid over the sub-domain's
+// projection plane, the height ranges its points (and its neighbour cells' points) occupy, so that
+// the optimizer can ask of any triangle how much of its surface lies near the data. A triangle
+// over a gap, a hole or a concavity of the outline has no data under it; a triangle across an
+// occlusion jump (a "skirt") has data under it only at the two heights of the jump, far from the
+// middle of its face. Both are found by sampling the triangle's surface.
+
+#include <olsa/geometry/projection.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace olsa::annealing {
+
+using geometry::SubDomain;
+
+class SurfaceSupport {
+ public:
+  /// Cells of `cell_spacings` times the points' spacing in the plane.
+  explicit SurfaceSupport(const SubDomain& domain, double cell_spacings = 1.5);
+
+  /// The share of the triangle's surface (corners in (s, t) and heights) within reach of the data:
+  /// a lattice of samples over its surface, about two cells apart, each within `reach` of a height
+  /// range of its cell. The reach is `reach_spacings` point spacings plus `chord_share` times the
+  /// triangle's size, sqrt(2 * area) (a coarse triangle is a chord of a curved surface).
+  double share(const geometry::Point2& a, double ha, const geometry::Point2& b, double hb, const geometry::Point2& c,
+               double hc, double reach_spacings = 2.0, double chord_share = 0.1) const;
+
+  /// The spacing of the points in the plane: sqrt(occupied area / points).
+  double spacing() const { return spacing_; }
+  /// Projected area per point (spacing squared).
+  double areaPerPoint() const { return spacing_ * spacing_; }
+
+ private:
+  /// Distance from h to the nearest height range of the cell at (s, t); infinity if it has none.
+  double distance(double s, double t, double h) const;
+
+  double spacing_ = 0.0, cell_ = 0.0;
+  double s0_ = 0.0, t0_ = 0.0;
+  std::int64_t ns_ = 0, nt_ = 0;
+  std::vector<std::uint32_t> offsets_;  ///< per cell, its first range (CSR)
+  std::vector<float> lo_, hi_;          ///< height ranges, relative to h0_
+  double h0_ = 0.0;
+};
+
+}  // namespace olsa::annealing

@@ -1,0 +1,48 @@
+# The data domain on the bunny range scan, against the convex-hull domain of the same run: exactly
+# VERTICES vertices, every one used; no non-manifold, inconsistent or folded triangle; the mesh lies
+# on the data (mesh->cloud RMS at most half the hull's) without leaving it (cloud->mesh at most
+# 1.5 times the hull's). Both meshes are measured by olsa_evaluate.
+# cmake -DRECONSTRUCT=... -DEVALUATE=... -DSCAN=... -DOUT=dir -DVERTICES=N -P check_data_domain.cmake
+file(MAKE_DIRECTORY "${OUT}")
+foreach(domain hull data)
+  execute_process(COMMAND "${RECONSTRUCT}" "${SCAN}" "${OUT}/${domain}.ply" -vertices ${VERTICES} -iterations 60000
+                          -domain ${domain} -quiet RESULT_VARIABLE status)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "olsa_reconstruct -domain ${domain} failed (${status})")
+  endif()
+  execute_process(COMMAND "${EVALUATE}" "${SCAN}" "${OUT}/${domain}.ply" -report "${OUT}/${domain}.json" -quiet
+                  RESULT_VARIABLE status)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "olsa_evaluate on -domain ${domain} failed (${status})")
+  endif()
+  file(READ "${OUT}/${domain}.json" json)
+  foreach(key vertices unreferenced_vertices non_manifold_edges inconsistent_edges folded_triangles rms_3d mesh_to_cloud_rms)
+    string(JSON ${domain}_${key} GET "${json}" ${key})
+  endforeach()
+endforeach()
+if(NOT data_vertices EQUAL VERTICES OR NOT data_unreferenced_vertices EQUAL 0)
+  message(FATAL_ERROR "data domain: ${data_vertices} vertices, ${data_unreferenced_vertices} unused (expected ${VERTICES}, 0)")
+endif()
+foreach(key non_manifold_edges inconsistent_edges folded_triangles)
+  if(NOT data_${key} EQUAL 0)
+    message(FATAL_ERROR "data domain: ${key} = ${data_${key}}")
+  endif()
+endforeach()
+# 1e9 times each value, as an integer (the values are far below 1e3 and far above 1e-9).
+function(nano value out)
+  execute_process(COMMAND awk "BEGIN { printf \"%d\", ${value} * 1e9 }" OUTPUT_VARIABLE n)
+  set(${out} "${n}" PARENT_SCOPE)
+endfunction()
+nano(${hull_mesh_to_cloud_rms} hull_m2c)
+nano(${data_mesh_to_cloud_rms} data_m2c)
+nano(${hull_rms_3d} hull_c2m)
+nano(${data_rms_3d} data_c2m)
+math(EXPR m2c_limit "${hull_m2c} / 2")
+math(EXPR c2m_limit "${hull_c2m} * 3 / 2")
+if(data_m2c GREATER m2c_limit)
+  message(FATAL_ERROR "data domain: mesh->cloud RMS ${data_mesh_to_cloud_rms}, hull ${hull_mesh_to_cloud_rms}")
+endif()
+if(data_c2m GREATER c2m_limit)
+  message(FATAL_ERROR "data domain: cloud->mesh RMS ${data_rms_3d}, hull ${hull_rms_3d}")
+endif()
+message(STATUS "mesh->cloud RMS ${data_mesh_to_cloud_rms} (hull ${hull_mesh_to_cloud_rms}), cloud->mesh ${data_rms_3d} (hull ${hull_rms_3d})")
