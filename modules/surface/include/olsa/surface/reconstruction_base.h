@@ -40,6 +40,7 @@ class ReconstructionBase : public pcl::SurfaceReconstruction<PointInT> {
 
   using InitMode = annealing::InitMode;
   using HeightMode = annealing::HeightMode;
+  using DomainMode = annealing::DomainMode;
   using ProgressCallback = std::function<void(const annealing::Progress&)>;
 
   ReconstructionBase();
@@ -84,6 +85,10 @@ class ReconstructionBase : public pcl::SurfaceReconstruction<PointInT> {
   InitMode getInitMode() const { return options_.annealing.init; }
   void setHeightMode(HeightMode mode) { options_.annealing.heights = mode; }
   HeightMode getHeightMode() const { return options_.annealing.heights; }
+  /// Hull (the paper, the default) or Data: only triangles whose surface lies near the data are
+  /// output, every vertex on them (annealing::DomainMode).
+  void setDomain(DomainMode mode) { options_.annealing.domain = mode; }
+  DomainMode getDomain() const { return options_.annealing.domain; }
   /// Global least-squares refit every K steps (0: at the end only; annealing::kRefitEveryLevel:
   /// at the end of every temperature level).
   void setRefitEvery(std::int64_t steps) { options_.annealing.refit_every = steps; }
