@@ -85,11 +85,8 @@ bool readSettings(const Options& options, Settings& s, std::string& error) {
   return true;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+void declareOptions(Options& options) {
   const olsa::evaluation::Options defaults;
-  Options options;
   options.flag("-h", "print this help and exit");
   options.value("-plane", "a,b,c,d",
                 "projection plane a*x+b*y+c*z+d=0 for the vertical residuals and folds (default: the cloud's "
@@ -100,7 +97,192 @@ int main(int argc, char** argv) {
   options.value("-seed", "S", "seed of the area sampling (default " + std::to_string(defaults.seed) + ")");
   options.value("-report", "file.json", "write the statistics as JSON, atomically (default: no report)");
   options.flag("-quiet", "print nothing but errors (default: print every stage and a summary)");
+}
 
+// The mesh is a PLY file and the report, if any, goes to an existing directory and overwrites no input.
+bool checkPaths(const Settings& s) {
+  if (olsa::io::extensionOf(s.mesh) != ".ply") {
+    print_error("%s: unsupported mesh extension '%s' (expected .ply)\n", s.mesh.c_str(),
+                olsa::io::extensionOf(s.mesh).c_str());
+    return false;
+  }
+  if (!s.report.empty() && !olsa::tools::isDirectory(olsa::tools::directoryOf(s.report))) {
+    print_error("%s: report directory '%s' does not exist\n", s.report.c_str(), olsa::tools::directoryOf(s.report).c_str());
+    return false;
+  }
+  if (!s.report.empty() && (s.report == s.cloud || s.report == s.mesh)) {
+    print_error("%s: -report must not be an input file\n", s.report.c_str());
+    return false;
+  }
+  return true;
+}
+
+// What one run loaded and how long each stage took.
+struct EvaluateRun {
+  olsa::io::LoadReport load_report;
+  bool cloud_has_normals = false;
+  double diagonal = 0.0;
+  double load_cloud_ms = 0.0, load_mesh_ms = 0.0, evaluate_ms = 0.0;
+};
+
+// The cloud's bounding-box diagonal (re-centred on the first point; the loader kept finite points
+// only, at least one): the scale that relative distances are quoted against.
+double boundingBoxDiagonal(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+  for (const auto& p : points) {
+    lo = lo.cwiseMin(p - points.front());
+    hi = hi.cwiseMax(p - points.front());
+  }
+  return (hi - lo).norm();
+}
+
+bool loadMeshVerbosely(const Settings& s, pcl::PolygonMesh& mesh, EvaluateRun& run) {
+  pcl::console::TicToc tt;
+  tt.tic();
+  std::string error;
+  if (!olsa::io::loadMesh(s.mesh, mesh, &error)) {
+    print_error("Error loading %s\n", error.c_str());
+    return false;
+  }
+  run.load_mesh_ms = tt.toc();
+  if (mesh.polygons.empty()) {
+    print_error("%s: the mesh has no faces\n", s.mesh.c_str());
+    return false;
+  }
+  if (!s.quiet) {
+    print_highlight("Loading ");
+    print_value("%s ", s.mesh.c_str());
+    print_info("[done, ");
+    print_value("%g", run.load_mesh_ms);
+    print_info(" ms : ");
+    print_value("%u", static_cast<unsigned>(mesh.cloud.width * mesh.cloud.height));
+    print_info(" vertices, ");
+    print_value("%zu", mesh.polygons.size());
+    print_info(" faces]\n");
+  }
+  return true;
+}
+
+bool evaluateVerbosely(const std::vector<Eigen::Vector3d>& points, const pcl::PolygonMesh& mesh, const Settings& s,
+                       olsa::evaluation::Evaluation& ev, EvaluateRun& run) {
+  pcl::console::TicToc tt;
+  tt.tic();
+  try {
+    ev = olsa::evaluation::evaluateMesh(points, mesh, s.evaluation);
+  } catch (const std::invalid_argument& e) {
+    print_error("%s: %s\n", s.mesh.c_str(), e.what());
+    return false;
+  }
+  run.evaluate_ms = tt.toc();
+  if (!s.quiet) {
+    print_highlight("Evaluating ");
+    print_info("[done, ");
+    print_value("%g", run.evaluate_ms);
+    print_info(" ms : index %.0f ms, cloud->mesh %.0f ms, mesh->cloud %.0f ms, vertical %.0f ms, validity %.0f ms]\n",
+               1e3 * ev.index_seconds, 1e3 * ev.cloud_to_mesh_seconds, 1e3 * ev.mesh_to_cloud_seconds,
+               1e3 * ev.vertical_seconds, 1e3 * ev.validity_seconds);
+  }
+  return true;
+}
+
+std::string planeSource(const Settings& s, const olsa::evaluation::Evaluation& ev) {
+  return s.have_plane ? "given" : (ev.vertical_available ? "least-squares" : "none");
+}
+
+std::string buildReport(const Settings& s, const olsa::evaluation::Evaluation& ev, const EvaluateRun& run) {
+  using U = std::uint64_t;
+  const double nan = std::nan("");
+  const auto vert = [&](double x) { return ev.vertical_available ? x : nan; };
+  const auto& v = ev.validity;
+  olsa::tools::JsonObject json;
+  json.add("cloud", s.cloud)
+      .add("mesh", s.mesh)
+      .add("points", static_cast<U>(ev.points))
+      .add("skipped_points", static_cast<U>(run.load_report.nonfinite_skipped))
+      .add("vertices", static_cast<U>(ev.vertices))
+      .add("triangles", static_cast<U>(ev.triangles))
+      .add("cloud_diagonal", run.diagonal)
+      .add("rms_3d", ev.cloud_to_mesh.rms)
+      .add("mean_3d", ev.cloud_to_mesh.mean)
+      .add("max_3d", ev.cloud_to_mesh.max)
+      .add("p95_3d", ev.cloud_to_mesh.p95)
+      .add("mesh_to_cloud_rms", ev.mesh_to_cloud.rms)
+      .add("mesh_to_cloud_mean", ev.mesh_to_cloud.mean)
+      .add("mesh_to_cloud_max", ev.mesh_to_cloud.max)
+      .add("mesh_to_cloud_p95", ev.mesh_to_cloud.p95)
+      .add("hausdorff", ev.hausdorff)
+      .add("cloud_has_normals", run.cloud_has_normals)
+      .add("normal_agreement", ev.normal_agreement)
+      .add("samples", ev.samples)
+      .add("seed", static_cast<U>(s.evaluation.seed))
+      .add("vertical_available", ev.vertical_available)
+      .add("sse_vertical", vert(ev.sse_vertical))
+      .add("rms_vertical", vert(ev.rms_vertical))
+      .add("mean_vertical", vert(ev.mean_vertical))
+      .add("max_vertical", vert(ev.max_vertical))
+      .add("covered_points", static_cast<U>(ev.covered_points))
+      .add("uncovered_points", static_cast<U>(ev.uncovered_points))
+      .add("plane_source", planeSource(s, ev))
+      .add("plane", ev.vertical_available ? std::vector<double>{ev.plane[0], ev.plane[1], ev.plane[2], ev.plane[3]}
+                                          : std::vector<double>{})
+      .add("degenerate_triangles", static_cast<U>(v.degenerate_triangles))
+      .add("repeated_vertex_triangles", static_cast<U>(v.repeated_vertex_triangles))
+      .add("edges", static_cast<U>(v.edges))
+      .add("non_manifold_edges", static_cast<U>(v.non_manifold_edges))
+      .add("inconsistent_edges", static_cast<U>(v.inconsistent_edges))
+      .add("boundary_edges", static_cast<U>(v.boundary_edges))
+      .add("boundary_loops", static_cast<U>(v.boundary_loops))
+      .add("unreferenced_vertices", static_cast<U>(v.unreferenced_vertices))
+      .add("folded_triangles", static_cast<U>(v.folded_triangles))
+      .add("ccw_triangles", static_cast<U>(v.ccw_triangles))
+      .add("cw_triangles", static_cast<U>(v.cw_triangles))
+      .add("vertical_triangles", static_cast<U>(v.vertical_triangles))
+      .add("index_samples", static_cast<U>(ev.index_samples))
+      .add("load_cloud_ms", run.load_cloud_ms)
+      .add("load_mesh_ms", run.load_mesh_ms)
+      .add("index_ms", 1e3 * ev.index_seconds)
+      .add("cloud_to_mesh_ms", 1e3 * ev.cloud_to_mesh_seconds)
+      .add("mesh_to_cloud_ms", 1e3 * ev.mesh_to_cloud_seconds)
+      .add("vertical_ms", 1e3 * ev.vertical_seconds)
+      .add("validity_ms", 1e3 * ev.validity_seconds)
+      .add("evaluate_ms", run.evaluate_ms);
+  return json.str();
+}
+
+void printSummary(const Settings& s, const olsa::evaluation::Evaluation& ev, const EvaluateRun& run, double total_ms) {
+  const auto& v = ev.validity;
+  const double diagonal = run.diagonal;
+  std::printf("olsa_evaluate: %zu points, %zu vertices, %zu triangles\n", ev.points, ev.vertices, ev.triangles);
+  std::printf("  cloud -> mesh (3D): RMS %.6g (%.3g %% of the bounding-box diagonal %.6g), mean %.6g, p95 %.6g, max %.6g\n",
+              ev.cloud_to_mesh.rms, diagonal > 0.0 ? 100.0 * ev.cloud_to_mesh.rms / diagonal : 0.0, diagonal,
+              ev.cloud_to_mesh.mean, ev.cloud_to_mesh.p95, ev.cloud_to_mesh.max);
+  std::printf("  mesh -> cloud (%lld area samples + vertices): RMS %.6g, mean %.6g, p95 %.6g, max %.6g\n",
+              static_cast<long long>(ev.samples), ev.mesh_to_cloud.rms, ev.mesh_to_cloud.mean, ev.mesh_to_cloud.p95,
+              ev.mesh_to_cloud.max);
+  std::printf("  Hausdorff distance: %.6g\n", ev.hausdorff);
+  if (ev.normal_agreement >= 0.0)
+    std::printf("  orientation: %.1f %% of the area faces like the nearest point's normal (the cloud's normals)\n",
+                100.0 * ev.normal_agreement);
+  if (ev.vertical_available) {
+    std::printf("  vertical (%s plane, n = (%.6f, %.6f, %.6f)): SSE %.6g, RMS %.6g, max %.6g over %zu covered points, %zu not covered\n",
+                planeSource(s, ev).c_str(), ev.plane[0] + 0.0, ev.plane[1] + 0.0, ev.plane[2] + 0.0, ev.sse_vertical,
+                ev.rms_vertical, ev.max_vertical, ev.covered_points, ev.uncovered_points);
+  } else {
+    std::printf("  vertical: not available (the cloud defines no projection plane)\n");
+  }
+  std::printf("  validity: %zu degenerate triangles, %zu non-manifold edges, %zu inconsistent edges, %zu boundary edges in %zu loops, %zu folded triangles\n",
+              v.degenerate_triangles, v.non_manifold_edges, v.inconsistent_edges, v.boundary_edges,
+              v.boundary_loops, v.folded_triangles);
+  std::printf("  time: load %.2f s, evaluate %.2f s, total %.2f s\n", (run.load_cloud_ms + run.load_mesh_ms) / 1000.0,
+              run.evaluate_ms / 1000.0, total_ms / 1000.0);
+  if (!s.report.empty()) std::printf("  report: %s\n", s.report.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  declareOptions(options);
   if (const int status = olsa::tools::startTool(options, argc, argv,
           "Evaluates a triangle mesh against a point cloud: exact point-to-mesh distances, mesh-to-cloud\n"
           "distances, Hausdorff distance, vertical residuals in the projection frame, mesh validity.",
@@ -115,175 +297,31 @@ int main(int argc, char** argv) {
     print_error("%s: %s\n", argv[0], error.c_str());
     return 1;
   }
-  if (olsa::io::extensionOf(s.mesh) != ".ply") {
-    print_error("%s: unsupported mesh extension '%s' (expected .ply)\n", s.mesh.c_str(),
-                olsa::io::extensionOf(s.mesh).c_str());
-    return 1;
-  }
-  if (!s.report.empty() && !olsa::tools::isDirectory(olsa::tools::directoryOf(s.report))) {
-    print_error("%s: report directory '%s' does not exist\n", s.report.c_str(), olsa::tools::directoryOf(s.report).c_str());
-    return 1;
-  }
-  if (!s.report.empty() && (s.report == s.cloud || s.report == s.mesh)) {
-    print_error("%s: -report must not be an input file\n", s.report.c_str());
-    return 1;
-  }
+  if (!checkPaths(s)) return 1;
 
   try {
-    pcl::console::TicToc total, tt;
+    pcl::console::TicToc total;
     total.tic();
-
     // --- Load ---
     std::vector<Eigen::Vector3d> points, normals;
-    olsa::io::LoadReport load_report;
-    double load_cloud_ms = 0.0;
-    if (!olsa::tools::loadPointsVerbosely(s.cloud, points, load_report, s.quiet, load_cloud_ms, &normals)) return 1;
+    EvaluateRun run;
+    if (!olsa::tools::loadPointsVerbosely(s.cloud, points, run.load_report, s.quiet, run.load_cloud_ms, &normals)) return 1;
     if (!normals.empty()) s.evaluation.point_normals = &normals;
-    // The cloud's bounding-box diagonal (re-centred on the first point; the loader kept finite
-    // points only, at least one): the scale that relative distances are quoted against.
-    double diagonal = 0.0;
-    {
-      Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
-      for (const auto& p : points) {
-        lo = lo.cwiseMin(p - points.front());
-        hi = hi.cwiseMax(p - points.front());
-      }
-      diagonal = (hi - lo).norm();
-    }
-    tt.tic();
+    run.cloud_has_normals = !normals.empty();
+    run.diagonal = boundingBoxDiagonal(points);
     pcl::PolygonMesh mesh;
-    if (!olsa::io::loadMesh(s.mesh, mesh, &error)) {
-      print_error("Error loading %s\n", error.c_str());
-      return 1;
-    }
-    const double load_mesh_ms = tt.toc();
-    if (mesh.polygons.empty()) {
-      print_error("%s: the mesh has no faces\n", s.mesh.c_str());
-      return 1;
-    }
-    if (!s.quiet) {
-      print_highlight("Loading ");
-      print_value("%s ", s.mesh.c_str());
-      print_info("[done, ");
-      print_value("%g", load_mesh_ms);
-      print_info(" ms : ");
-      print_value("%u", static_cast<unsigned>(mesh.cloud.width * mesh.cloud.height));
-      print_info(" vertices, ");
-      print_value("%zu", mesh.polygons.size());
-      print_info(" faces]\n");
-    }
+    if (!loadMeshVerbosely(s, mesh, run)) return 1;
 
     // --- Evaluate ---
-    tt.tic();
     olsa::evaluation::Evaluation ev;
-    try {
-      ev = olsa::evaluation::evaluateMesh(points, mesh, s.evaluation);
-    } catch (const std::invalid_argument& e) {
-      print_error("%s: %s\n", s.mesh.c_str(), e.what());
+    if (!evaluateVerbosely(points, mesh, s, ev, run)) return 1;
+
+    // --- Report and summary ---
+    if (!s.report.empty() && !olsa::io::writeFileAtomically(s.report, buildReport(s, ev, run), &error)) {
+      print_error("Error writing the report %s\n", error.c_str());
       return 1;
     }
-    const double evaluate_ms = tt.toc();
-    const auto& v = ev.validity;
-    if (!s.quiet) {
-      print_highlight("Evaluating ");
-      print_info("[done, ");
-      print_value("%g", evaluate_ms);
-      print_info(" ms : index %.0f ms, cloud->mesh %.0f ms, mesh->cloud %.0f ms, vertical %.0f ms, validity %.0f ms]\n",
-                 1e3 * ev.index_seconds, 1e3 * ev.cloud_to_mesh_seconds, 1e3 * ev.mesh_to_cloud_seconds,
-                 1e3 * ev.vertical_seconds, 1e3 * ev.validity_seconds);
-    }
-
-    const double nan = std::nan("");
-    const auto vert = [&](double x) { return ev.vertical_available ? x : nan; };
-    const std::string plane_source = s.have_plane ? "given" : (ev.vertical_available ? "least-squares" : "none");
-
-    // --- Report ---
-    if (!s.report.empty()) {
-      using U = std::uint64_t;
-      olsa::tools::JsonObject json;
-      json.add("cloud", s.cloud)
-          .add("mesh", s.mesh)
-          .add("points", static_cast<U>(ev.points))
-          .add("skipped_points", static_cast<U>(load_report.nonfinite_skipped))
-          .add("vertices", static_cast<U>(ev.vertices))
-          .add("triangles", static_cast<U>(ev.triangles))
-          .add("cloud_diagonal", diagonal)
-          .add("rms_3d", ev.cloud_to_mesh.rms)
-          .add("mean_3d", ev.cloud_to_mesh.mean)
-          .add("max_3d", ev.cloud_to_mesh.max)
-          .add("p95_3d", ev.cloud_to_mesh.p95)
-          .add("mesh_to_cloud_rms", ev.mesh_to_cloud.rms)
-          .add("mesh_to_cloud_mean", ev.mesh_to_cloud.mean)
-          .add("mesh_to_cloud_max", ev.mesh_to_cloud.max)
-          .add("mesh_to_cloud_p95", ev.mesh_to_cloud.p95)
-          .add("hausdorff", ev.hausdorff)
-          .add("cloud_has_normals", !normals.empty())
-          .add("normal_agreement", ev.normal_agreement)
-          .add("samples", ev.samples)
-          .add("seed", static_cast<U>(s.evaluation.seed))
-          .add("vertical_available", ev.vertical_available)
-          .add("sse_vertical", vert(ev.sse_vertical))
-          .add("rms_vertical", vert(ev.rms_vertical))
-          .add("mean_vertical", vert(ev.mean_vertical))
-          .add("max_vertical", vert(ev.max_vertical))
-          .add("covered_points", static_cast<U>(ev.covered_points))
-          .add("uncovered_points", static_cast<U>(ev.uncovered_points))
-          .add("plane_source", plane_source)
-          .add("plane", ev.vertical_available ? std::vector<double>{ev.plane[0], ev.plane[1], ev.plane[2], ev.plane[3]}
-                                              : std::vector<double>{})
-          .add("degenerate_triangles", static_cast<U>(v.degenerate_triangles))
-          .add("repeated_vertex_triangles", static_cast<U>(v.repeated_vertex_triangles))
-          .add("edges", static_cast<U>(v.edges))
-          .add("non_manifold_edges", static_cast<U>(v.non_manifold_edges))
-          .add("inconsistent_edges", static_cast<U>(v.inconsistent_edges))
-          .add("boundary_edges", static_cast<U>(v.boundary_edges))
-          .add("boundary_loops", static_cast<U>(v.boundary_loops))
-          .add("unreferenced_vertices", static_cast<U>(v.unreferenced_vertices))
-          .add("folded_triangles", static_cast<U>(v.folded_triangles))
-          .add("ccw_triangles", static_cast<U>(v.ccw_triangles))
-          .add("cw_triangles", static_cast<U>(v.cw_triangles))
-          .add("vertical_triangles", static_cast<U>(v.vertical_triangles))
-          .add("index_samples", static_cast<U>(ev.index_samples))
-          .add("load_cloud_ms", load_cloud_ms)
-          .add("load_mesh_ms", load_mesh_ms)
-          .add("index_ms", 1e3 * ev.index_seconds)
-          .add("cloud_to_mesh_ms", 1e3 * ev.cloud_to_mesh_seconds)
-          .add("mesh_to_cloud_ms", 1e3 * ev.mesh_to_cloud_seconds)
-          .add("vertical_ms", 1e3 * ev.vertical_seconds)
-          .add("validity_ms", 1e3 * ev.validity_seconds)
-          .add("evaluate_ms", evaluate_ms);
-      if (!olsa::io::writeFileAtomically(s.report, json.str(), &error)) {
-        print_error("Error writing the report %s\n", error.c_str());
-        return 1;
-      }
-    }
-
-    if (!s.quiet) {
-      std::printf("olsa_evaluate: %zu points, %zu vertices, %zu triangles\n", ev.points, ev.vertices, ev.triangles);
-      std::printf("  cloud -> mesh (3D): RMS %.6g (%.3g %% of the bounding-box diagonal %.6g), mean %.6g, p95 %.6g, max %.6g\n",
-                  ev.cloud_to_mesh.rms, diagonal > 0.0 ? 100.0 * ev.cloud_to_mesh.rms / diagonal : 0.0, diagonal,
-                  ev.cloud_to_mesh.mean, ev.cloud_to_mesh.p95, ev.cloud_to_mesh.max);
-      std::printf("  mesh -> cloud (%lld area samples + vertices): RMS %.6g, mean %.6g, p95 %.6g, max %.6g\n",
-                  static_cast<long long>(ev.samples), ev.mesh_to_cloud.rms, ev.mesh_to_cloud.mean, ev.mesh_to_cloud.p95,
-                  ev.mesh_to_cloud.max);
-      std::printf("  Hausdorff distance: %.6g\n", ev.hausdorff);
-      if (ev.normal_agreement >= 0.0)
-        std::printf("  orientation: %.1f %% of the area faces like the nearest point's normal (the cloud's normals)\n",
-                    100.0 * ev.normal_agreement);
-      if (ev.vertical_available) {
-        std::printf("  vertical (%s plane, n = (%.6f, %.6f, %.6f)): SSE %.6g, RMS %.6g, max %.6g over %zu covered points, %zu not covered\n",
-                    plane_source.c_str(), ev.plane[0] + 0.0, ev.plane[1] + 0.0, ev.plane[2] + 0.0, ev.sse_vertical,
-                    ev.rms_vertical, ev.max_vertical, ev.covered_points, ev.uncovered_points);
-      } else {
-        std::printf("  vertical: not available (the cloud defines no projection plane)\n");
-      }
-      std::printf("  validity: %zu degenerate triangles, %zu non-manifold edges, %zu inconsistent edges, %zu boundary edges in %zu loops, %zu folded triangles\n",
-                  v.degenerate_triangles, v.non_manifold_edges, v.inconsistent_edges, v.boundary_edges,
-                  v.boundary_loops, v.folded_triangles);
-      std::printf("  time: load %.2f s, evaluate %.2f s, total %.2f s\n", (load_cloud_ms + load_mesh_ms) / 1000.0,
-                  evaluate_ms / 1000.0, total.toc() / 1000.0);
-      if (!s.report.empty()) std::printf("  report: %s\n", s.report.c_str());
-    }
+    if (!s.quiet) printSummary(s, ev, run, total.toc());
     return 0;
   } catch (const std::exception& e) {
     print_error("%s: %s\n", argv[0], e.what());
