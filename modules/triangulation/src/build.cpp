@@ -50,14 +50,17 @@ std::vector<std::int32_t> strictConvexHull(const std::vector<Point2>& sites, std
   return hull;
 }
 
-Triangulation Triangulation::build(const std::vector<Point2>& sites, BuildReport* report) {
-  const std::size_t n = sites.size();
-  for (std::size_t i = 0; i < n; ++i)
-    if (!std::isfinite(sites[i].x) || !std::isfinite(sites[i].y))
-      throw std::invalid_argument("olsa: site " + std::to_string(i) + " is not finite");
+namespace {
+// Duplicate sites merged: site_to_vertex per input site; group_vertex (the vertex id) and
+// first_of_group (the input index of its first occurrence) per distinct site, in lex order.
+struct MergedSites {
+  std::vector<std::int32_t> site_to_vertex, group_vertex, first_of_group;
+};
 
-  // 1. Merge duplicates: sort (site, index) records lexicographically (contiguous records sort
-  //    much faster than indices into the sites); vertex ids follow first occurrence.
+// Sorts (site, index) records lexicographically (contiguous records sort much faster than indices
+// into the sites); vertex ids follow first occurrence.
+MergedSites mergeDuplicates(const std::vector<Point2>& sites) {
+  const std::size_t n = sites.size();
   struct Record {
     Point2 p;
     std::int32_t index;
@@ -69,8 +72,9 @@ Triangulation Triangulation::build(const std::vector<Point2>& sites, BuildReport
     if (a.p.y != b.p.y) return a.p.y < b.p.y;
     return a.index < b.index;
   });
-  std::vector<std::int32_t> site_to_vertex(n, kNone);
-  std::vector<std::int32_t> first_of_group;  // representative (first occurrence) per group, lex order
+  MergedSites merged;
+  merged.site_to_vertex.assign(n, kNone);
+  std::vector<std::int32_t>& first_of_group = merged.first_of_group;  // representative per group, lex order
   first_of_group.reserve(n);
   std::vector<std::int32_t> group_of(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -81,53 +85,63 @@ Triangulation Triangulation::build(const std::vector<Point2>& sites, BuildReport
   if (distinct < 3)
     throw std::invalid_argument("olsa: need at least 3 distinct sites, got " + std::to_string(distinct));
   // Vertex id of a group = rank of its first occurrence in input order.
-  std::vector<std::int32_t> group_vertex(distinct, kNone);
+  merged.group_vertex.assign(distinct, kNone);
   std::int32_t next_id = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::int32_t g = group_of[i];
-    if (group_vertex[g] == kNone) group_vertex[g] = next_id++;
-    site_to_vertex[i] = group_vertex[g];
+    if (merged.group_vertex[g] == kNone) merged.group_vertex[g] = next_id++;
+    merged.site_to_vertex[i] = merged.group_vertex[g];
   }
+  return merged;
+}
 
+// Interior reference for the bucketing perturbation: centroid of three corners spread around the
+// hull, checked strictly inside (exactly) and otherwise replaced by a point nearer a corner.
+Point2 interiorReferenceOf(const std::vector<Point2>& S, const std::vector<std::int32_t>& hull) {
+  const std::size_t h = hull.size();
+  const Point2 &a = S[hull[0]], &b = S[hull[h / 3]], &c = S[hull[(2 * h) / 3]];
+  Point2 ref{(a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0};
+  bool inside = true;
+  for (std::size_t i = 0; i < h && inside; ++i) inside = orient2d(S[hull[i]], S[hull[(i + 1) % h]], ref) > 0;
+  if (inside) return ref;
+  // A rounding corner case on a sliver hull: fall back to the midpoint of a corner and the
+  // centroid, halving toward the corner until strictly inside.
+  Point2 q = ref;
+  for (int k = 0; k < 1100 && !inside; ++k) {
+    q = {0.5 * (q.x + a.x), 0.5 * (q.y + a.y)};
+    q = {0.5 * (q.x + b.x), 0.5 * (q.y + b.y)};
+    inside = true;
+    for (std::size_t i = 0; i < h && inside; ++i) inside = orient2d(S[hull[i]], S[hull[(i + 1) % h]], q) > 0;
+  }
+  return q;
+}
+}  // namespace
+
+Triangulation Triangulation::build(const std::vector<Point2>& sites, BuildReport* report) {
+  const std::size_t n = sites.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(sites[i].x) || !std::isfinite(sites[i].y))
+      throw std::invalid_argument("olsa: site " + std::to_string(i) + " is not finite");
+
+  // 1. Merge duplicates.
+  MergedSites merged = mergeDuplicates(sites);
+  const std::vector<std::int32_t>& group_vertex = merged.group_vertex;
+  const std::size_t distinct = group_vertex.size();
   Triangulation tri;
   tri.track_touched_ = false;  // nothing to re-bucket while building
   tri.sites_.resize(distinct);
   tri.kinds_.assign(distinct, VertexKind::Interior);
   tri.vertex_edge_.assign(distinct, kNone);
   tri.vertex_alive_.assign(distinct, 1);
-  for (std::size_t g = 0; g < distinct; ++g) tri.sites_[group_vertex[g]] = sites[first_of_group[g]];
+  for (std::size_t g = 0; g < distinct; ++g) tri.sites_[group_vertex[g]] = sites[merged.first_of_group[g]];
 
   // 2. Strict convex hull (Andrew's monotone chain; collinear points dropped) in lex order.
-  std::vector<std::int32_t> lex(distinct);
-  for (std::size_t g = 0; g < distinct; ++g) lex[g] = group_vertex[g];
   const auto& S = tri.sites_;
-  std::vector<std::int32_t> hull = hullOfLexSorted(S, lex);
+  std::vector<std::int32_t> hull = hullOfLexSorted(S, group_vertex);
   if (hull.size() < 3) throw std::invalid_argument("olsa: all " + std::to_string(distinct) + " distinct sites are collinear");
   tri.corners_ = hull;
   for (const std::int32_t c : hull) tri.kinds_[c] = VertexKind::Corner;
-
-  // Interior reference for the bucketing perturbation: centroid of three corners spread around
-  // the hull, checked strictly inside (exactly) and otherwise replaced by a triangle centroid.
-  {
-    const std::size_t h = hull.size();
-    const Point2 &a = S[hull[0]], &b = S[hull[h / 3]], &c = S[hull[(2 * h) / 3]];
-    Point2 ref{(a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0};
-    bool inside = true;
-    for (std::size_t i = 0; i < h && inside; ++i) inside = orient2d(S[hull[i]], S[hull[(i + 1) % h]], ref) > 0;
-    if (!inside) {
-      // A rounding corner case on a sliver hull: fall back to the midpoint of a corner and the
-      // centroid, halving toward the corner until strictly inside.
-      Point2 q = ref;
-      for (int k = 0; k < 1100 && !inside; ++k) {
-        q = {0.5 * (q.x + a.x), 0.5 * (q.y + a.y)};
-        q = {0.5 * (q.x + b.x), 0.5 * (q.y + b.y)};
-        inside = true;
-        for (std::size_t i = 0; i < h && inside; ++i) inside = orient2d(S[hull[i]], S[hull[(i + 1) % h]], q) > 0;
-      }
-      ref = q;
-    }
-    tri.interior_reference_ = ref;
-  }
+  tri.interior_reference_ = interiorReferenceOf(S, hull);
 
   // 3. Fan-triangulate the hull polygon from corner 0, then make it Delaunay.
   const std::size_t expected_triangles = 2 * distinct;
@@ -162,7 +176,7 @@ Triangulation Triangulation::build(const std::vector<Point2>& sites, BuildReport
 
   tri.track_touched_ = true;
   if (report) {
-    report->site_to_vertex = std::move(site_to_vertex);
+    report->site_to_vertex = std::move(merged.site_to_vertex);
     report->duplicate_sites = n - distinct;
   }
   return tri;

@@ -53,8 +53,18 @@ void PointBuckets::update(Triangulation& tri) {
   // 0. The touched buckets lie anywhere in memory (a step goes to a random place): ask for all of
   //    their cache lines at once, so the misses overlap instead of stalling one by one.
   for (const std::int32_t t : touched) prefetch(t);
-  // 1. Pool the points of every touched slot; the first time a slot is touched in this step its
-  //    bucket is swapped out intact, for rollback().
+  poolTouched(tri);
+  buildRegion(tri);
+  distributePool(tri);
+  tri.markTouched();
+  if (!tri.inStep()) commit();
+}
+
+// 1. Pool the points of every touched slot; the first time a slot is touched in this step its
+//    bucket is swapped out intact, for rollback().
+void PointBuckets::poolTouched(const Triangulation& tri) {
+  const auto& touched = tri.touchedTriangles();
+  const auto slots = static_cast<std::size_t>(tri.triangleSlots());
   for (const std::int32_t t : touched) {
     auto& bucket = buckets_[t];
     if (saved_stamp_[t] != step_epoch_) {
@@ -74,10 +84,12 @@ void PointBuckets::update(Triangulation& tri) {
     bucket.clear();
     if (static_cast<std::size_t>(t) < slots && tri.triangleAlive(t)) candidates_.push_back(t);
   }
-  // 2. Distribute them over the touched triangles alive now. The region is copied into a compact
-  //    array with local adjacency; points come in runs from the same old triangle, so a walk from
-  //    the last owner ends after a step or two. The inline filter decides almost every edge test;
-  //    exact ties go to the triangulation's perturbed rule.
+}
+
+// 2. The touched triangles alive now, copied into a compact array with local adjacency: the region
+//    over which distributePool() walks.
+void PointBuckets::buildRegion(const Triangulation& tri) {
+  const auto slots = static_cast<std::size_t>(tri.triangleSlots());
   if (region_stamp_.size() < slots) {
     region_stamp_.resize(slots, 0);
     region_index_.resize(slots, -1);
@@ -102,6 +114,12 @@ void PointBuckets::update(Triangulation& tri) {
       r.neighbour[i] = (n != kNone && region_stamp_[n] == region_epoch_) ? region_index_[n] : -1;
     }
   }
+}
+
+// 3. Distributes the pooled points over the region. Points come in runs from the same old triangle,
+//    so a walk from the last owner ends after a step or two. The inline filter decides almost every
+//    edge test; exact ties go to the triangulation's perturbed rule.
+void PointBuckets::distributePool(const Triangulation& tri) {
   auto inside = [&](const RegionTriangle& r, const Point2& site, std::int32_t& exit_edge) {
     // All three filters first (no data-dependent branch between them): the common case is a
     // point decisively inside.
@@ -146,8 +164,6 @@ void PointBuckets::update(Triangulation& tri) {
     if (owner == kNone) throw std::logic_error("olsa: internal error: a bucketed point left its region");
     buckets_[owner].push_back(p);
   }
-  tri.markTouched();
-  if (!tri.inStep()) commit();
 }
 
 void PointBuckets::commit() {

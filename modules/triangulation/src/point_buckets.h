@@ -57,6 +57,11 @@ class PointBuckets {
  private:
   /// Asks the memory system for every cache line of slot t's points (a hint, no effect on results).
   void prefetch(std::int32_t t) const;
+  // The steps of update(): pool the touched buckets' points, copy the touched triangles alive now
+  // into the region, hand each pooled point to its owner in the region.
+  void poolTouched(const Triangulation& tri);
+  void buildRegion(const Triangulation& tri);
+  void distributePool(const Triangulation& tri);
 
   std::vector<std::vector<BucketPoint>> buckets_;
   std::size_t point_count_ = 0;

@@ -203,6 +203,14 @@ class Triangulation {
   bool starIsValidAt(std::int32_t v, const Point2& p) const;
   bool flippableWith(std::int32_t e) const;
   std::int32_t anyAliveTriangle() const;
+  // The independent checks of isValid() (validity.cpp); each sets *why and returns false on failure.
+  bool checkTriangles(std::int64_t& hull_edges, double& area_sum, std::string* why) const;
+  bool checkFreeLists(std::string* why) const;
+  bool checkVertexFans(std::int64_t& alive_vertices, std::int64_t& boundary_vertices, std::string* why) const;
+  bool checkHullWalk(std::int64_t hull_edges, std::int64_t& walked, std::string* why) const;
+  bool checkHullCounts(std::int64_t alive_vertices, std::int64_t boundary_vertices, std::int64_t walked, double area_sum,
+                       std::string* why) const;
+  bool checkDelaunay(std::string* why) const;
 
   std::vector<std::int32_t> tri_vertex_;
   std::vector<std::int32_t> twin_;
