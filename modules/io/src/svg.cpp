@@ -175,7 +175,9 @@ Box boundsOf(const SvgPanel& p) {
 
 }  // namespace
 
-std::string triangulationSvg(const std::vector<SvgPanel>& panels, const SvgOptions& options) {
+namespace {
+
+void checkPanels(const std::vector<SvgPanel>& panels) {
   for (const SvgPanel& p : panels) {
     if (!p.triangle_error.empty() && p.triangle_error.size() != p.triangles.size()) {
       throw std::invalid_argument("olsa: triangle_error must have one value per triangle");
@@ -188,84 +190,88 @@ std::string triangulationSvg(const std::vector<SvgPanel>& panels, const SvgOptio
       }
     }
   }
-  const Scale scale = makeScale(panels, options.log_scale);
-  const std::size_t n = std::max<std::size_t>(panels.size(), 1);
-  const std::size_t columns =
-      options.columns > 0 ? static_cast<std::size_t>(options.columns)
-                          : static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
-  const std::size_t rows = (n + columns - 1) / columns;
-  const double size = options.panel_size > 50.0 ? options.panel_size : 720.0;
-  const double margin = 16.0, panel_title = 22.0, header = options.title.empty() ? 10.0 : 36.0;
-  const double bar_width = 180.0;
-  const double cell_w = size + 2 * margin, cell_h = size + 2 * margin + panel_title;
-  const double width = static_cast<double>(columns) * cell_w + bar_width;
-  const double height = std::max(header + static_cast<double>(rows) * cell_h, header + 360.0);
+}
 
-  std::string out;
-  out.reserve(1 << 20);
-  openSvg(out, width, height);
-  if (!options.title.empty()) {
-    put(out, "<text class=\"title\" x=\"%.1f\" y=\"24\" font-size=\"16\" font-weight=\"bold\">", margin);
-    out += escape(options.title) + "</text>\n";
+// The page: a grid of square panels, each with a title line, and the colour bar on the right.
+struct PanelGrid {
+  std::size_t columns = 1, rows = 1;
+  double size = 720.0, margin = 16.0, panel_title = 22.0, header = 10.0, bar_width = 180.0;
+  double cell_w = 0.0, cell_h = 0.0, width = 0.0, height = 0.0;
+};
+
+PanelGrid panelGrid(std::size_t panel_count, const SvgOptions& options) {
+  PanelGrid g;
+  const std::size_t n = std::max<std::size_t>(panel_count, 1);
+  g.columns = options.columns > 0 ? static_cast<std::size_t>(options.columns)
+                                  : static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
+  g.rows = (n + g.columns - 1) / g.columns;
+  g.size = options.panel_size > 50.0 ? options.panel_size : 720.0;
+  g.header = options.title.empty() ? 10.0 : 36.0;
+  g.cell_w = g.size + 2 * g.margin;
+  g.cell_h = g.size + 2 * g.margin + g.panel_title;
+  g.width = static_cast<double>(g.columns) * g.cell_w + g.bar_width;
+  g.height = std::max(g.header + static_cast<double>(g.rows) * g.cell_h, g.header + 360.0);
+  return g;
+}
+
+std::string triangleFill(double e, const Scale& scale) {
+  if (!std::isfinite(e) || scale.empty) return kNoPointsColour;
+  if (scale.log && e <= 0.0) return viridis(0.0);
+  return viridis(scale.toUnit(e));
+}
+
+// Panel k: its title, the triangles filled by error, the points, the vertices.
+void drawPanel(std::string& out, const SvgPanel& p, std::size_t k, const PanelGrid& g, const Scale& scale,
+               const SvgOptions& options) {
+  const double size = g.size, margin = g.margin, panel_title = g.panel_title;
+  const double ox = static_cast<double>(k % g.columns) * g.cell_w + margin;
+  const double oy = g.header + static_cast<double>(k / g.columns) * g.cell_h;
+  const Box b = boundsOf(p);
+  const double extent = std::max(b.max_x - b.min_x, b.max_y - b.min_y);
+  const double s = size / extent;
+  const double px0 = ox + (size - (b.max_x - b.min_x) * s) / 2;
+  const double py0 = oy + panel_title + margin + (size - (b.max_y - b.min_y) * s) / 2;
+  auto X = [&](const Point2& q) { return px0 + (q.x - b.min_x) * s; };
+  auto Y = [&](const Point2& q) { return py0 + (b.max_y - q.y) * s; };  // t up
+
+  put(out, "<g class=\"panel\" id=\"panel%zu\">\n", k);
+  if (!p.title.empty()) {
+    put(out, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"14\">", ox, oy + panel_title - 4);
+    out += escape(p.title) + "</text>\n";
   }
-
-  for (std::size_t k = 0; k < panels.size(); ++k) {
-    const SvgPanel& p = panels[k];
-    const double ox = static_cast<double>(k % columns) * cell_w + margin;
-    const double oy = header + static_cast<double>(k / columns) * cell_h;
-    const Box b = boundsOf(p);
-    const double extent = std::max(b.max_x - b.min_x, b.max_y - b.min_y);
-    const double s = size / extent;
-    const double px0 = ox + (size - (b.max_x - b.min_x) * s) / 2;
-    const double py0 = oy + panel_title + margin + (size - (b.max_y - b.min_y) * s) / 2;
-    auto X = [&](const Point2& q) { return px0 + (q.x - b.min_x) * s; };
-    auto Y = [&](const Point2& q) { return py0 + (b.max_y - q.y) * s; };  // t up
-
-    put(out, "<g class=\"panel\" id=\"panel%zu\">\n", k);
-    if (!p.title.empty()) {
-      put(out, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"14\">", ox, oy + panel_title - 4);
-      out += escape(p.title) + "</text>\n";
-    }
-    // Triangles, filled by error, thin dark edges.
-    out += "<g class=\"triangles\" stroke=\"#202020\" stroke-width=\"0.4\" stroke-linejoin=\"round\">\n";
-    for (std::size_t t = 0; t < p.triangles.size(); ++t) {
-      const double e = p.triangle_error.empty() ? kNaN : p.triangle_error[t];
-      std::string fill;
-      if (!std::isfinite(e) || scale.empty) {
-        fill = kNoPointsColour;
-      } else if (scale.log && e <= 0.0) {
-        fill = viridis(0.0);
-      } else {
-        fill = viridis(scale.toUnit(e));
-      }
-      const Point2& a = p.sites[static_cast<std::size_t>(p.triangles[t][0])];
-      const Point2& c = p.sites[static_cast<std::size_t>(p.triangles[t][1])];
-      const Point2& d = p.sites[static_cast<std::size_t>(p.triangles[t][2])];
-      put(out, "<polygon points=\"%.2f,%.2f %.2f,%.2f %.2f,%.2f\" fill=\"%s\"/>\n", X(a), Y(a), X(c), Y(c), X(d), Y(d),
-          fill.c_str());
-    }
-    out += "</g>\n";
-    // Points: one path of zero-length round-capped strokes (a few bytes per dot).
-    if (!p.points.empty()) {
-      const std::size_t limit = std::max<std::size_t>(options.max_points, 1);
-      const std::size_t stride = (p.points.size() + limit - 1) / limit;
-      out += "<path class=\"points\" fill=\"none\" stroke=\"#ff3030\" stroke-opacity=\"0.8\" stroke-width=\"1.6\" "
-             "stroke-linecap=\"round\" d=\"";
-      for (std::size_t i = 0; i < p.points.size(); i += stride) {
-        const Point2& q = p.points[i];
-        if (!std::isfinite(q.x) || !std::isfinite(q.y)) continue;
-        put(out, "M%.1f %.1fh0", X(q), Y(q));
-      }
-      out += "\"/>\n";
-    }
-    // Vertices on top, so they show where points are dense.
-    out += "<path class=\"vertices\" fill=\"none\" stroke=\"black\" stroke-width=\"3\" stroke-linecap=\"round\" d=\"";
-    for (const Point2& q : p.sites) put(out, "M%.1f %.1fh0", X(q), Y(q));
-    out += "\"/>\n</g>\n";
+  // Triangles, filled by error, thin dark edges.
+  out += "<g class=\"triangles\" stroke=\"#202020\" stroke-width=\"0.4\" stroke-linejoin=\"round\">\n";
+  for (std::size_t t = 0; t < p.triangles.size(); ++t) {
+    const std::string fill = triangleFill(p.triangle_error.empty() ? kNaN : p.triangle_error[t], scale);
+    const Point2& a = p.sites[static_cast<std::size_t>(p.triangles[t][0])];
+    const Point2& c = p.sites[static_cast<std::size_t>(p.triangles[t][1])];
+    const Point2& d = p.sites[static_cast<std::size_t>(p.triangles[t][2])];
+    put(out, "<polygon points=\"%.2f,%.2f %.2f,%.2f %.2f,%.2f\" fill=\"%s\"/>\n", X(a), Y(a), X(c), Y(c), X(d), Y(d),
+        fill.c_str());
   }
+  out += "</g>\n";
+  // Points: one path of zero-length round-capped strokes (a few bytes per dot).
+  if (!p.points.empty()) {
+    const std::size_t limit = std::max<std::size_t>(options.max_points, 1);
+    const std::size_t stride = (p.points.size() + limit - 1) / limit;
+    out += "<path class=\"points\" fill=\"none\" stroke=\"#ff3030\" stroke-opacity=\"0.8\" stroke-width=\"1.6\" "
+           "stroke-linecap=\"round\" d=\"";
+    for (std::size_t i = 0; i < p.points.size(); i += stride) {
+      const Point2& q = p.points[i];
+      if (!std::isfinite(q.x) || !std::isfinite(q.y)) continue;
+      put(out, "M%.1f %.1fh0", X(q), Y(q));
+    }
+    out += "\"/>\n";
+  }
+  // Vertices on top, so they show where points are dense.
+  out += "<path class=\"vertices\" fill=\"none\" stroke=\"black\" stroke-width=\"3\" stroke-linecap=\"round\" d=\"";
+  for (const Point2& q : p.sites) put(out, "M%.1f %.1fh0", X(q), Y(q));
+  out += "\"/>\n</g>\n";
+}
 
-  // Colour bar on the right, spanning the scale.
-  const double bx = static_cast<double>(columns) * cell_w + 10.0, by = header + 40.0, bh = 280.0, bw = 20.0;
+// Colour bar on the right, spanning the scale, and the swatch of triangles without points.
+void drawColourBar(std::string& out, const PanelGrid& g, const Scale& scale, const SvgOptions& options) {
+  const double bx = static_cast<double>(g.columns) * g.cell_w + 10.0, by = g.header + 40.0, bh = 280.0, bw = 20.0;
   out += "<g class=\"colorbar\">\n<defs><linearGradient id=\"viridis\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">\n";
   for (int i = 0; i <= 20; ++i) {
     const double u = i / 20.0;
@@ -302,7 +308,25 @@ std::string triangulationSvg(const std::vector<SvgPanel>& panels, const SvgOptio
   put(out, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"12\" fill=\"%s\" stroke=\"black\" stroke-width=\"0.5\"/>\n",
       bx, by + bh + 16, bw, kNoPointsColour);
   put(out, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\">no points</text>\n", bx + bw + 8, by + bh + 26);
-  out += "</g>\n</svg>\n";
+  out += "</g>\n";
+}
+
+}  // namespace
+
+std::string triangulationSvg(const std::vector<SvgPanel>& panels, const SvgOptions& options) {
+  checkPanels(panels);
+  const Scale scale = makeScale(panels, options.log_scale);
+  const PanelGrid grid = panelGrid(panels.size(), options);
+  std::string out;
+  out.reserve(1 << 20);
+  openSvg(out, grid.width, grid.height);
+  if (!options.title.empty()) {
+    put(out, "<text class=\"title\" x=\"%.1f\" y=\"24\" font-size=\"16\" font-weight=\"bold\">", grid.margin);
+    out += escape(options.title) + "</text>\n";
+  }
+  for (std::size_t k = 0; k < panels.size(); ++k) drawPanel(out, panels[k], k, grid, scale, options);
+  drawColourBar(out, grid, scale, options);
+  out += "</svg>\n";
   return out;
 }
 
@@ -335,13 +359,23 @@ const char* kSeriesColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff
 
 }  // namespace
 
-std::string errorPlotSvg(const std::vector<PlotSeries>& series, const PlotOptions& options) {
-  const double width = options.width > 200.0 ? options.width : 720.0;
-  const double height = options.height > 150.0 ? options.height : 480.0;
-  const double left = 80.0, right = 24.0, top = options.title.empty() ? 20.0 : 44.0, bottom = 56.0;
-  const double pw = width - left - right, ph = height - top - bottom;
+namespace {
 
-  // The values to draw: (index, value > 0).
+// The plot area (left, top, pw x ph inside a width x height page), a log y axis over decades
+// d0..d1 and a linear x axis over indices 0..xmax.
+struct PlotFrame {
+  double width = 720.0, height = 480.0, left = 80.0, top = 20.0, pw = 0.0, ph = 0.0;
+  int d0 = 0, d1 = 1;
+  double xmax = 1.0;
+  double X(double i) const { return left + i / xmax * pw; }
+  double Y(double v) const { return top + (static_cast<double>(d1) - std::log10(v)) / static_cast<double>(d1 - d0) * ph; }
+};
+
+// The values to draw per series: (index, value > 0), relative to the first value if asked.
+// Sets the frame's decades and index range, and `empty` when there is nothing to draw.
+std::vector<std::vector<std::pair<double, double>>> collectCurves(const std::vector<PlotSeries>& series,
+                                                                  const PlotOptions& options, PlotFrame& f,
+                                                                  bool& empty) {
   std::vector<std::vector<std::pair<double, double>>> curves;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   std::size_t max_index = 1;
@@ -357,46 +391,47 @@ std::string errorPlotSvg(const std::vector<PlotSeries>& series, const PlotOption
       max_index = std::max(max_index, i);
     }
   }
-  const bool empty = !(hi >= lo);
-  int d0 = 0, d1 = 1;
+  empty = !(hi >= lo);
   if (!empty) {
-    d0 = static_cast<int>(std::floor(std::log10(lo)));
-    d1 = static_cast<int>(std::ceil(std::log10(hi)));
-    if (d1 <= d0) d1 = d0 + 1;  // at least one decade
+    f.d0 = static_cast<int>(std::floor(std::log10(lo)));
+    f.d1 = static_cast<int>(std::ceil(std::log10(hi)));
+    if (f.d1 <= f.d0) f.d1 = f.d0 + 1;  // at least one decade
   }
-  const double xmax = static_cast<double>(max_index);
-  auto X = [&](double i) { return left + i / xmax * pw; };
-  auto Y = [&](double v) { return top + (static_cast<double>(d1) - std::log10(v)) / static_cast<double>(d1 - d0) * ph; };
+  f.xmax = static_cast<double>(max_index);
+  return curves;
+}
 
-  std::string out;
-  openSvg(out, width, height);
-  if (!options.title.empty()) {
-    put(out, "<text class=\"title\" x=\"16\" y=\"26\" font-size=\"14\" font-weight=\"bold\">");
-    out += escape(options.title) + "</text>\n";
-  }
-  // Decade grid lines and labels, minor ticks at 2..9.
+// Decade grid lines and labels, minor ticks at 2..9.
+void drawYAxis(std::string& out, const PlotFrame& f) {
+  const double left = f.left;
   out += "<g class=\"yaxis\">\n";
-  for (int d = d0; d <= d1; ++d) {
-    const double y = Y(std::pow(10.0, d));
-    put(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#d0d0d0\"/>\n", left, y, left + pw, y);
+  for (int d = f.d0; d <= f.d1; ++d) {
+    const double y = f.Y(std::pow(10.0, d));
+    put(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#d0d0d0\"/>\n", left, y, left + f.pw, y);
     put(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\"/>\n", left - 6, y, left, y);
     put(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">", left - 9, y + 5);
     out += decadeLabel(d) + "</text>\n";
-    if (d < d1) {
+    if (d < f.d1) {
       for (int m = 2; m <= 9; ++m) {
-        const double ym = Y(m * std::pow(10.0, d));
+        const double ym = f.Y(m * std::pow(10.0, d));
         put(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\"/>\n", left - 3, ym, left, ym);
-        if (d1 - d0 <= 2 && (m == 2 || m == 5)) {  // few decades: label 2 and 5 as well
+        if (f.d1 - f.d0 <= 2 && (m == 2 || m == 5)) {  // few decades: label 2 and 5 as well
           put(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\" font-size=\"11\">", left - 9, ym + 4);
           out += escape(label(m * std::pow(10.0, d))) + "</text>\n";
         }
       }
     }
   }
-  out += "</g>\n<g class=\"xaxis\">\n";
-  const double step = std::max(1.0, niceStep(xmax, 8));
-  for (double i = 0.0; i <= xmax + 1e-9; i += step) {
-    const double x = X(i);
+  out += "</g>\n";
+}
+
+// Index ticks, the frame around the plot area and the two axis labels.
+void drawXAxisAndFrame(std::string& out, const PlotFrame& f, const PlotOptions& options) {
+  const double left = f.left, top = f.top, pw = f.pw, ph = f.ph;
+  out += "<g class=\"xaxis\">\n";
+  const double step = std::max(1.0, niceStep(f.xmax, 8));
+  for (double i = 0.0; i <= f.xmax + 1e-9; i += step) {
+    const double x = f.X(i);
     put(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\"/>\n", x, top + ph, x, top + ph + 6);
     put(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">", x, top + ph + 20);
     out += escape(label(i)) + "</text>\n";
@@ -404,35 +439,61 @@ std::string errorPlotSvg(const std::vector<PlotSeries>& series, const PlotOption
   out += "</g>\n";
   put(out, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" stroke=\"black\"/>\n", left, top, pw,
       ph);
-  put(out, "<text class=\"xlabel\" x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">", left + pw / 2, height - 12);
+  put(out, "<text class=\"xlabel\" x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">", left + pw / 2, f.height - 12);
   out += escape(options.x_label) + "</text>\n";
   put(out, "<text class=\"ylabel\" x=\"0\" y=\"0\" text-anchor=\"middle\" transform=\"translate(18 %.1f) rotate(-90)\">",
       top + ph / 2);
   out += escape(options.y_label) + " (log scale)</text>\n";
+}
 
+// Series k: its polyline, dots when there are few values, and its legend entry.
+void drawSeries(std::string& out, const PlotFrame& f, const std::vector<std::pair<double, double>>& curve,
+                const std::vector<PlotSeries>& series, std::size_t k) {
+  const char* colour = kSeriesColours[k % (sizeof kSeriesColours / sizeof kSeriesColours[0])];
+  if (curve.empty()) return;
+  put(out, "<polyline class=\"series\" fill=\"none\" stroke=\"%s\" stroke-width=\"2\" points=\"", colour);
+  for (const auto& [i, v] : curve) put(out, "%.2f,%.2f ", f.X(i), f.Y(v));
+  out += "\"/>\n";
+  if (curve.size() <= 200) {
+    put(out, "<g fill=\"%s\">", colour);
+    for (const auto& [i, v] : curve) put(out, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"2.5\"/>", f.X(i), f.Y(v));
+    out += "</g>\n";
+  }
+  if (series.size() > 1 || !series[k].label.empty()) {
+    const double ly = f.top + 18.0 + 18.0 * static_cast<double>(k);
+    put(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" stroke-width=\"2\"/>\n",
+        f.left + f.pw - 190, ly - 4, f.left + f.pw - 165, ly - 4, colour);
+    put(out, "<text x=\"%.1f\" y=\"%.1f\">", f.left + f.pw - 160, ly);
+    out += escape(series[k].label) + "</text>\n";
+  }
+}
+
+}  // namespace
+
+std::string errorPlotSvg(const std::vector<PlotSeries>& series, const PlotOptions& options) {
+  PlotFrame f;
+  f.width = options.width > 200.0 ? options.width : 720.0;
+  f.height = options.height > 150.0 ? options.height : 480.0;
+  const double right = 24.0, bottom = 56.0;
+  f.top = options.title.empty() ? 20.0 : 44.0;
+  f.pw = f.width - f.left - right;
+  f.ph = f.height - f.top - bottom;
+  bool empty = true;
+  const auto curves = collectCurves(series, options, f, empty);
+
+  std::string out;
+  openSvg(out, f.width, f.height);
+  if (!options.title.empty()) {
+    put(out, "<text class=\"title\" x=\"16\" y=\"26\" font-size=\"14\" font-weight=\"bold\">");
+    out += escape(options.title) + "</text>\n";
+  }
+  drawYAxis(out, f);
+  drawXAxisAndFrame(out, f, options);
   if (empty) {
-    put(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">no positive values to plot</text>\n", left + pw / 2,
-        top + ph / 2);
+    put(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">no positive values to plot</text>\n", f.left + f.pw / 2,
+        f.top + f.ph / 2);
   }
-  for (std::size_t k = 0; k < curves.size(); ++k) {
-    const char* colour = kSeriesColours[k % (sizeof kSeriesColours / sizeof kSeriesColours[0])];
-    if (curves[k].empty()) continue;
-    put(out, "<polyline class=\"series\" fill=\"none\" stroke=\"%s\" stroke-width=\"2\" points=\"", colour);
-    for (const auto& [i, v] : curves[k]) put(out, "%.2f,%.2f ", X(i), Y(v));
-    out += "\"/>\n";
-    if (curves[k].size() <= 200) {
-      put(out, "<g fill=\"%s\">", colour);
-      for (const auto& [i, v] : curves[k]) put(out, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"2.5\"/>", X(i), Y(v));
-      out += "</g>\n";
-    }
-    if (series.size() > 1 || !series[k].label.empty()) {
-      const double ly = top + 18.0 + 18.0 * static_cast<double>(k);
-      put(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" stroke-width=\"2\"/>\n",
-          left + pw - 190, ly - 4, left + pw - 165, ly - 4, colour);
-      put(out, "<text x=\"%.1f\" y=\"%.1f\">", left + pw - 160, ly);
-      out += escape(series[k].label) + "</text>\n";
-    }
-  }
+  for (std::size_t k = 0; k < curves.size(); ++k) drawSeries(out, f, curves[k], series, k);
   out += "</svg>\n";
   return out;
 }
