@@ -133,46 +133,91 @@ std::size_t fieldSize(std::uint8_t datatype) {
   }
 }
 
-// PCL 1.13's PCDReader dereferences garbage on some malformed files (e.g. text without a header),
-// so the header is checked here first: the keywords PCL needs, consistent field counts, x/y/z
-// present, and a body at least as long as binary data requires.
-bool validatePcdHeader(const std::string& path, std::string* error) {
-  std::string data;
-  if (!detail::readWholeFile(path, data, error)) return false;
-  std::size_t pos = 0;
-  std::size_t line_number = 0;
+// What the PCD header declares, and where its data starts.
+struct PcdHeader {
   std::vector<std::string> fields;
   std::vector<double> sizes, counts;
   std::size_t types = 0;
   double width = -1, height = 1, points = -1;
   std::string format;
-  auto bad = [&](const std::string& message) {
-    return fail(error, path, "PCD header line " + std::to_string(line_number) + ": " + message);
+  std::size_t line_number = 0;  // of the DATA line
+  std::size_t data_start = 0;   // byte offset of the data
+};
+
+// Plain decimal digits only: PCL reads these with `>> int`, which stops at '.', 'e' or '+' and
+// would then disagree with us about the layout.
+bool pcdNumbers(const std::vector<std::string_view>& words, std::vector<double>& out) {
+  for (std::size_t i = 1; i < words.size(); ++i) {
+    if (words[i].find_first_not_of("0123456789") != std::string_view::npos) return false;
+    double value = 0;
+    if (!detail::parseDouble(words[i], value)) return false;
+    out.push_back(value);
+  }
+  return true;
+}
+
+// One header line's keyword and values into h (the keyword's order is checked by the caller);
+// false with `problem` set if malformed.
+bool readPcdHeaderLine(const std::vector<std::string_view>& words, PcdHeader& h, std::string& problem) {
+  const std::string_view key = words[0];
+  std::vector<double> values;
+  auto bad = [&problem](const std::string& message) {
+    problem = message;
+    return false;
   };
-  // Plain decimal digits only: PCL reads these with `>> int`, which stops at '.', 'e' or '+' and
-  // would then disagree with us about the layout.
-  auto numbers = [](const std::vector<std::string_view>& words, std::vector<double>& out) {
-    for (std::size_t i = 1; i < words.size(); ++i) {
-      if (words[i].find_first_not_of("0123456789") != std::string_view::npos) return false;
-      double value = 0;
-      if (!detail::parseDouble(words[i], value)) return false;
-      out.push_back(value);
-    }
+  if (key == "VERSION" || key == "VIEWPOINT") {
     return true;
-  };
-  // The keywords in the order of the PCD specification, each at most once. PCL sizes the data at
-  // POINTS with the point size known so far: "POINTS" before "SIZE 8 8 8" made PCL 1.13's ASCII
-  // reader write past its buffer (found with fuzz_cloud_load + valgrind).
+  } else if (key == "FIELDS" || key == "COLUMNS") {
+    for (std::size_t i = 1; i < words.size(); ++i) h.fields.emplace_back(words[i]);
+  } else if (key == "SIZE") {
+    if (!pcdNumbers(words, h.sizes)) return bad("malformed SIZE");
+    for (const double size : h.sizes) {
+      if (size != 1 && size != 2 && size != 4 && size != 8) return bad("SIZE values must be 1, 2, 4 or 8");
+    }
+  } else if (key == "TYPE") {
+    for (std::size_t i = 1; i < words.size(); ++i) {
+      if (words[i] != "F" && words[i] != "I" && words[i] != "U") return bad("malformed TYPE");
+    }
+    h.types = words.size() - 1;
+  } else if (key == "COUNT") {
+    if (!pcdNumbers(words, h.counts)) return bad("malformed COUNT");
+    for (const double count : h.counts) {
+      if (count > 1e6) return bad("COUNT value too large");  // PCL's point size is 32-bit
+    }
+  } else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
+    if (words.size() != 2 || !pcdNumbers(words, values)) return bad("malformed " + std::string(key));
+    if (values[0] > 4294967295.0) return bad(std::string(key) + " does not fit in 32 bits");  // PCL's uint32
+    (key == "WIDTH" ? h.width : key == "HEIGHT" ? h.height : h.points) = values[0];
+  } else if (key == "DATA") {
+    if (words.size() != 2 || (words[1] != "ascii" && words[1] != "binary" && words[1] != "binary_compressed")) {
+      return bad("unknown DATA format");
+    }
+    h.format = std::string(words[1]);
+  } else {
+    return bad("unknown keyword '" + detail::excerpt(key) + "' (not a PCD file?)");
+  }
+  return true;
+}
+
+// The header lines up to DATA, each keyword at most once and in the order of the PCD
+// specification. PCL sizes the data at POINTS with the point size known so far: "POINTS" before
+// "SIZE 8 8 8" made PCL 1.13's ASCII reader write past its buffer (found with fuzz_cloud_load +
+// valgrind).
+bool readPcdHeaderLines(const std::string& data, const std::string& path, PcdHeader& h, std::string* error) {
   static constexpr std::string_view kOrder[] = {"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT",
                                                 "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  auto bad = [&](const std::string& message) {
+    return fail(error, path, "PCD header line " + std::to_string(h.line_number) + ": " + message);
+  };
+  std::size_t pos = 0;
   int last_rank = -1;
-  while (format.empty()) {
+  while (h.format.empty()) {
     if (pos >= data.size()) return fail(error, path, "not a PCD file (no DATA line in the header)");
     const std::size_t end = data.find('\n', pos);
     const std::size_t stop = end == std::string::npos ? data.size() : end;
     const std::string_view line = std::string_view(data).substr(pos, stop - pos);
     pos = end == std::string::npos ? data.size() : end + 1;
-    ++line_number;
+    ++h.line_number;
     std::vector<std::string_view> words;
     for (std::size_t i = 0; i < line.size();) {
       while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
@@ -185,7 +230,6 @@ bool validatePcdHeader(const std::string& path, std::string* error) {
     if (words.empty() && !line.empty()) return bad("blank line with spaces (PCL cannot read it)");
     if (words.empty() || words[0].front() == '#') continue;
     const std::string_view key = words[0];
-    std::vector<double> values;
     for (int rank = 0; rank < static_cast<int>(std::size(kOrder)); ++rank) {
       if (key != kOrder[rank] && !(rank == 1 && key == "COLUMNS")) continue;
       if (rank <= last_rank) {
@@ -194,56 +238,37 @@ bool validatePcdHeader(const std::string& path, std::string* error) {
       }
       last_rank = rank;
     }
-    if (key == "VERSION" || key == "VIEWPOINT") {
-      continue;
-    } else if (key == "FIELDS" || key == "COLUMNS") {
-      for (std::size_t i = 1; i < words.size(); ++i) fields.emplace_back(words[i]);
-    } else if (key == "SIZE") {
-      if (!numbers(words, sizes)) return bad("malformed SIZE");
-      for (const double size : sizes) {
-        if (size != 1 && size != 2 && size != 4 && size != 8) return bad("SIZE values must be 1, 2, 4 or 8");
-      }
-    } else if (key == "TYPE") {
-      for (std::size_t i = 1; i < words.size(); ++i) {
-        if (words[i] != "F" && words[i] != "I" && words[i] != "U") return bad("malformed TYPE");
-      }
-      types = words.size() - 1;
-    } else if (key == "COUNT") {
-      if (!numbers(words, counts)) return bad("malformed COUNT");
-      for (const double count : counts) {
-        if (count > 1e6) return bad("COUNT value too large");  // PCL's point size is 32-bit
-      }
-    } else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
-      if (words.size() != 2 || !numbers(words, values)) return bad("malformed " + std::string(key));
-      if (values[0] > 4294967295.0) return bad(std::string(key) + " does not fit in 32 bits");  // PCL's uint32
-      (key == "WIDTH" ? width : key == "HEIGHT" ? height : points) = values[0];
-    } else if (key == "DATA") {
-      if (words.size() != 2 || (words[1] != "ascii" && words[1] != "binary" && words[1] != "binary_compressed")) {
-        return bad("unknown DATA format");
-      }
-      format = std::string(words[1]);
-    } else {
-      return bad("unknown keyword '" + detail::excerpt(key) + "' (not a PCD file?)");
-    }
+    std::string problem;
+    if (!readPcdHeaderLine(words, h, problem)) return bad(problem);
   }
-  if (fields.empty()) return fail(error, path, "PCD header has no FIELDS");
-  if (counts.empty()) counts.assign(fields.size(), 1.0);
-  if (sizes.size() != fields.size() || types != fields.size() || counts.size() != fields.size()) {
+  h.data_start = pos;
+  return true;
+}
+
+// Consistent field counts, x/y/z present, WIDTH * HEIGHT = POINTS > 0.
+bool checkPcdLayout(PcdHeader& h, const std::string& path, std::string* error) {
+  if (h.fields.empty()) return fail(error, path, "PCD header has no FIELDS");
+  if (h.counts.empty()) h.counts.assign(h.fields.size(), 1.0);
+  if (h.sizes.size() != h.fields.size() || h.types != h.fields.size() || h.counts.size() != h.fields.size()) {
     return fail(error, path, "PCD header: FIELDS, SIZE, TYPE and COUNT differ in length");
   }
   for (const char* axis : {"x", "y", "z"}) {
-    if (std::find(fields.begin(), fields.end(), axis) == fields.end()) {
+    if (std::find(h.fields.begin(), h.fields.end(), axis) == h.fields.end()) {
       return fail(error, path, "PCD file has no x, y and z fields");
     }
   }
-  if (width < 0) return fail(error, path, "PCD header has no WIDTH");
-  if (points < 0) points = width * height;
-  if (points != width * height) return fail(error, path, "PCD header: POINTS differs from WIDTH * HEIGHT");
-  if (points == 0) return fail(error, path, "PCD file has no points");
-  // PCL 1.13 keeps parsing header lines after DATA (skipping empty lines) until one is not a
-  // keyword, and matches keywords by prefix: data starting like a header line ("COLUMNS...",
-  // "SIZE...", "#...") is read as one and corrupts its layout (out-of-bounds reads, found by
-  // fuzz_cloud_load), a line of blanks crashes it.
+  if (h.width < 0) return fail(error, path, "PCD header has no WIDTH");
+  if (h.points < 0) h.points = h.width * h.height;
+  if (h.points != h.width * h.height) return fail(error, path, "PCD header: POINTS differs from WIDTH * HEIGHT");
+  if (h.points == 0) return fail(error, path, "PCD file has no points");
+  return true;
+}
+
+// PCL 1.13 keeps parsing header lines after DATA (skipping empty lines) until one is not a
+// keyword, and matches keywords by prefix: data starting like a header line ("COLUMNS...",
+// "SIZE...", "#...") is read as one and corrupts its layout (out-of-bounds reads, found by
+// fuzz_cloud_load), a line of blanks crashes it.
+bool checkPcdDataStart(const std::string& data, std::size_t pos, const std::string& path, std::string* error) {
   for (std::size_t i = pos; i < data.size();) {
     const std::size_t end = data.find('\n', i);
     const std::size_t stop = end == std::string::npos ? data.size() : end;
@@ -264,63 +289,84 @@ bool validatePcdHeader(const std::string& path, std::string* error) {
     }
     break;
   }
+  return true;
+}
+
+// Binary data at least as long as the header requires; compressed sizes describing exactly the
+// header's points.
+bool checkPcdBinaryBody(const std::string& data, const PcdHeader& h, const std::string& path, std::string* error) {
+  const std::size_t pos = h.data_start;
   const std::size_t body = data.size() - pos;
-  if (format == "binary") {
-    double point_size = 0;
-    for (std::size_t i = 0; i < sizes.size(); ++i) point_size += sizes[i] * counts[i];
-    if (static_cast<double>(body) < point_size * points) {
+  double point_size = 0;
+  for (std::size_t i = 0; i < h.sizes.size(); ++i) point_size += h.sizes[i] * h.counts[i];
+  if (h.format == "binary") {
+    if (static_cast<double>(body) < point_size * h.points) {
       char needed[32];  // may exceed 64 bits: printed from the double
-      std::snprintf(needed, sizeof needed, "%.0f", point_size * points);
+      std::snprintf(needed, sizeof needed, "%.0f", point_size * h.points);
       return fail(error, path, "truncated: binary data has " + std::to_string(body) + " bytes, the header needs " + needed);
     }
-  } else if (format == "binary_compressed") {
-    std::uint32_t compressed = 0, uncompressed = 0;
-    if (body < 8) return fail(error, path, "truncated: no compressed data");
-    std::memcpy(&compressed, data.data() + pos, 4);
-    std::memcpy(&uncompressed, data.data() + pos + 4, 4);
-    if (body - 8 < compressed) return fail(error, path, "truncated: compressed data is shorter than its header says");
-    // PCL copies from the decompressed buffer without checking either size (a zero size makes it
-    // copy from a null pointer): the sizes must describe exactly the header's points.
-    double point_size = 0;
-    for (std::size_t i = 0; i < sizes.size(); ++i) point_size += sizes[i] * counts[i];
-    if (points > 0 && (compressed == 0 || static_cast<double>(uncompressed) != point_size * points)) {
-      return fail(error, path, "corrupt binary_compressed data: sizes " + std::to_string(compressed) + " -> " +
-                                   std::to_string(uncompressed) + " bytes do not match the header's points");
-    }
-  } else {
-    // ASCII: PCL skips (with a warning) a line whose value count is wrong and pads a short file
-    // with zero points, so both are errors here: the first `points` non-blank lines must each hold
-    // exactly the values the header declares (split as PCL does, on spaces, tabs and CR).
-    double per_line = 0;
-    for (const double c : counts) per_line += c;
-    std::size_t lines = 0;
-    std::size_t line = line_number;
-    for (std::size_t i = pos; i < data.size() && static_cast<double>(lines) < points;) {
-      const std::size_t end = data.find('\n', i);
-      const std::size_t stop = end == std::string::npos ? data.size() : end;
-      ++line;
-      std::size_t values = 0;
-      for (std::size_t j = i; j < stop;) {
-        while (j < stop && std::isspace(static_cast<unsigned char>(data[j]))) ++j;
-        if (j == stop) break;
-        ++values;
-        while (j < stop && !std::isspace(static_cast<unsigned char>(data[j]))) ++j;
-      }
-      i = end == std::string::npos ? data.size() : end + 1;
-      if (values == 0) continue;
-      if (static_cast<double>(values) != per_line) {
-        return fail(error, path, "line " + std::to_string(line) + ": " + std::to_string(values) +
-                                     " values, the PCD header declares " +
-                                     std::to_string(static_cast<std::uint64_t>(per_line)) + " per point");
-      }
-      ++lines;
-    }
-    if (static_cast<double>(lines) < points) {
-      return fail(error, path, "truncated: " + std::to_string(lines) + " data lines, the header declares " +
-                                   std::to_string(static_cast<std::uint64_t>(points)) + " points");
-    }
+    return true;
+  }
+  std::uint32_t compressed = 0, uncompressed = 0;
+  if (body < 8) return fail(error, path, "truncated: no compressed data");
+  std::memcpy(&compressed, data.data() + pos, 4);
+  std::memcpy(&uncompressed, data.data() + pos + 4, 4);
+  if (body - 8 < compressed) return fail(error, path, "truncated: compressed data is shorter than its header says");
+  // PCL copies from the decompressed buffer without checking either size (a zero size makes it
+  // copy from a null pointer): the sizes must describe exactly the header's points.
+  if (h.points > 0 && (compressed == 0 || static_cast<double>(uncompressed) != point_size * h.points)) {
+    return fail(error, path, "corrupt binary_compressed data: sizes " + std::to_string(compressed) + " -> " +
+                                 std::to_string(uncompressed) + " bytes do not match the header's points");
   }
   return true;
+}
+
+// ASCII: PCL skips (with a warning) a line whose value count is wrong and pads a short file with
+// zero points, so both are errors here: the first `points` non-blank lines must each hold exactly
+// the values the header declares (split as PCL does, on spaces, tabs and CR).
+bool checkPcdAsciiBody(const std::string& data, const PcdHeader& h, const std::string& path, std::string* error) {
+  double per_line = 0;
+  for (const double c : h.counts) per_line += c;
+  std::size_t lines = 0;
+  std::size_t line = h.line_number;
+  for (std::size_t i = h.data_start; i < data.size() && static_cast<double>(lines) < h.points;) {
+    const std::size_t end = data.find('\n', i);
+    const std::size_t stop = end == std::string::npos ? data.size() : end;
+    ++line;
+    std::size_t values = 0;
+    for (std::size_t j = i; j < stop;) {
+      while (j < stop && std::isspace(static_cast<unsigned char>(data[j]))) ++j;
+      if (j == stop) break;
+      ++values;
+      while (j < stop && !std::isspace(static_cast<unsigned char>(data[j]))) ++j;
+    }
+    i = end == std::string::npos ? data.size() : end + 1;
+    if (values == 0) continue;
+    if (static_cast<double>(values) != per_line) {
+      return fail(error, path, "line " + std::to_string(line) + ": " + std::to_string(values) +
+                                   " values, the PCD header declares " +
+                                   std::to_string(static_cast<std::uint64_t>(per_line)) + " per point");
+    }
+    ++lines;
+  }
+  if (static_cast<double>(lines) < h.points) {
+    return fail(error, path, "truncated: " + std::to_string(lines) + " data lines, the header declares " +
+                                 std::to_string(static_cast<std::uint64_t>(h.points)) + " points");
+  }
+  return true;
+}
+
+// PCL 1.13's PCDReader dereferences garbage on some malformed files (e.g. text without a header),
+// so the header is checked here first: the keywords PCL needs, consistent field counts, x/y/z
+// present, and a body at least as long as binary data requires.
+bool validatePcdHeader(const std::string& path, std::string* error) {
+  std::string data;
+  if (!detail::readWholeFile(path, data, error)) return false;
+  PcdHeader h;
+  if (!readPcdHeaderLines(data, path, h, error) || !checkPcdLayout(h, path, error) ||
+      !checkPcdDataStart(data, h.data_start, path, error))
+    return false;
+  return h.format == "ascii" ? checkPcdAsciiBody(data, h, path, error) : checkPcdBinaryBody(data, h, path, error);
 }
 
 bool loadPcd(const std::string& path, std::vector<Eigen::Vector3d>& out, std::string* error,

@@ -189,17 +189,12 @@ class BodyReader {
   std::size_t line_;
 };
 
-}  // namespace
-
-bool readPly(const std::string& path, bool want_faces, PlyData& out, std::string* error) {
-  out = PlyData{};
-  std::string data;
-  if (!readWholeFile(path, data, error)) return false;
-
-  // --- Header ---
+// The header's lines after the magic line, up to end_header, one at a time.
+struct HeaderLines {
+  const std::string& data;
   std::size_t pos = 0;
   std::size_t line_number = 0;
-  auto nextLine = [&](std::string_view& line) {
+  bool next(std::string_view& line) {
     if (pos >= data.size()) return false;
     const std::size_t end = data.find('\n', pos);
     const std::size_t stop = end == std::string::npos ? data.size() : end;
@@ -208,17 +203,50 @@ bool readPly(const std::string& path, bool want_faces, PlyData& out, std::string
     pos = end == std::string::npos ? data.size() : end + 1;
     ++line_number;
     return true;
-  };
-  auto headerError = [&](const std::string& message) {
-    return fail(error, path, "PLY header line " + std::to_string(line_number) + ": " + message);
-  };
+  }
+};
 
+// A "property" line appended to the last element; false with `problem` set if malformed.
+bool readPropertyLine(const std::vector<std::string_view>& words, std::string_view line, std::vector<Element>& elements,
+                      std::string& problem) {
+  if (elements.empty()) {
+    problem = "property before any element";
+    return false;
+  }
+  Property property;
+  if (words.size() == 5 && words[1] == "list") {
+    property.is_list = true;
+    if (!typeFromName(words[2], property.count_type) || !isInteger(property.count_type) ||
+        !typeFromName(words[3], property.type)) {
+      problem = "malformed list property '" + excerpt(line) + "'";
+      return false;
+    }
+    property.name = std::string(words[4]);
+  } else if (words.size() == 3) {
+    if (!typeFromName(words[1], property.type)) {
+      problem = "unknown type '" + excerpt(words[1]) + "'";
+      return false;
+    }
+    property.name = std::string(words[2]);
+  } else {
+    problem = "malformed property line '" + excerpt(line) + "'";
+    return false;
+  }
+  elements.back().properties.push_back(std::move(property));
+  return true;
+}
+
+// The header: magic line, format, elements and their properties, up to end_header.
+bool readHeader(HeaderLines& lines, const std::string& path, PlyData& out, std::vector<Element>& elements,
+                std::string* error) {
+  auto headerError = [&](const std::string& message) {
+    return fail(error, path, "PLY header line " + std::to_string(lines.line_number) + ": " + message);
+  };
   std::string_view line;
-  if (!nextLine(line) || line != "ply") return fail(error, path, "not a PLY file (no 'ply' magic line)");
-  std::vector<Element> elements;
+  if (!lines.next(line) || line != "ply") return fail(error, path, "not a PLY file (no 'ply' magic line)");
   bool have_format = false;
   bool ended = false;
-  while (nextLine(line)) {
+  while (lines.next(line)) {
     const auto words = splitWords(line);
     if (words.empty()) continue;
     const std::string_view key = words[0];
@@ -247,70 +275,120 @@ bool readPly(const std::string& path, bool want_faces, PlyData& out, std::string
       element.count = static_cast<std::uint64_t>(count);
       elements.push_back(std::move(element));
     } else if (key == "property") {
-      if (elements.empty()) return headerError("property before any element");
-      Property property;
-      if (words.size() == 5 && words[1] == "list") {
-        property.is_list = true;
-        if (!typeFromName(words[2], property.count_type) || !isInteger(property.count_type) ||
-            !typeFromName(words[3], property.type)) {
-          return headerError("malformed list property '" + excerpt(line) + "'");
-        }
-        property.name = std::string(words[4]);
-      } else if (words.size() == 3) {
-        if (!typeFromName(words[1], property.type)) return headerError("unknown type '" + excerpt(words[1]) + "'");
-        property.name = std::string(words[2]);
-      } else {
-        return headerError("malformed property line '" + excerpt(line) + "'");
-      }
-      elements.back().properties.push_back(std::move(property));
+      std::string problem;
+      if (!readPropertyLine(words, line, elements, problem)) return headerError(problem);
     } else {
       return headerError("unknown keyword '" + excerpt(key) + "'");
     }
   }
   if (!ended) return fail(error, path, "truncated PLY header (no end_header)");
   if (!have_format) return fail(error, path, "PLY header has no format line");
+  return true;
+}
 
-  // --- Which element and properties we need ---
+// Which element and properties we need: the first "vertex" element (its x, y, z and normal
+// properties) and the first "face" element (its vertex index list).
+struct PlyLayout {
   int vertex_element = -1;
   int face_element = -1;
   int xyz[3] = {-1, -1, -1};
   int nxyz[3] = {-1, -1, -1};
   int face_list = -1;
+};
+
+PlyLayout findLayout(const std::vector<Element>& elements, PlyData& out) {
+  PlyLayout l;
   for (std::size_t e = 0; e < elements.size(); ++e) {
-    if (elements[e].name == "vertex" && vertex_element < 0) {
-      vertex_element = static_cast<int>(e);
+    if (elements[e].name == "vertex" && l.vertex_element < 0) {
+      l.vertex_element = static_cast<int>(e);
       for (std::size_t p = 0; p < elements[e].properties.size(); ++p) {
         const Property& property = elements[e].properties[p];
         for (int k = 0; k < 3; ++k) {
           if (property.name == std::string(1, static_cast<char>('x' + k)) && !property.is_list) {
-            xyz[k] = static_cast<int>(p);
+            l.xyz[k] = static_cast<int>(p);
             if (property.type == Type::Float64) out.float64 = true;
           }
           const std::string axis(1, static_cast<char>('x' + k));
-          if ((property.name == "n" + axis || property.name == "normal_" + axis) && !property.is_list) nxyz[k] = static_cast<int>(p);
+          if ((property.name == "n" + axis || property.name == "normal_" + axis) && !property.is_list) l.nxyz[k] = static_cast<int>(p);
         }
       }
-    } else if (elements[e].name == "face" && face_element < 0) {
-      face_element = static_cast<int>(e);
+    } else if (elements[e].name == "face" && l.face_element < 0) {
+      l.face_element = static_cast<int>(e);
       for (std::size_t p = 0; p < elements[e].properties.size(); ++p) {
         const Property& property = elements[e].properties[p];
         if (property.is_list && isInteger(property.type) &&
             (property.name == "vertex_indices" || property.name == "vertex_index")) {
-          face_list = static_cast<int>(p);
+          l.face_list = static_cast<int>(p);
         }
       }
     }
   }
-  if (vertex_element < 0) return fail(error, path, "PLY file has no 'vertex' element");
-  if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) {
+  return l;
+}
+
+// One record of an element: the vertex position and normal or the face's indices when the
+// element is the one kept; false with `problem` set on a read error.
+bool readRecord(BodyReader& reader, const Element& element, const PlyLayout& layout, bool is_vertex, bool is_face,
+                std::uint64_t vertex_count, Eigen::Vector3d& position, Eigen::Vector3d& normal,
+                std::vector<std::int32_t>& face, std::string& problem) {
+  for (std::size_t p = 0; p < element.properties.size(); ++p) {
+    const Property& property = element.properties[p];
+    double value = 0.0;
+    if (!property.is_list) {
+      if (!reader.read(property.type, value, problem)) return false;
+      if (is_vertex) {
+        for (int k = 0; k < 3; ++k) {
+          if (layout.xyz[k] == static_cast<int>(p)) position[k] = value;
+          if (layout.nxyz[k] == static_cast<int>(p)) normal[k] = value;
+        }
+      }
+      continue;
+    }
+    if (!reader.read(property.count_type, value, problem)) return false;
+    if (!(value >= 0.0) || value != std::floor(value) || value > 1.0e6) {
+      problem = "invalid list length " + std::to_string(value);
+      return false;
+    }
+    const auto length = static_cast<std::size_t>(value);
+    const bool keep = is_face && static_cast<int>(p) == layout.face_list;
+    for (std::size_t i = 0; i < length; ++i) {
+      if (!reader.read(property.type, value, problem)) return false;
+      if (keep) {
+        if (!(value >= 0.0) || value != std::floor(value) || value >= static_cast<double>(vertex_count)) {
+          problem = "face index " + std::to_string(value) + " out of range";
+          return false;
+        }
+        face.push_back(static_cast<std::int32_t>(value));
+      }
+    }
+    if (keep && length < 3) {
+      problem = "face with " + std::to_string(length) + " vertices";
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool readPly(const std::string& path, bool want_faces, PlyData& out, std::string* error) {
+  out = PlyData{};
+  std::string data;
+  if (!readWholeFile(path, data, error)) return false;
+  HeaderLines lines{data};
+  std::vector<Element> elements;
+  if (!readHeader(lines, path, out, elements, error)) return false;
+  const PlyLayout layout = findLayout(elements, out);
+  if (layout.vertex_element < 0) return fail(error, path, "PLY file has no 'vertex' element");
+  if (layout.xyz[0] < 0 || layout.xyz[1] < 0 || layout.xyz[2] < 0) {
     return fail(error, path, "PLY 'vertex' element lacks scalar x, y and z properties");
   }
-  if (want_faces && face_element >= 0 && face_list < 0) {
+  if (want_faces && layout.face_element >= 0 && layout.face_list < 0) {
     return fail(error, path, "PLY 'face' element has no integer vertex_indices list");
   }
 
   // --- Body ---
-  BodyReader reader(std::string_view(data).substr(pos), out.format, line_number + 1);
+  BodyReader reader(std::string_view(data).substr(lines.pos), out.format, lines.line_number + 1);
   // Cheap plausibility check before reserving: every record needs at least one byte (binary) or
   // two characters (ASCII) per property.
   for (const Element& element : elements) {
@@ -322,58 +400,23 @@ bool readPly(const std::string& path, bool want_faces, PlyData& out, std::string
                       " records, more than the file can hold");
     }
   }
-  const std::uint64_t vertex_count = elements[static_cast<std::size_t>(vertex_element)].count;
+  const std::uint64_t vertex_count = elements[static_cast<std::size_t>(layout.vertex_element)].count;
   out.vertices.reserve(static_cast<std::size_t>(vertex_count));
-  const bool normals = nxyz[0] >= 0 && nxyz[1] >= 0 && nxyz[2] >= 0;
+  const bool normals = layout.nxyz[0] >= 0 && layout.nxyz[1] >= 0 && layout.nxyz[2] >= 0;
   if (normals) out.normals.reserve(static_cast<std::size_t>(vertex_count));
   std::string problem;
   for (std::size_t e = 0; e < elements.size(); ++e) {
     const Element& element = elements[e];
-    const bool is_vertex = static_cast<int>(e) == vertex_element;
-    const bool is_face = want_faces && static_cast<int>(e) == face_element;
+    const bool is_vertex = static_cast<int>(e) == layout.vertex_element;
+    const bool is_face = want_faces && static_cast<int>(e) == layout.face_element;
     if (is_face) out.faces.reserve(static_cast<std::size_t>(element.count));
     for (std::uint64_t r = 0; r < element.count; ++r) {
       Eigen::Vector3d position = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
       std::vector<std::int32_t> face;
-      for (std::size_t p = 0; p < element.properties.size(); ++p) {
-        const Property& property = element.properties[p];
-        auto bad = [&]() {
-          return fail(error, path,
-                      problem + " in element '" + element.name + "' record " + std::to_string(r + 1) + " of " +
-                          std::to_string(element.count) + " (" + reader.where() + ")");
-        };
-        double value = 0.0;
-        if (!property.is_list) {
-          if (!reader.read(property.type, value, problem)) return bad();
-          if (is_vertex) {
-            for (int k = 0; k < 3; ++k) {
-              if (xyz[k] == static_cast<int>(p)) position[k] = value;
-              if (nxyz[k] == static_cast<int>(p)) normal[k] = value;
-            }
-          }
-          continue;
-        }
-        if (!reader.read(property.count_type, value, problem)) return bad();
-        if (!(value >= 0.0) || value != std::floor(value) || value > 1.0e6) {
-          problem = "invalid list length " + std::to_string(value);
-          return bad();
-        }
-        const auto length = static_cast<std::size_t>(value);
-        const bool keep = is_face && static_cast<int>(p) == face_list;
-        for (std::size_t i = 0; i < length; ++i) {
-          if (!reader.read(property.type, value, problem)) return bad();
-          if (keep) {
-            if (!(value >= 0.0) || value != std::floor(value) || value >= static_cast<double>(vertex_count)) {
-              problem = "face index " + std::to_string(value) + " out of range";
-              return bad();
-            }
-            face.push_back(static_cast<std::int32_t>(value));
-          }
-        }
-        if (keep && length < 3) {
-          problem = "face with " + std::to_string(length) + " vertices";
-          return bad();
-        }
+      if (!readRecord(reader, element, layout, is_vertex, is_face, vertex_count, position, normal, face, problem)) {
+        return fail(error, path,
+                    problem + " in element '" + element.name + "' record " + std::to_string(r + 1) + " of " +
+                        std::to_string(element.count) + " (" + reader.where() + ")");
       }
       if (is_vertex) out.vertices.push_back(position);
       if (is_vertex && normals) out.normals.push_back(normal);
