@@ -102,6 +102,72 @@ double foldedShareAlong(const std::vector<Eigen::Vector3d>& points, const std::v
   return checkHeightField(project(points, indices, indices.size(), n, centroidOf(points, indices)), spread_cells).foldedShare();
 }
 
+namespace {
+
+// The search for the largest height-field cap along one direction, with its scratch buffers.
+struct CapSearch {
+  const std::vector<Eigen::Vector3d>& points;
+  const std::vector<Eigen::Vector3d>& normals;
+  const AutoCutOptions& options;
+  double min_cos = 0.0;  // the current normal-angle limit
+  std::vector<std::size_t> order, steep_prefix;
+  std::vector<double> level;
+
+  CapSearch(const std::vector<Eigen::Vector3d>& p, const std::vector<Eigen::Vector3d>& nrm, const AutoCutOptions& o)
+      : points(p), normals(nrm), options(o), level(p.size(), 0.0) {}
+
+  bool steep(std::size_t p, const Eigen::Vector3d& n) const {
+    return normals[p].squaredNorm() > 0.0 && std::abs(normals[p].dot(n)) < min_cos;
+  }
+  bool facesAlong(const std::vector<std::size_t>& indices, const Eigen::Vector3d& n) const {
+    std::size_t bad = 0;
+    for (const std::size_t p : indices) bad += steep(p, n) ? 1 : 0;
+    return static_cast<double>(bad) <= options.max_steep_share * static_cast<double>(indices.size());
+  }
+
+  // The number of points of the largest cap of `rest` along n that passes (a cap is a prefix of
+  // `order`, the points by decreasing height along n), never splitting points of equal height.
+  std::size_t largestCap(const std::vector<std::size_t>& rest, const Eigen::Vector3d& n, const Eigen::Vector3d& origin) {
+    // Points by decreasing height along n.
+    order = rest;
+    for (const std::size_t p : rest) level[p] = (points[p] - origin).dot(n);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return level[a] > level[b] || (level[a] == level[b] && a < b);
+    });
+    // Bisection on the number of points; the steep points' prefix counts reject a cap before its
+    // fold check.
+    steep_prefix.assign(order.size() + 1, 0);
+    for (std::size_t q = 0; q < order.size(); ++q) steep_prefix[q + 1] = steep_prefix[q] + (steep(order[q], n) ? 1 : 0);
+    auto capPasses = [&](std::size_t count) {
+      if (count < 3) return false;
+      if (static_cast<double>(steep_prefix[count]) > options.max_steep_share * static_cast<double>(count)) return false;
+      const geometry::SubDomain cap = project(points, order, count, n, origin);
+      return passes(cap, options) && (options.max_overhang_share >= 1.0 || overhangShare(cap) <= options.max_overhang_share);
+    };
+    std::size_t lo = 0, hi = order.size();
+    if (capPasses(hi)) {
+      lo = hi;
+    } else {
+      for (int step = 0; step < options.bisection_steps && hi - lo > 1; ++step) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        (capPasses(mid) ? lo : hi) = mid;
+      }
+    }
+    // Never split points of equal height: move the cap's end to a gap in the levels.
+    while (lo > 0 && lo < order.size() && level[order[lo - 1]] == level[order[lo]]) --lo;
+    return lo;
+  }
+
+  // The offset of the plane along n between the cap of `count` >= 1 points (the last largestCap())
+  // and the next point.
+  double capOffset(std::size_t count, const Eigen::Vector3d& n, const Eigen::Vector3d& origin) const {
+    const double below = count < order.size() ? level[order[count]] : level[order[count - 1]] - 1.0;
+    return -(0.5 * (level[order[count - 1]] + below) + n.dot(origin));
+  }
+};
+
+}  // namespace
+
 AutoCutResult chooseCuts(const std::vector<Eigen::Vector3d>& points, const AutoCutOptions& options) {
   AutoCutResult result;
   const std::vector<Eigen::Vector3d> normals = options.max_normal_angle < 90.0 ? estimateNormals(points, options.normal_neighbours)
@@ -110,15 +176,6 @@ AutoCutResult chooseCuts(const std::vector<Eigen::Vector3d>& points, const AutoC
   std::vector<double> angles = {options.max_normal_angle};
   for (const double a : {75.0, 90.0})
     if (a > angles.back()) angles.push_back(a);
-  double min_cos = 0.0;
-  auto steep = [&](std::size_t p, const Eigen::Vector3d& n) {
-    return normals[p].squaredNorm() > 0.0 && std::abs(normals[p].dot(n)) < min_cos;
-  };
-  auto facesAlong = [&](const std::vector<std::size_t>& indices, const Eigen::Vector3d& n) {
-    std::size_t bad = 0;
-    for (const std::size_t p : indices) bad += steep(p, n) ? 1 : 0;
-    return static_cast<double>(bad) <= options.max_steep_share * static_cast<double>(indices.size());
-  };
   std::vector<std::size_t> rest(points.size());
   std::iota(rest.begin(), rest.end(), std::size_t{0});
   // A single scan's limit first: a height field as a whole needs no cut.
@@ -130,8 +187,7 @@ AutoCutResult chooseCuts(const std::vector<Eigen::Vector3d>& points, const AutoC
       return result;
     }
   }
-  std::vector<std::size_t> order, steep_prefix;
-  std::vector<double> level(points.size(), 0.0);
+  CapSearch search(points, normals, options);
   const std::size_t stragglers = std::max<std::size_t>(options.min_points, points.size() / 200);
   while (true) {
     if (rest.size() < 3) {
@@ -149,50 +205,23 @@ AutoCutResult chooseCuts(const std::vector<Eigen::Vector3d>& points, const AutoC
     Eigen::Vector3d best_n = Eigen::Vector3d::UnitZ();
     double best_offset = 0.0;
     for (const double angle : angles) {
-      min_cos = angle >= 90.0 ? 0.0 : std::cos(angle * 3.14159265358979323846 / 180.0);
+      search.min_cos = angle >= 90.0 ? 0.0 : std::cos(angle * 3.14159265358979323846 / 180.0);
       // What is left may be a sub-domain as it is.
-      if (isHeightFieldAlong(points, rest, Eigen::Vector3d::Zero(), options) && facesAlong(rest, axes.col(2))) {
+      if (isHeightFieldAlong(points, rest, Eigen::Vector3d::Zero(), options) && search.facesAlong(rest, axes.col(2))) {
         result.complete = true;
         return result;
       }
+      // The 26 directions of the principal frame's cube: the largest cap wins.
       for (int i = -1; i <= 1; ++i)
         for (int j = -1; j <= 1; ++j)
           for (int k = -1; k <= 1; ++k) {
             if (i == 0 && j == 0 && k == 0) continue;
             const Eigen::Vector3d n = (axes * Eigen::Vector3d(i, j, k)).normalized();
-            // Points by decreasing height along n.
-            order = rest;
-            for (const std::size_t p : rest) level[p] = (points[p] - origin).dot(n);
-            std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-              return level[a] > level[b] || (level[a] == level[b] && a < b);
-            });
-            // Largest cap that passes: bisection on the number of points (a cap is a prefix);
-            // the steep points' prefix counts reject a cap before its fold check.
-            steep_prefix.assign(order.size() + 1, 0);
-            for (std::size_t q = 0; q < order.size(); ++q)
-              steep_prefix[q + 1] = steep_prefix[q] + (steep(order[q], n) ? 1 : 0);
-            auto capPasses = [&](std::size_t count) {
-              if (count < 3) return false;
-              if (static_cast<double>(steep_prefix[count]) > options.max_steep_share * static_cast<double>(count)) return false;
-              const geometry::SubDomain cap = project(points, order, count, n, origin);
-              return passes(cap, options) && (options.max_overhang_share >= 1.0 || overhangShare(cap) <= options.max_overhang_share);
-            };
-            std::size_t lo = 0, hi = order.size();
-            if (capPasses(hi)) {
-              lo = hi;
-            } else {
-              for (int step = 0; step < options.bisection_steps && hi - lo > 1; ++step) {
-                const std::size_t mid = lo + (hi - lo) / 2;
-                (capPasses(mid) ? lo : hi) = mid;
-              }
-            }
-            // Never split points of equal height: move the cap's end to a gap in the levels.
-            while (lo > 0 && lo < order.size() && level[order[lo - 1]] == level[order[lo]]) --lo;
-            if (lo <= best_count) continue;
-            best_count = lo;
+            const std::size_t count = search.largestCap(rest, n, origin);
+            if (count <= best_count) continue;
+            best_count = count;
             best_n = n;
-            const double below = lo < order.size() ? level[order[lo]] : level[order[lo - 1]] - 1.0;
-            best_offset = -(0.5 * (level[order[lo - 1]] + below) + n.dot(origin));
+            best_offset = search.capOffset(count, n, origin);
           }
       if (best_count >= options.min_points) break;
     }
