@@ -18,6 +18,64 @@ struct SiteHash {
     return static_cast<std::size_t>(a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull + (a << 6) + (a >> 2)));
   }
 };
+
+// The start vertices, each distinct site once (the first occurrence), appended to sites / heights.
+void addDistinctStart(const StartVertices& start, std::unordered_set<Point2, SiteHash>& used, std::vector<Point2>& sites,
+                      std::vector<double>& heights) {
+  for (std::size_t i = 0; i < start.sites.size(); ++i) {
+    if (!used.insert(start.sites[i]).second) continue;
+    sites.push_back(start.sites[i]);
+    heights.push_back(start.heights[i]);
+  }
+}
+
+// The worst point of triangle t that does not sit on one of its corners (a corner can carry other
+// points of the same site: duplicates with other heights); -1 when every point sits on a corner.
+std::int32_t worstPointOffCorners(const SplineModel& model, std::int32_t t) {
+  const Triangulation& tri = model.triangulation();
+  const auto& pts = model.buckets().points(t);
+  const std::int32_t c0 = tri.origin(3 * t), c1 = tri.origin(3 * t + 1), c2 = tri.origin(3 * t + 2);
+  auto on_corner = [&](const Point2& s) { return s == tri.site(c0) || s == tri.site(c1) || s == tri.site(c2); };
+  std::int32_t best = model.fitTriangle(t).worst;
+  if (best < 0 || !on_corner(pts[best].site())) return best;
+  const LinearPiece piece(tri.site(c0), model.height(c0), tri.site(c1), model.height(c1), tri.site(c2), model.height(c2));
+  double best_abs = -1.0;
+  best = -1;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (on_corner(pts[i].site())) continue;
+    const double r = std::fabs(pts[i].value - piece(pts[i].s, pts[i].t));
+    if (r > best_abs) {
+      best_abs = r;
+      best = static_cast<std::int32_t>(i);
+    }
+  }
+  return best;
+}
+
+// Data that a linear spline already fits exactly leaves nothing to chase: the rest of the budget
+// goes to random distinct sites, so the vertex count is always exact.
+void fillWithRandomSites(SplineModel& model, const SubDomain& domain, std::int32_t vertices, HeightMode mode,
+                         Random& random) {
+  const Triangulation& tri = model.triangulation();
+  std::unordered_set<Point2, SiteHash> used;
+  for (std::int32_t v = 0; v < tri.vertexSlots(); ++v)
+    if (tri.vertexAlive(v)) used.insert(tri.site(v));
+  const std::uint64_t n = domain.sites.size();
+  while (tri.vertexCount() < vertices) {
+    const auto i = static_cast<std::size_t>(random.below(n));
+    if (used.count(domain.sites[i])) continue;
+    model.beginStep();
+    const std::int32_t v = model.triangulation().insertVertex(domain.sites[i], kNone, true);
+    if (v == kNone) {
+      model.reject();
+      continue;
+    }
+    used.insert(domain.sites[i]);
+    model.setHeight(v, domain.heights[i], domain.heights[i]);
+    model.settle(v, mode);
+    model.accept();
+  }
+}
 }  // namespace
 
 std::unique_ptr<SplineModel> randomConfiguration(const SubDomain& domain, const StartVertices& start,
@@ -25,11 +83,7 @@ std::unique_ptr<SplineModel> randomConfiguration(const SubDomain& domain, const 
   std::vector<Point2> sites;
   std::vector<double> heights;
   std::unordered_set<Point2, SiteHash> used;
-  for (std::size_t i = 0; i < start.sites.size(); ++i) {
-    if (!used.insert(start.sites[i]).second) continue;
-    sites.push_back(start.sites[i]);
-    heights.push_back(start.heights[i]);
-  }
+  addDistinctStart(start, used, sites, heights);
   // Rejection sampling of distinct sites; the caller checked that enough distinct sites exist.
   const std::uint64_t n = domain.sites.size();
   while (static_cast<std::int32_t>(sites.size()) < vertices) {
@@ -49,11 +103,7 @@ std::unique_ptr<SplineModel> greedyConfiguration(const SubDomain& domain, const 
   std::vector<double> heights;
   {
     std::unordered_set<Point2, SiteHash> seen;
-    for (std::size_t i = 0; i < start.sites.size(); ++i) {
-      if (!seen.insert(start.sites[i]).second) continue;
-      sites.push_back(start.sites[i]);
-      heights.push_back(start.heights[i]);
-    }
+    addDistinctStart(start, seen, sites, heights);
   }
   auto model = std::make_unique<SplineModel>(domain, Triangulation::build(sites), heights, heights, height_prior);
   if (mode == HeightMode::LeastSquares) model->refitHeights();
@@ -84,28 +134,9 @@ std::unique_ptr<SplineModel> greedyConfiguration(const SubDomain& domain, const 
     const Entry top = heap.top();
     heap.pop();
     if (top.version != version[top.slot]) continue;
-    // The worst point of the triangle that does not sit on one of its corners (a corner can carry
-    // other points of the same site: duplicates with other heights).
-    const auto& pts = model->buckets().points(top.slot);
-    const std::int32_t c0 = tri.origin(3 * top.slot), c1 = tri.origin(3 * top.slot + 1), c2 = tri.origin(3 * top.slot + 2);
-    auto on_corner = [&](const Point2& s) { return s == tri.site(c0) || s == tri.site(c1) || s == tri.site(c2); };
-    std::int32_t best = model->fitTriangle(top.slot).worst;
-    if (best >= 0 && on_corner(pts[best].site())) {
-      const LinearPiece piece(tri.site(c0), model->height(c0), tri.site(c1), model->height(c1), tri.site(c2),
-                              model->height(c2));
-      double best_abs = -1.0;
-      best = -1;
-      for (std::size_t i = 0; i < pts.size(); ++i) {
-        if (on_corner(pts[i].site())) continue;
-        const double r = std::fabs(pts[i].value - piece(pts[i].s, pts[i].t));
-        if (r > best_abs) {
-          best_abs = r;
-          best = static_cast<std::int32_t>(i);
-        }
-      }
-    }
+    const std::int32_t best = worstPointOffCorners(*model, top.slot);
     if (best < 0) continue;  // every point of this triangle sits on a vertex: nothing to gain here
-    const triangulation::BucketPoint p = pts[best];
+    const triangulation::BucketPoint p = model->buckets().points(top.slot)[best];
     model->beginStep();
     const std::int32_t v = model->triangulation().insertVertex(p.site(), top.slot, true);
     if (v == kNone) {
@@ -118,26 +149,7 @@ std::unique_ptr<SplineModel> greedyConfiguration(const SubDomain& domain, const 
     model->accept();
     for (const std::int32_t t : touched) push(t);
   }
-  // Data that a linear spline already fits exactly leaves nothing to chase: the rest of the budget
-  // goes to random distinct sites, so the vertex count is always exact.
-  std::unordered_set<Point2, SiteHash> used;
-  for (std::int32_t v = 0; v < tri.vertexSlots(); ++v)
-    if (tri.vertexAlive(v)) used.insert(tri.site(v));
-  const std::uint64_t n = domain.sites.size();
-  while (tri.vertexCount() < vertices) {
-    const auto i = static_cast<std::size_t>(random.below(n));
-    if (used.count(domain.sites[i])) continue;
-    model->beginStep();
-    const std::int32_t v = model->triangulation().insertVertex(domain.sites[i], kNone, true);
-    if (v == kNone) {
-      model->reject();
-      continue;
-    }
-    used.insert(domain.sites[i]);
-    model->setHeight(v, domain.heights[i], domain.heights[i]);
-    model->settle(v, mode);
-    model->accept();
-  }
+  fillWithRandomSites(*model, domain, vertices, mode, random);
   if (mode == HeightMode::LeastSquares) model->refitHeights();
   model->compact();  // the first insertions re-bucketed all points at once
   return model;
