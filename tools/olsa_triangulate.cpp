@@ -80,85 +80,48 @@ bool readPlane(const olsa::tools::Options& options, const char* tool, Eigen::Vec
   return true;
 }
 
-}  // namespace
-
-// The tool's stages in order (parse, load, project, triangulate, save), PCL-tool style: one
-// linear sequence reads better than the same steps split over functions.
-int main(int argc, char** argv) {
-  olsa::tools::Options options;
+void declareOptions(olsa::tools::Options& options) {
   options.flag("-h", "print this help and exit");
   options.flag("-ascii", "write ASCII PLY (default: binary little-endian PLY; ignored for .obj/.vtk)");
   options.value("-plane", "a,b,c,d",
                 "project onto the plane a*x+b*y+c*z+d=0, normal (a,b,c) (default: least-squares plane)");
   options.flag("-quiet", "print nothing but errors (default: print every stage and a summary)");
+}
 
-  if (const int status = olsa::tools::startTool(options, argc, argv,
-          "Delaunay triangulation of a scan in its projection plane.",
-          "input.{pcd,ply,xyz,txt} output.{ply,obj,vtk}", "an input and an output file");
-      status >= 0)
-    return status;
-  std::string error;
-  const std::string input = options.positional()[0];
-  const std::string output = options.positional()[1];
-  const bool quiet = options.has("-quiet");
-  const bool binary = !options.has("-ascii");
-
-  Eigen::Vector4d plane = Eigen::Vector4d::Zero();
-  const bool have_plane = options.has("-plane");
-  if (!readPlane(options, argv[0], plane)) return 1;
-  const std::string out_ext = olsa::io::extensionOf(output);
-  if (out_ext != ".ply" && out_ext != ".obj" && out_ext != ".vtk") {
-    print_error("%s: unsupported output extension '%s' (expected .ply, .obj or .vtk)\n", output.c_str(),
-                out_ext.c_str());
-    return 1;
-  }
-
-  // Fail before the work if the output directory does not exist.
-  olsa::tools::OutputTransaction files;
-  if (!files.plan("output", output, error)) {
-    print_error("%s\n", error.c_str());
-    return 1;
-  }
-
-  pcl::console::TicToc total;
-  total.tic();
+/// The points' 2D sites in the given plane's frame, or the least-squares plane's; false (after
+/// printing the error) if no frame fits.
+bool projectVerbosely(const std::string& input, const std::vector<Eigen::Vector3d>& points, const Eigen::Vector4d* plane,
+                      bool quiet, olsa::geometry::ProjectionFrame& frame, olsa::geometry::SubDomain& projected) {
   pcl::console::TicToc tt;
-
-  // --- Load ---
-  std::vector<Eigen::Vector3d> points;
-  olsa::io::LoadReport load_report;
-  double load_ms = 0.0;
-  if (!olsa::tools::loadPointsVerbosely(input, points, load_report, quiet, load_ms)) return 1;
-
-  // --- Project ---
   tt.tic();
-  olsa::geometry::ProjectionFrame frame;
-  olsa::geometry::SubDomain projected;
   try {
-    frame = have_plane ? olsa::geometry::frameFromPlane(plane, points) : olsa::geometry::fitLeastSquaresPlane(points);
+    frame = plane ? olsa::geometry::frameFromPlane(*plane, points) : olsa::geometry::fitLeastSquaresPlane(points);
     projected = olsa::geometry::toSites(points, frame);
   } catch (const std::invalid_argument& e) {
     print_error("%s: cannot fit a projection plane: %s\n", input.c_str(), e.what());
-    return 1;
+    return false;
   }
   if (!quiet) {
     print_highlight("Projecting ");
-    print_info("onto %s plane, n = (", have_plane ? "the given" : "the least-squares");
+    print_info("onto %s plane, n = (", plane ? "the given" : "the least-squares");
     print_value("%.6f, %.6f, %.6f", frame.n.x(), frame.n.y(), frame.n.z());
     print_info(") [done, ");
     print_value("%g", tt.toc());
     print_info(" ms]\n");
   }
+  return true;
+}
 
-  // --- Triangulate ---
+/// The Delaunay triangulation of the sites; false (after printing the error) if there is none.
+bool triangulateVerbosely(const std::string& input, const olsa::geometry::SubDomain& projected, bool quiet,
+                          olsa::triangulation::Triangulation& triangulation, olsa::triangulation::BuildReport& build_report) {
+  pcl::console::TicToc tt;
   tt.tic();
-  olsa::triangulation::BuildReport build_report;
-  olsa::triangulation::Triangulation triangulation;
   try {
     triangulation = olsa::triangulation::Triangulation::build(projected.sites, &build_report);
   } catch (const std::invalid_argument& e) {
     print_error("%s: cannot triangulate: %s\n", input.c_str(), e.what());
-    return 1;
+    return false;
   }
   if (!quiet) {
     print_highlight("Triangulating ");
@@ -172,6 +135,52 @@ int main(int argc, char** argv) {
     print_value("%d", triangulation.triangleCount());
     print_info(" triangles]\n");
   }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  olsa::tools::Options options;
+  declareOptions(options);
+  if (const int status = olsa::tools::startTool(options, argc, argv,
+          "Delaunay triangulation of a scan in its projection plane.",
+          "input.{pcd,ply,xyz,txt} output.{ply,obj,vtk}", "an input and an output file");
+      status >= 0)
+    return status;
+  std::string error;
+  const std::string input = options.positional()[0];
+  const std::string output = options.positional()[1];
+  const bool quiet = options.has("-quiet");
+  const bool binary = !options.has("-ascii");
+  Eigen::Vector4d plane = Eigen::Vector4d::Zero();
+  if (!readPlane(options, argv[0], plane)) return 1;
+  const std::string out_ext = olsa::io::extensionOf(output);
+  if (out_ext != ".ply" && out_ext != ".obj" && out_ext != ".vtk") {
+    print_error("%s: unsupported output extension '%s' (expected .ply, .obj or .vtk)\n", output.c_str(),
+                out_ext.c_str());
+    return 1;
+  }
+  // Fail before the work if the output directory does not exist.
+  olsa::tools::OutputTransaction files;
+  if (!files.plan("output", output, error)) {
+    print_error("%s\n", error.c_str());
+    return 1;
+  }
+  pcl::console::TicToc total, tt;
+  total.tic();
+
+  // --- Load, project, triangulate ---
+  std::vector<Eigen::Vector3d> points;
+  olsa::io::LoadReport load_report;
+  double load_ms = 0.0;
+  if (!olsa::tools::loadPointsVerbosely(input, points, load_report, quiet, load_ms)) return 1;
+  olsa::geometry::ProjectionFrame frame;
+  olsa::geometry::SubDomain projected;
+  if (!projectVerbosely(input, points, options.has("-plane") ? &plane : nullptr, quiet, frame, projected)) return 1;
+  olsa::triangulation::BuildReport build_report;
+  olsa::triangulation::Triangulation triangulation;
+  if (!triangulateVerbosely(input, projected, quiet, triangulation, build_report)) return 1;
 
   // --- Mesh: vertex v -> the first input point with that site ---
   tt.tic();
