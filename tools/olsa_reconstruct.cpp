@@ -234,6 +234,30 @@ void printSummary(const ReconstructSettings& s, const surface::Reconstruction& r
     if (!path->empty()) std::printf("  %s: %s\n", name, path->c_str());
 }
 
+/// The output's extension is one olsa writes, every output file can be planned and the settings
+/// complete; false after printing the error.
+bool prepareOutputs(olsa::tools::OutputTransaction& files, ReconstructSettings& s) {
+  const std::string out_ext = olsa::io::extensionOf(s.output);
+  if (out_ext != ".ply" && out_ext != ".obj" && out_ext != ".vtk") {
+    print_error("%s: unsupported output extension '%s' (expected .ply, .obj or .vtk)\n", s.output.c_str(), out_ext.c_str());
+    return false;
+  }
+  std::string error;
+  if (!planOutputs(files, s, error) || !olsa::tools::completeSettings(s, error)) {
+    print_error("%s\n", error.c_str());
+    return false;
+  }
+  return true;
+}
+
+void printSaved(const ReconstructSettings& s, const olsa::tools::ReportRun& run) {
+  const std::string out_ext = olsa::io::extensionOf(s.output);
+  print_highlight("Saving ");
+  print_info("%s [done, %g ms : %s, %s coordinates]\n", run.output.c_str(), run.save_ms,
+             out_ext == ".ply" ? (s.binary ? "binary PLY" : "ASCII PLY") : out_ext.c_str() + 1,
+             run.float64 ? "float64" : "float32");
+}
+
 }  // namespace
 
 // The tool's stages in order (parse, load, reconstruct, save, report), PCL-tool style: one
@@ -255,16 +279,8 @@ int main(int argc, char** argv) {
     print_error("%s: %s\n", argv[0], error.c_str());
     return 1;
   }
-  const std::string out_ext = olsa::io::extensionOf(s.output);
-  if (out_ext != ".ply" && out_ext != ".obj" && out_ext != ".vtk") {
-    print_error("%s: unsupported output extension '%s' (expected .ply, .obj or .vtk)\n", s.output.c_str(), out_ext.c_str());
-    return 1;
-  }
   olsa::tools::OutputTransaction files;  // removes everything it wrote unless committed
-  if (!planOutputs(files, s, error) || !olsa::tools::completeSettings(s, error)) {
-    print_error("%s\n", error.c_str());
-    return 1;
-  }
+  if (!prepareOutputs(files, s)) return 1;
   try {
     pcl::console::TicToc total, tt;
     total.tic();
@@ -303,12 +319,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     run.save_ms = tt.toc();
-    if (!s.quiet) {
-      print_highlight("Saving ");
-      print_info("%s [done, %g ms : %s, %s coordinates]\n", run.output.c_str(), run.save_ms,
-                 out_ext == ".ply" ? (s.binary ? "binary PLY" : "ASCII PLY") : out_ext.c_str() + 1,
-                 run.float64 ? "float64" : "float32");
-    }
+    if (!s.quiet) printSaved(s, run);
     const std::string report = s.report.empty() ? std::string() : olsa::tools::buildReport(s, result, run);
     if (!s.report.empty() &&
         !files.write(s.report, [&](const std::string& path, std::string& e) { return olsa::io::writeFileAtomically(path, report, &e); },
