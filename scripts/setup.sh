@@ -9,12 +9,13 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libxml2-utils
 )
-# `setup.sh --bench`: also what the benchmark scripts need (GNU time for peak memory, jq, and CGAL for
-# the grid + edge-collapse peer of scripts/benchmark_peer.sh).
+# `setup.sh --bench`: also what the benchmark scripts need (GNU time for peak memory, jq, CGAL for
+# the grid + edge-collapse peer of scripts/benchmark_peer.sh) and VTK with Xvfb for
+# scripts/render_meshes.py.
 # `setup.sh --fuzz`: clang and its libFuzzer / sanitizer runtimes for scripts/run_fuzzers.sh.
 for flag in "$@"; do
   case "$flag" in
-    --bench) packages+=(time jq libcgal-dev) ;;
+    --bench) packages+=(time jq libcgal-dev python3-vtk9 xvfb) ;;
     --fuzz) packages+=(clang libclang-rt-14-dev) ;;
     *) echo "olsa setup: unknown flag $flag (expected --bench or --fuzz)" >&2; exit 2 ;;
   esac
