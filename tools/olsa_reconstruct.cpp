@@ -218,9 +218,9 @@ void printSummary(const ReconstructSettings& s, const surface::Reconstruction& r
                   double total_ms) {
   const surface::Model& m = r.finest();
   const double anneal = m.annealSeconds();
-  std::printf("olsa_reconstruct: %zu points (%zu non-finite skipped) in %zu sub-domains -> %zu vertices, %zu triangles -> %s\n",
-              m.points(), run.load_skipped + r.skipped_points, m.shells.size(), m.vertices.size(), m.triangles.size(),
-              run.output.c_str());
+  std::printf("olsa_reconstruct: %zu points (%zu non-finite skipped) in %zu sub-domain%s -> %zu vertices, %zu triangles -> %s\n",
+              m.points(), run.load_skipped + r.skipped_points, m.shells.size(), m.shells.size() == 1 ? "" : "s",
+              m.vertices.size(), m.triangles.size(), run.output.c_str());
   std::printf("  vertical error E %.6g -> %.6g, RMS %.6g, max |residual| %.6g; %lld steps (%s), %.0f steps/s; "
               "%zu boundary edges, %zu non-manifold edges\n", m.initialError(), m.finalError(),
               std::sqrt(m.finalError() / static_cast<double>(std::max<std::size_t>(m.points(), 1))), m.finalMax(),
