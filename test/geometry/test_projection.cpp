@@ -124,5 +124,20 @@ TEST(Projection, RejectsBadInput) {
   EXPECT_THROW(frameFromPlane(Eigen::Vector4d(0, INFINITY, 1, 1), {}), std::invalid_argument);
 }
 
+TEST(SubDomainBounds, CoverTheSitesAndHeightsAndAreZeroWhenEmpty) {
+  SubDomain d;
+  EXPECT_EQ(boundsOf(d).area(), 1e-300);
+  d.sites = {{1.0, -2.0}, {-3.0, 4.0}, {0.5, 0.5}};
+  d.heights = {7.0, -1.0, 2.0};
+  const SubDomainBounds b = boundsOf(d);
+  EXPECT_EQ(b.lo_s, -3.0);
+  EXPECT_EQ(b.hi_s, 1.0);
+  EXPECT_EQ(b.lo_t, -2.0);
+  EXPECT_EQ(b.hi_t, 4.0);
+  EXPECT_EQ(b.lo_h, -1.0);
+  EXPECT_EQ(b.hi_h, 7.0);
+  EXPECT_EQ(b.area(), 24.0);
+}
+
 }  // namespace
 }  // namespace olsa::geometry

@@ -27,17 +27,10 @@ double occupiedArea(const SubDomain& d, double lo_s, double lo_t, double c) {
 SurfaceSupport::SurfaceSupport(const SubDomain& domain, double cell_spacings) {
   const auto n = domain.sites.size();
   if (n == 0) return;
-  double lo_s = domain.sites[0].x, hi_s = lo_s, lo_t = domain.sites[0].y, hi_t = lo_t, lo_h = domain.heights[0];
-  for (std::size_t i = 0; i < n; ++i) {
-    lo_s = std::min(lo_s, domain.sites[i].x);
-    hi_s = std::max(hi_s, domain.sites[i].x);
-    lo_t = std::min(lo_t, domain.sites[i].y);
-    hi_t = std::max(hi_t, domain.sites[i].y);
-    lo_h = std::min(lo_h, domain.heights[i]);
-  }
+  const geometry::SubDomainBounds box = geometry::boundsOf(domain);
+  const double lo_s = box.lo_s, hi_s = box.hi_s, lo_t = box.lo_t, hi_t = box.hi_t, lo_h = box.lo_h;
   // Spacing: from the bounding box first, then twice from the area the points occupy.
-  const double box = std::max((hi_s - lo_s) * (hi_t - lo_t), 1e-300);
-  spacing_ = std::sqrt(box / static_cast<double>(n));
+  spacing_ = std::sqrt(box.area() / static_cast<double>(n));
   for (int round = 0; round < 2; ++round)
     spacing_ = std::sqrt(occupiedArea(domain, lo_s, lo_t, 1.5 * spacing_) / static_cast<double>(n));
   cell_ = cell_spacings * spacing_;

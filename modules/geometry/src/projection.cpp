@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -19,6 +20,25 @@ void requireFinite(const std::vector<Eigen::Vector3d>& points) {
 }
 
 }  // namespace
+
+double SubDomainBounds::area() const { return std::max((hi_s - lo_s) * (hi_t - lo_t), 1e-300); }
+
+SubDomainBounds boundsOf(const SubDomain& domain) {
+  SubDomainBounds b;
+  if (domain.sites.empty()) return b;
+  b.lo_s = b.hi_s = domain.sites[0].x;
+  b.lo_t = b.hi_t = domain.sites[0].y;
+  b.lo_h = b.hi_h = domain.heights[0];
+  for (std::size_t i = 0; i < domain.sites.size(); ++i) {
+    b.lo_s = std::min(b.lo_s, domain.sites[i].x);
+    b.hi_s = std::max(b.hi_s, domain.sites[i].x);
+    b.lo_t = std::min(b.lo_t, domain.sites[i].y);
+    b.hi_t = std::max(b.hi_t, domain.sites[i].y);
+    b.lo_h = std::min(b.lo_h, domain.heights[i]);
+    b.hi_h = std::max(b.hi_h, domain.heights[i]);
+  }
+  return b;
+}
 
 Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d>& points) {
   if (points.empty()) throw std::invalid_argument("centroid of no points");

@@ -55,15 +55,9 @@ bool passes(const geometry::SubDomain& d, const AutoCutOptions& options) {
 double overhangShare(const geometry::SubDomain& d) {
   const std::size_t n = d.sites.size();
   if (n < 3) return 1.0;
-  double lo_s = d.sites[0].x, hi_s = lo_s, lo_t = d.sites[0].y, hi_t = lo_t, lo_h = d.heights[0];
-  for (std::size_t i = 0; i < n; ++i) {
-    lo_s = std::min(lo_s, d.sites[i].x);
-    hi_s = std::max(hi_s, d.sites[i].x);
-    lo_t = std::min(lo_t, d.sites[i].y);
-    hi_t = std::max(hi_t, d.sites[i].y);
-    lo_h = std::min(lo_h, d.heights[i]);
-  }
-  const double spacing = std::sqrt(std::max((hi_s - lo_s) * (hi_t - lo_t), 1e-300) / static_cast<double>(n));
+  const geometry::SubDomainBounds box = geometry::boundsOf(d);
+  const double lo_h = box.lo_h;
+  const double spacing = std::sqrt(box.area() / static_cast<double>(n));
   std::vector<geometry::Point2> rim;
   for (std::size_t i = 0; i < n; ++i)
     if (d.heights[i] <= lo_h + 2.0 * spacing) rim.push_back(d.sites[i]);

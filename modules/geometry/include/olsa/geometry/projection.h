@@ -38,6 +38,15 @@ struct SubDomain {
   std::vector<double> heights;
 };
 
+/// The bounding box of a sub-domain: its sites' extent in (s, t) and its heights' range.
+struct SubDomainBounds {
+  double lo_s = 0.0, hi_s = 0.0, lo_t = 0.0, hi_t = 0.0, lo_h = 0.0, hi_h = 0.0;
+  /// The area of the (s, t) box, at least 1e-300.
+  double area() const;
+};
+/// All zero for an empty sub-domain.
+SubDomainBounds boundsOf(const SubDomain& domain);
+
 /// Mean of the points, computed relative to the first point (exact-ish at UTM offsets).
 /// Throws std::invalid_argument when `points` is empty or holds a non-finite coordinate.
 Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d>& points);
