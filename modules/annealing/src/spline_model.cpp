@@ -74,15 +74,20 @@ double surfaceArea(const Triangulation& tri, const std::vector<double>& heights,
 }
 }  // namespace
 
-bool SplineModel::isSurface(std::int32_t t) const {
-  return !support_ || supportShare(*support_, tri_, heights_, t, near_, chord_) >= support_share_;
-}
+bool SplineModel::isSurface(std::int32_t t) const { return !support_ || tri_surface_[t] != 0; }
 
 double SplineModel::triangleEnergy(std::int32_t t) const {
+  bool surface = true;
+  return evaluate(t, surface);
+}
+
+double SplineModel::evaluate(std::int32_t t, bool& surface) const {
   const double sse = fitTriangle(t).sse;
+  surface = true;
   if (!support_) return sse;
   const double share = supportShare(*support_, tri_, heights_, t, near_, chord_);
-  if (share >= support_share_) {
+  surface = share >= support_share_;
+  if (surface) {
     // The uncovered part of a surface triangle costs like the points it would hold if it were data.
     const double missing = (1.0 - share) * surfaceArea(tri_, heights_, t) / support_->areaPerPoint();
     return sse + missing * reach2_;
@@ -94,10 +99,13 @@ double SplineModel::triangleEnergy(std::int32_t t) const {
 
 void SplineModel::recomputeAll() {
   tri_error_.assign(tri_.triangleSlots(), 0.0);
+  tri_surface_.assign(tri_.triangleSlots(), 1);
   error_ = 0.0;
   for (std::int32_t t = 0; t < tri_.triangleSlots(); ++t) {
     if (!tri_.triangleAlive(t)) continue;
-    tri_error_[t] = triangleEnergy(t);
+    bool surface = true;
+    tri_error_[t] = evaluate(t, surface);
+    tri_surface_[t] = surface;
     error_ += tri_error_[t];
   }
   rebuildFenwick();
@@ -160,8 +168,9 @@ double SplineModel::recomputeError(double* max_abs) const {
       m = std::max(m, fit.max_abs);
       continue;
     }
-    e += triangleEnergy(t);
-    if (isSurface(t)) m = std::max(m, fitTriangle(t).max_abs);
+    bool surface = true;
+    e += evaluate(t, surface);
+    if (surface) m = std::max(m, fitTriangle(t).max_abs);
   }
   if (max_abs) *max_abs = m;
   return e;
@@ -253,6 +262,7 @@ void SplineModel::beginStep() {
   tri_.beginStep();
   step_triangles_.clear();
   old_errors_.clear();
+  old_surface_.clear();
   old_heights_.clear();
   error_before_step_ = error_;
 }
@@ -281,11 +291,17 @@ double SplineModel::settle(std::int32_t moved, HeightMode mode) {
   if (moved != kNone && mode == HeightMode::LeastSquares)
     setHeight(moved, optimalHeight(moved), data_heights_[moved]);
   double delta = 0.0;
+  if (support_ && tri_surface_.size() < tri_error_.size()) tri_surface_.resize(tri_error_.size(), 1);
   for (const std::int32_t t : step_triangles_) {
     const double old = tri_error_[t];
-    const double now = tri_.triangleAlive(t) ? triangleEnergy(t) : 0.0;
+    bool surface = true;
+    const double now = tri_.triangleAlive(t) ? evaluate(t, surface) : 0.0;
     old_errors_.push_back({t, old});
     setTriangleError(t, now);
+    if (support_) {
+      old_surface_.push_back({t, tri_surface_[t]});
+      tri_surface_[t] = surface;
+    }
     delta += now - old;
   }
   error_ += delta;
@@ -301,6 +317,7 @@ void SplineModel::reject() {
   tri_.rollbackStep();
   buckets_.rollback();
   for (auto it = old_errors_.rbegin(); it != old_errors_.rend(); ++it) setTriangleError(it->first, it->second);
+  for (auto it = old_surface_.rbegin(); it != old_surface_.rend(); ++it) tri_surface_[it->first] = it->second;
   for (auto it = old_heights_.rbegin(); it != old_heights_.rend(); ++it) {
     heights_[it->first] = it->second[0];
     data_heights_[it->first] = it->second[1];

@@ -44,7 +44,8 @@ class SplineModel {
   /// The data domain (DomainMode::Data): from now on a triangle's energy also holds the data
   /// domain's terms (triangleEnergy); recomputes E. `support` must outlive the model.
   void setSupport(const SurfaceSupport* support, const Options& options);
-  /// Whether triangle t is output: always with the hull domain, else when enough of it is near data.
+  /// Whether triangle t is output: always with the hull domain, else when enough of it is near data
+  /// (kept with its energy: as of the last settle or recompute, O(1)).
   bool isSurface(std::int32_t t) const;
   /// Triangle t's energy: its squared residuals; with the data domain plus the uncovered part of
   /// a surface triangle, or a reach per point of a triangle that is not surface.
@@ -97,6 +98,7 @@ class SplineModel {
   PointBuckets buckets_;
   std::vector<double> heights_, data_heights_;
   std::vector<double> tri_error_;
+  std::vector<char> tri_surface_;  // the data domain: triangle t is surface (with tri_error_[t])
   double error_ = 0.0;
   double height_prior_ = 0.0;
   const SurfaceSupport* support_ = nullptr;
@@ -104,11 +106,14 @@ class SplineModel {
   std::vector<double> fenwick_;  // prefix sums of tri_error_ (1-based)
 
   void setTriangleError(std::int32_t t, double e);
+  /// Triangle t's energy and whether it is surface, from its current heights and bucket.
+  double evaluate(std::int32_t t, bool& surface) const;
   void rebuildFenwick();
 
   // Step journal.
   std::vector<std::int32_t> step_triangles_;
   std::vector<std::pair<std::int32_t, double>> old_errors_;
+  std::vector<std::pair<std::int32_t, char>> old_surface_;  // the data domain's surface flags
   std::vector<std::pair<std::int32_t, std::array<double, 2>>> old_heights_;
   double error_before_step_ = 0.0;
 };
