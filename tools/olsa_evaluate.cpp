@@ -67,10 +67,14 @@ bool readSettings(const Options& options, Settings& s, std::string& error) {
     if (!Options::parseInteger(options.valueOf("-seed"), s.evaluation.seed)) return bad("-seed", "needs an unsigned 64-bit integer");
   }
   s.have_plane = options.has("-plane");
-  if (s.have_plane) {
+  if (s.have_plane && options.valueOf("-plane") == "auto") {
+    s.evaluation.plane = olsa::geometry::PlaneChoice::automatic();
+  } else if (s.have_plane && options.valueOf("-plane") == "lsq") {
+    s.evaluation.plane = olsa::geometry::PlaneChoice::leastSquares();
+  } else if (s.have_plane) {
     std::vector<double> abcd;
     if (!Options::parseDoubleList(options.valueOf("-plane"), 4, abcd) || (abcd[0] == 0.0 && abcd[1] == 0.0 && abcd[2] == 0.0))
-      return bad("-plane", "needs four finite numbers a,b,c,d with (a,b,c) != 0");
+      return bad("-plane", "needs auto, lsq or four finite numbers a,b,c,d with (a,b,c) != 0");
     s.plane = Eigen::Vector4d(abcd[0], abcd[1], abcd[2], abcd[3]);
     s.evaluation.plane = olsa::geometry::PlaneChoice::fromPlane(s.plane);
   }
@@ -88,9 +92,9 @@ bool readSettings(const Options& options, Settings& s, std::string& error) {
 void declareOptions(Options& options) {
   const olsa::evaluation::Options defaults;
   options.flag("-h", "print this help and exit");
-  options.value("-plane", "a,b,c,d",
-                "projection plane a*x+b*y+c*z+d=0 for the vertical residuals and folds (default: the cloud's "
-                "least-squares plane, as olsa_reconstruct)");
+  options.value("-plane", "auto|lsq|a,b,c,d",
+                "projection plane for the vertical residuals and folds: auto, chosen from the cloud as "
+                "olsa_reconstruct chooses it; lsq, the cloud's least-squares plane; or a*x+b*y+c*z+d=0 (default: auto)");
   options.value("-samples", "N",
                 "mesh -> cloud: N points sampled uniformly by area, plus the mesh vertices (default: one per "
                 "cloud point, at least " + std::to_string(olsa::evaluation::defaultSamples(0)) + "; 0: vertices only)");
@@ -185,8 +189,8 @@ bool evaluateVerbosely(const std::vector<Eigen::Vector3d>& points, const pcl::Po
   return true;
 }
 
-std::string planeSource(const Settings& s, const olsa::evaluation::Evaluation& ev) {
-  return s.have_plane ? "given" : (ev.vertical_available ? "least-squares" : "none");
+std::string planeSource(const olsa::evaluation::Evaluation& ev) {
+  return ev.vertical_available ? ev.plane_name : "none";
 }
 
 std::string buildReport(const Settings& s, const olsa::evaluation::Evaluation& ev, const EvaluateRun& run) {
@@ -222,7 +226,7 @@ std::string buildReport(const Settings& s, const olsa::evaluation::Evaluation& e
       .add("max_vertical", vert(ev.max_vertical))
       .add("covered_points", static_cast<U>(ev.covered_points))
       .add("uncovered_points", static_cast<U>(ev.uncovered_points))
-      .add("plane_source", planeSource(s, ev))
+      .add("plane_source", planeSource(ev))
       .add("plane", ev.vertical_available ? std::vector<double>{ev.plane[0], ev.plane[1], ev.plane[2], ev.plane[3]}
                                           : std::vector<double>{})
       .add("degenerate_triangles", static_cast<U>(v.degenerate_triangles))
@@ -265,7 +269,7 @@ void printSummary(const Settings& s, const olsa::evaluation::Evaluation& ev, con
                 100.0 * ev.normal_agreement);
   if (ev.vertical_available) {
     std::printf("  vertical (%s plane, n = (%.6f, %.6f, %.6f)): SSE %.6g, RMS %.6g, max %.6g over %zu covered points, %zu not covered\n",
-                planeSource(s, ev).c_str(), ev.plane[0] + 0.0, ev.plane[1] + 0.0, ev.plane[2] + 0.0, ev.sse_vertical,
+                planeSource(ev).c_str(), ev.plane[0] + 0.0, ev.plane[1] + 0.0, ev.plane[2] + 0.0, ev.sse_vertical,
                 ev.rms_vertical, ev.max_vertical, ev.covered_points, ev.uncovered_points);
   } else {
     std::printf("  vertical: not available (the cloud defines no projection plane)\n");

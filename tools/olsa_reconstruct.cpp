@@ -126,7 +126,7 @@ void printStages(const ReconstructSettings& s, const surface::Reconstruction& r)
   if (r.split == surface::Split::None) {
     const Eigen::Vector3d n = m.shells[0].normal + Eigen::Vector3d::Zero();  // no "-0.000000"
     print_highlight("Projecting ");
-    print_info("onto the %s plane, n = (%.6f, %.6f, %.6f) [done, %g ms]\n", olsa::tools::planeSource(s).c_str(), n.x(),
+    print_info("onto the %s plane, n = (%.6f, %.6f, %.6f) [done, %g ms]\n", m.shells[0].plane_name.c_str(), n.x(),
                n.y(), n.z(), 1000.0 * r.seconds_cutting);
   } else {
     print_highlight("Cutting ");
@@ -147,6 +147,12 @@ void printStages(const ReconstructSettings& s, const surface::Reconstruction& r)
   print_info("[done, %g ms : E %.6g -> %.6g, %lld steps (%s), %lld accepted]\n", 1000.0 * r.seconds_optimizing, m.initialError(),
              m.finalError(), static_cast<long long>(m.iterations()), r.iterations_automatic ? "automatic" : "given",
              static_cast<long long>(m.accepted()));
+  std::size_t fallbacks = 0;
+  for (const auto& sh : m.shells) fallbacks += sh.stats.hull_fallback ? 1 : 0;
+  if (fallbacks > 0)
+    pcl::console::print_warn("The data domain found no place on the data for the budget of %zu of %zu sub-domains (too few points "
+                             "per vertex, or a fold forced through): those use the convex hull (-domain hull)\n",
+                             fallbacks, m.shells.size());
   if (m.shells.size() > 1) {
     print_highlight("Stitching ");
     print_info("[done, %g ms : %zu strip + %zu gap triangles, %zu boundary edges, %zu non-manifold edges, %zu components]\n",

@@ -120,6 +120,7 @@ double worstHeightExcursion(double prior) {
   Options o = quick(450, InitMode::Greedy, HeightMode::LeastSquares);
   o.iterations = 20000;
   o.height_prior = prior;
+  o.domain = DomainMode::Hull;  // every vertex is kept, also those the data domain would leave unused
   const Result r = approximate(d, o);
   const auto [lo, hi] = std::minmax_element(d.heights.begin(), d.heights.end());
   double worst = 0.0;

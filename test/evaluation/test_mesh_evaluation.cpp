@@ -385,8 +385,10 @@ TEST(MeshEvaluation, VerticalStatisticsAreTheOptimizersError) {
   olsa::annealing::Options ao;
   ao.vertices = 80;
   ao.iterations = 3000;
+  ao.domain = olsa::annealing::DomainMode::Hull;  // every point under the mesh, as the optimizer counts it
   olsa::surface::ReconstructOptions one_field;
   one_field.annealing = ao;
+  one_field.plane = olsa::geometry::PlaneChoice::leastSquares();
   const auto reconstruction = olsa::surface::reconstruct(sub, one_field);
   const auto& r = reconstruction.finest();
   const auto& st = r.shells[0].stats;

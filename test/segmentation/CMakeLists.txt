@@ -1,4 +1,4 @@
-add_executable(test_segmentation test_cuts_and_fold_check.cpp test_automatic_cuts.cpp test_patches.cpp)
+add_executable(test_segmentation test_cuts_and_fold_check.cpp test_automatic_cuts.cpp test_patches.cpp test_plane_choice.cpp)
 target_link_libraries(test_segmentation PRIVATE olsa::segmentation olsa::stitching olsa::triangulation GTest::gtest_main)
 target_compile_definitions(test_segmentation PRIVATE OLSA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 olsa_target_warnings(test_segmentation)

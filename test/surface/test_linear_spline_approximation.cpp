@@ -82,6 +82,8 @@ TEST(LinearSplineApproximation, TheDataDomainLeavesAHoleOpenWithEveryVertexUsed)
   const auto cloud = toCloud<pcl::PointXYZ>(points);
   LinearSplineApproximation<pcl::PointXYZ> lsa;
   configure(lsa, 60, 20000);
+  EXPECT_EQ(lsa.getDomain(), olsa::annealing::DomainMode::Automatic);  // the data domain for one field
+  lsa.setDomain(olsa::annealing::DomainMode::Hull);
   EXPECT_EQ(lsa.getDomain(), olsa::annealing::DomainMode::Hull);
   lsa.setDomain(olsa::annealing::DomainMode::Data);
   EXPECT_EQ(lsa.getDomain(), olsa::annealing::DomainMode::Data);
@@ -443,7 +445,12 @@ TEST(LinearSplineApproximation, SettersAndGetters) {
   EXPECT_EQ(lsa.getNumberOfVertices(), defaults.vertices);
   EXPECT_EQ(lsa.getIterations(), defaults.iterations);
   EXPECT_EQ(lsa.getCooling(), defaults.cooling);
+  EXPECT_EQ(lsa.getPlaneSource(), LinearSplineApproximation<pcl::PointXYZ>::PlaneSource::Automatic);
+  lsa.setUseLeastSquaresPlane();
   EXPECT_EQ(lsa.getPlaneSource(), LinearSplineApproximation<pcl::PointXYZ>::PlaneSource::LeastSquares);
+  lsa.setUseSensorViewpoint(true);
+  lsa.setUseSensorViewpoint(false);
+  EXPECT_EQ(lsa.getPlaneSource(), LinearSplineApproximation<pcl::PointXYZ>::PlaneSource::Automatic);
   lsa.setMoveVertexProbability(0.3);
   lsa.setLocalFactor(0.1);
   lsa.setCooling(0.9);

@@ -119,9 +119,17 @@ if(TARGET olsa_reconstruct)
   target_link_libraries(check_reconstruct_mesh PRIVATE olsa::io)
   olsa_target_warnings(check_reconstruct_mesh)
   add_test(NAME tools.olsa_reconstruct.bunny_mesh_is_valid
-    COMMAND check_reconstruct_mesh "${r}/bun045_olsa.ply" "${r}/bun045_report.json" 200)
+    COMMAND check_reconstruct_mesh "${r}/bun045_olsa.ply" "${r}/bun045_report.json" 200 any)
   set_tests_properties(tools.olsa_reconstruct.bunny_mesh_is_valid PROPERTIES
     FIXTURES_REQUIRED reconstruct_bunny LABELS tools)
+  # The paper's domain, the convex hull of the projected points: one triangulated disc.
+  olsa_reconstruct_case(bunny_hull ok "${r}/bun045_hull.ply" "${r}/bun045_hull.json" VERTICES 200 FLOAT64 OFF
+    ARGS "${share}/bun045.ply" "${r}/bun045_hull.ply" -vertices 200 -iterations 20000 -domain hull)
+  set_tests_properties(tools.olsa_reconstruct.bunny_hull PROPERTIES FIXTURES_SETUP reconstruct_bunny_hull)
+  add_test(NAME tools.olsa_reconstruct.bunny_hull_mesh_is_a_disc
+    COMMAND check_reconstruct_mesh "${r}/bun045_hull.ply" "${r}/bun045_hull.json" 200 disc)
+  set_tests_properties(tools.olsa_reconstruct.bunny_hull_mesh_is_a_disc PROPERTIES
+    FIXTURES_REQUIRED reconstruct_bunny_hull LABELS tools)
 
   # Determinism: the same seed gives byte-identical binary PLY files.
   foreach(run 1 2)
@@ -148,7 +156,7 @@ if(TARGET olsa_reconstruct)
     ARGS "${pcd}" "${r}/f_init.ply" -init foo)
   olsa_reconstruct_case(heights_unknown fail "${r}/f_heights.ply" "${r}/f_heights.json"
     ARGS "${pcd}" "${r}/f_heights.ply" -heights median)
-  olsa_reconstruct_case(domain_unknown fail "${r}/f_domain.ply" "${r}/f_domain.json" MESSAGE "-domain needs hull or data"
+  olsa_reconstruct_case(domain_unknown fail "${r}/f_domain.ply" "${r}/f_domain.json" MESSAGE "-domain needs auto, hull or data"
     ARGS "${pcd}" "${r}/f_domain.ply" -domain convex)
   if(TARGET olsa_evaluate)
     add_test(NAME tools.olsa_reconstruct.domain_data_lies_on_the_bunny
@@ -229,13 +237,20 @@ if(TARGET olsa_evaluate AND TARGET olsa_reconstruct)
     set_tests_properties(tools.olsa_evaluate.${name} PROPERTIES LABELS tools TIMEOUT 300)
   endfunction()
 
-  # Success: the bunny against its reconstruction (least-squares plane, as olsa_reconstruct), the
-  # same with a given plane and few samples, and the square with exact answers.
+  # Success: the bunny against its hull-domain reconstruction (the automatic plane, as
+  # olsa_reconstruct chooses it: every point under the mesh, one boundary loop), the same with a
+  # given plane and few samples, the default data domain (valid, no fold), and the square with
+  # exact answers.
   olsa_evaluate_case(bunny ok "${e}/bun045_eval.json" CLEAN
-    RECONSTRUCT "${share}/bun045.ply" "${e}/bun045_mesh.ply" -vertices 150 -iterations 10000 -quiet
+    RECONSTRUCT "${share}/bun045.ply" "${e}/bun045_mesh.ply" -vertices 150 -iterations 10000 -domain hull -quiet
     ARGS "${share}/bun045.ply" "${e}/bun045_mesh.ply")
+  olsa_evaluate_case(bunny_data ok "${e}/bun045_data_eval.json"
+    RECONSTRUCT "${share}/bun045.ply" "${e}/bun045_data_mesh.ply" -vertices 150 -iterations 10000 -quiet
+    ARGS "${share}/bun045.ply" "${e}/bun045_data_mesh.ply"
+    VALUES vertices=150 unreferenced_vertices=0 degenerate_triangles=0 non_manifold_edges=0 inconsistent_edges=0
+           folded_triangles=0)
   olsa_evaluate_case(bunny_plane_quiet ok "${e}/bun045_plane_eval.json"
-    RECONSTRUCT "${share}/bun045.ply" "${e}/bun045_plane_mesh.ply" -vertices 80 -iterations 4000 -plane 0,0,1,0 -quiet
+    RECONSTRUCT "${share}/bun045.ply" "${e}/bun045_plane_mesh.ply" -vertices 80 -iterations 4000 -plane 0,0,1,0 -domain hull -quiet
     ARGS "${share}/bun045.ply" "${e}/bun045_plane_mesh.ply" -plane 0,0,1,0 -samples 1000 -seed 7 -quiet
     VALUES samples=1000 folded_triangles=0 inconsistent_edges=0 boundary_loops=1)
   olsa_evaluate_case(square_known ok "${e}/square_eval.json"

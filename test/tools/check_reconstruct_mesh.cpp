@@ -1,6 +1,7 @@
-// check_reconstruct_mesh mesh.ply report.json expected_vertices
-// Checks a mesh written by olsa_reconstruct against its -report: the vertex count, a
-// triangulated disc (every face a triangle, valid indices, no directed edge twice, V - E + F = 1),
+// check_reconstruct_mesh mesh.ply report.json expected_vertices [disc]
+// Checks a mesh written by olsa_reconstruct against its -report: the vertex count, triangles
+// (every face a triangle, valid indices, no directed edge twice), with `disc` a triangulated disc
+// (V - E + F = 1: the hull domain; the data domain has holes and islands),
 // and every triangle counter-clockwise seen from +n, the normal of the report's "plane" (the
 // projection plane the tool used; its documented orientation). Exit status 0 when all holds.
 #include <olsa/io/mesh_io.h>
@@ -40,8 +41,8 @@ bool readPlane(const std::string& path, Eigen::Vector4d& plane) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: check_reconstruct_mesh mesh.ply report.json expected_vertices\n");
+  if (argc != 4 && argc != 5) {
+    std::fprintf(stderr, "usage: check_reconstruct_mesh mesh.ply report.json expected_vertices [disc]\n");
     return 2;
   }
   pcl::PolygonMesh mesh;
@@ -94,5 +95,6 @@ int main(int argc, char** argv) {
   std::printf("check_reconstruct_mesh: %zu vertices, %zu triangles, %zu boundary edges, Euler %ld, %zu not "
               "counter-clockwise seen from n = (%.6f, %.6f, %.6f)\n",
               vertices.size(), mesh.polygons.size(), boundary, euler, clockwise, n.x(), n.y(), n.z());
-  return euler == 1 && clockwise == 0 ? 0 : 1;
+  const bool disc = argc > 4 && std::string(argv[4]) == "disc";
+  return (!disc || euler == 1) && clockwise == 0 ? 0 : 1;
 }

@@ -57,10 +57,11 @@ void declareAnnealingOptions(Options& options) {
   options.value("-height_prior", "W",
                 "least-squares heights: weight of the pull toward the data heights, 0 = pure least squares (default " +
                     number(defaults.height_prior) + ")");
-  options.value("-domain", "hull|data",
-                "which triangles are surface: the convex hull of the projected points (the paper), or only those "
-                "whose surface lies near the data, with the vertices spent on them: gaps, holes, concave outlines "
-                "and occlusion jumps stay open (default " +
+  options.value("-domain", "auto|hull|data",
+                "which triangles are surface: hull, the convex hull of the projected points (the paper); data, only "
+                "those whose surface lies near the data, with the vertices spent on them: gaps, holes, concave "
+                "outlines and occlusion jumps stay open; auto, data for one height field and hull for the "
+                "sub-domains of a stitched model (-cuts) (default " +
                     std::string(annealing::toString(defaults.domain)) + ")");
 }
 
@@ -75,8 +76,10 @@ void declarePipelineOptions(Options& options) {
   options.value("-max_error_norm", "rms|max", "the error -max_error bounds: RMS or largest |residual| (default rms)");
   options.flag("-force",
                "optimize even if the cloud folds over its projection plane (default: refuse it, naming where it folds)");
-  options.value("-plane", "a,b,c,d",
-                "project onto the plane a*x+b*y+c*z+d=0, the mesh faces (a,b,c) (default: least-squares plane)");
+  options.value("-plane", "auto|lsq|a,b,c,d",
+                "the projection plane: auto, the least-squares plane unless the plane normal to a coordinate axis "
+                "folds clearly less over it (a range scan in its scanner's frame, an airborne tile); lsq, the "
+                "least-squares plane (the paper's); or a*x+b*y+c*z+d=0, the mesh faces (a,b,c) (default: auto)");
   options.flag("-viewpoint",
                "project along the .pcd VIEWPOINT orientation*(0,0,1), mesh facing the sensor (default: off)");
   options.value("-cuts", "auto|halfspaces|patches|file",
@@ -170,7 +173,7 @@ bool readAnnealing(const Options& o, annealing::Options& a, std::string& e) {
          readValue(o, "-height_prior", a.height_prior, parseReal, [](double v) { return v >= 0.0; },
                    "needs a finite number >= 0", e) &&
          readWord(o, "-heights", a.heights, annealing::parseHeightMode, "needs lsq or data", e) &&
-         readWord(o, "-domain", a.domain, annealing::parseDomainMode, "needs hull or data", e);
+         readWord(o, "-domain", a.domain, annealing::parseDomainMode, "needs auto, hull or data", e);
 }
 
 /// Comma-separated, strictly increasing vertex counts >= 3.
@@ -211,12 +214,19 @@ bool readVertexMode(const Options& o, surface::ReconstructOptions& p, std::strin
 /// -plane, -viewpoint, -cuts, -budget, -estimate_normals, -trim, -threads and their exclusions.
 bool readSplit(const Options& o, ReconstructSettings& s, std::string& e) {
   surface::ReconstructOptions& p = s.options;
-  std::vector<double> abcd;
-  if (!readValue(o, "-plane", abcd, [](const std::string& text, std::vector<double>& v) { return Options::parseDoubleList(text, 4, v); },
-                 [](const std::vector<double>& v) { return v[0] != 0.0 || v[1] != 0.0 || v[2] != 0.0; },
-                 "needs four finite numbers a,b,c,d with (a,b,c) != 0", e))
-    return false;
-  if (o.has("-plane")) p.plane = surface::PlaneChoice::fromPlane(Eigen::Vector4d(abcd[0], abcd[1], abcd[2], abcd[3]));
+  const std::string plane_word = o.has("-plane") ? o.valueOf("-plane") : std::string();
+  if (plane_word == "auto") {
+    p.plane = surface::PlaneChoice::automatic();
+  } else if (plane_word == "lsq") {
+    p.plane = surface::PlaneChoice::leastSquares();
+  } else {
+    std::vector<double> abcd;
+    if (!readValue(o, "-plane", abcd, [](const std::string& text, std::vector<double>& v) { return Options::parseDoubleList(text, 4, v); },
+                   [](const std::vector<double>& v) { return v[0] != 0.0 || v[1] != 0.0 || v[2] != 0.0; },
+                   "needs auto, lsq or four finite numbers a,b,c,d with (a,b,c) != 0", e))
+      return false;
+    if (o.has("-plane")) p.plane = surface::PlaneChoice::fromPlane(Eigen::Vector4d(abcd[0], abcd[1], abcd[2], abcd[3]));
+  }
   s.viewpoint = o.has("-viewpoint");
   if (s.viewpoint && o.has("-plane")) return (e = "-plane and -viewpoint exclude each other", false);
   if (o.has("-cuts")) {

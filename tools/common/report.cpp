@@ -31,6 +31,8 @@ std::string shellsJson(const surface::Model& model) {
         .add("normal", vec(sh.normal))
         .add("plane", vec(sh.plane))
         .add("folded_share", sh.folded_share)
+        .add("plane_source", sh.plane_name)
+        .add("hull_fallback", sh.stats.hull_fallback)
         .add("trimmed_triangles", count(sh.trimmed_triangles))
         .add("initial_error", sh.stats.initial_error)
         .add("final_error", sh.stats.final_error)
@@ -71,6 +73,16 @@ std::string cutsJson(const std::vector<segmentation::HalfSpace>& cuts) {
     out += text;
   }
   return out + "]";
+}
+
+/// The domain the sub-domains were optimized in: "hull", "data" or "mixed" (a data-domain
+/// sub-domain that fell back to the hull beside others that did not).
+std::string domainUsed(annealing::DomainMode asked, const surface::Model& model) {
+  using annealing::DomainMode;
+  if (asked == DomainMode::Hull || (asked == DomainMode::Automatic && model.shells.size() > 1)) return "hull";
+  std::size_t fallbacks = 0;
+  for (const auto& sh : model.shells) fallbacks += sh.stats.hull_fallback ? 1 : 0;
+  return fallbacks == 0 ? "data" : (fallbacks == model.shells.size() ? "hull" : "mixed");
 }
 
 /// The input, the model's counts and errors, the steps and times of the optimizer.
@@ -129,7 +141,8 @@ void addParameters(JsonObject& json, const ReconstructSettings& s) {
 void addStages(JsonObject& json, const ReconstructSettings& s, const surface::Reconstruction& r, const ReportRun& run) {
   const surface::Model& m = r.finest();
   const bool one = m.shells.size() == 1;
-  json.add("plane_source", planeSource(s))
+  json.add("domain_used", domainUsed(s.options.annealing.domain, m))
+      .add("plane_source", one && r.split == surface::Split::None ? m.shells[0].plane_name : planeSource(s))
       .add("plane", one ? vec(m.shells[0].plane) : std::vector<double>{})
       .add("plane_origin", one ? vec(m.shells[0].frame.origin) : std::vector<double>{})
       .add("float64", run.float64)
@@ -193,7 +206,7 @@ const std::vector<std::string>& reportKeys() {
       "iterations_automatic", "accepted", "seconds", "init_seconds", "anneal_seconds", "iterations_per_second",
       "initial_temperature", "level_errors", "seed", "init", "heights", "domain", "height_prior", "forced", "max_error",
       "max_error_norm", "move_vertex", "local_factor", "cooling", "steps_per_temperature", "start_temperature_factor",
-      "refit_every", "budget", "plane_source", "plane", "plane_origin", "float64", "load_ms", "project_ms",
+      "refit_every", "budget", "domain_used", "plane_source", "plane", "plane_origin", "float64", "load_ms", "project_ms",
       "optimize_ms", "save_ms", "cutting_seconds", "optimizing_seconds", "stitching_seconds", "hierarchy_vertices",
       "hierarchy_final_errors", "hierarchy_boundary_edges", "cuts_source", "split", "split_trials", "strip_triangles",
       "gap_triangles", "skipped_fill_triangles", "open_sheet", "boundary_edges", "non_manifold_edges",

@@ -297,6 +297,20 @@ void checkModel(const SplineModel& model, const Options& options) {
     throw std::logic_error("olsa: internal error: invalid triangulation: " + why);
 }
 
+/// The data domain: a refit moves the surface, which may bring an unused vertex (a hull corner)
+/// into use; it is kept only if the used vertices stay within the budget.
+void refitWithinBudget(SplineModel& model, std::int32_t vertices) {
+  const std::vector<double> before = model.heights();
+  model.refitHeights();
+  if (model.usedVertices() > vertices) model.restoreHeights(before);
+}
+
+/// The global least-squares refit of the heights (within the budget for the data domain).
+void refit(SplineModel& model, const Options& options) {
+  if (options.domain == DomainMode::Data) refitWithinBudget(model, options.vertices);
+  else model.refitHeights();
+}
+
 /// The annealing loop (Algorithm 1): levels of per_level steps at one temperature, cooled after
 /// each, until the steps run out or a level accepts nothing. Fills iterations, accepted,
 /// anneal_seconds and level_errors of `stats`.
@@ -316,6 +330,11 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
         continue;
       }
       const double delta = model.settle(moved, mode);
+      // The data domain: a step may bring an unused vertex (a hull corner) into use; the count stays V.
+      if (options.domain == DomainMode::Data && model.usedVertices() > options.vertices) {
+        model.reject();
+        continue;
+      }
       if (delta <= 0.0 || random.uniform() < std::exp(-delta / temperature)) {
         model.accept();
         ++accepted_in_level;
@@ -323,11 +342,11 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
         model.reject();
       }
       if (options.refit_every > 0 && (step + 1) % options.refit_every == 0 && mode == HeightMode::LeastSquares)
-        model.refitHeights();
+        refit(model, options);
     }
     accepted += accepted_in_level;
     if (options.refit_every == kRefitEveryLevel && mode == HeightMode::LeastSquares) {
-      model.refitHeights();  // also re-sums E
+      refit(model, options);  // also re-sums E
     } else {
       model.resumError();  // re-sum E from the triangles: no rounding drift in the running total
     }
@@ -343,20 +362,47 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
   stats.accepted = accepted;
 }
 
+/// The data domain cannot place the budget on the data (approximate falls back to the hull).
+struct NoPlaceOnData : std::invalid_argument {
+  explicit NoPlaceOnData(std::int32_t vertices)
+      : std::invalid_argument("olsa: the data domain found no place on the scanned surface for " + std::to_string(vertices) +
+                              " vertices") {}
+};
+
 /// The data domain's exact vertex count (spendBudgetOnSurface), refitting the heights once (a
 /// refit moves the surface, and so what is near the data) and spending the budget again.
 void spendBudget(SplineModel& model, std::int32_t vertices, std::int32_t fixed, HeightMode mode) {
   for (int pass = 0; pass < 2; ++pass) {
-    if (pass == 1 && mode == HeightMode::LeastSquares) model.refitHeights();
-    if (!spendBudgetOnSurface(model, vertices, fixed, mode))
-      throw std::invalid_argument("olsa: the data domain found no place on the scanned surface for " +
-                                  std::to_string(vertices) + " vertices (fewer vertices, or -domain hull, may do)");
+    if (pass == 1 && mode == HeightMode::LeastSquares) refitWithinBudget(model, vertices);
+    if (!spendBudgetOnSurface(model, vertices, fixed, mode)) throw NoPlaceOnData(vertices);
   }
 }
+
+Result approximateIn(const SubDomain& domain, const Options& options);
 
 }  // namespace
 
 Result approximate(const SubDomain& domain, const Options& options) {
+  if (options.domain == DomainMode::Automatic) {  // one height field: the data domain
+    Options data = options;
+    data.domain = DomainMode::Data;
+    return approximate(domain, data);
+  }
+  if (options.domain != DomainMode::Data) return approximateIn(domain, options);
+  try {
+    return approximateIn(domain, options);
+  } catch (const NoPlaceOnData&) {
+    Options hull = options;
+    hull.domain = DomainMode::Hull;
+    Result result = approximateIn(domain, hull);
+    result.stats.hull_fallback = true;
+    return result;
+  }
+}
+
+namespace {
+
+Result approximateIn(const SubDomain& domain, const Options& options) {
   const auto t_start = Clock::now();
   validate(domain, options);
   const StartVertices start = startVertices(domain, options);
@@ -394,7 +440,7 @@ Result approximate(const SubDomain& domain, const Options& options) {
   stats.requested_iterations = schedule.iterations;
   stats.level_errors.push_back(model->error());
   anneal(*model, stepper, random, options, schedule, temperature, stats, t_start);
-  if (mode == HeightMode::LeastSquares) model->refitHeights();
+  if (mode == HeightMode::LeastSquares) refit(*model, options);
   if (support) spendBudget(*model, V, fixed, mode);
 
   double final_max = 0.0;
@@ -417,6 +463,8 @@ Result approximate(const SubDomain& domain, const Options& options) {
   result.stats = std::move(stats);
   return result;
 }
+
+}  // namespace
 
 std::vector<Result> approximateLevels(const SubDomain& domain, const Options& options,
                                       const std::vector<std::int32_t>& levels) {

@@ -27,7 +27,14 @@ const char* toString(InitMode mode) {
 
 const char* toString(HeightMode mode) { return mode == HeightMode::Data ? "data" : "lsq"; }
 const char* toString(ErrorNorm norm) { return norm == ErrorNorm::Max ? "max" : "rms"; }
-const char* toString(DomainMode mode) { return mode == DomainMode::Data ? "data" : "hull"; }
+const char* toString(DomainMode mode) {
+  switch (mode) {
+    case DomainMode::Hull: return "hull";
+    case DomainMode::Data: return "data";
+    case DomainMode::Automatic: return "auto";
+  }
+  return "unknown";
+}
 const char* toString(BudgetRule rule) { return rule == BudgetRule::Area ? "area" : "points"; }
 
 std::optional<InitMode> parseInitMode(std::string_view word) {
@@ -37,7 +44,7 @@ std::optional<HeightMode> parseHeightMode(std::string_view word) {
   return parseWord(word, {HeightMode::LeastSquares, HeightMode::Data});
 }
 std::optional<DomainMode> parseDomainMode(std::string_view word) {
-  return parseWord(word, {DomainMode::Hull, DomainMode::Data});
+  return parseWord(word, {DomainMode::Hull, DomainMode::Data, DomainMode::Automatic});
 }
 std::optional<ErrorNorm> parseErrorNorm(std::string_view word) { return parseWord(word, {ErrorNorm::Rms, ErrorNorm::Max}); }
 std::optional<BudgetRule> parseBudgetRule(std::string_view word) {

@@ -100,6 +100,9 @@ double SplineModel::evaluate(std::int32_t t, bool& surface) const {
 void SplineModel::recomputeAll() {
   tri_error_.assign(tri_.triangleSlots(), 0.0);
   tri_surface_.assign(tri_.triangleSlots(), 1);
+  vertex_uses_.assign(tri_.vertexSlots(), 0);
+  counted_corners_.assign(tri_.triangleSlots(), {kNone, kNone, kNone});
+  used_vertices_ = 0;
   error_ = 0.0;
   for (std::int32_t t = 0; t < tri_.triangleSlots(); ++t) {
     if (!tri_.triangleAlive(t)) continue;
@@ -107,8 +110,29 @@ void SplineModel::recomputeAll() {
     tri_error_[t] = evaluate(t, surface);
     tri_surface_[t] = surface;
     error_ += tri_error_[t];
+    if (support_) recount(t);
   }
   rebuildFenwick();
+}
+
+void SplineModel::countCorners(const std::array<std::int32_t, 3>& corners, std::int32_t delta) {
+  if (corners[0] == kNone) return;
+  for (const std::int32_t v : corners) {
+    if (static_cast<std::size_t>(v) >= vertex_uses_.size()) vertex_uses_.resize(v + 1, 0);
+    const bool was_used = vertex_uses_[v] > 0;
+    vertex_uses_[v] += delta;
+    used_vertices_ += (vertex_uses_[v] > 0 ? 1 : 0) - (was_used ? 1 : 0);
+  }
+}
+
+void SplineModel::recount(std::int32_t t) {
+  if (counted_corners_.size() < static_cast<std::size_t>(tri_.triangleSlots()))
+    counted_corners_.resize(tri_.triangleSlots(), {kNone, kNone, kNone});
+  std::array<std::int32_t, 3> now{kNone, kNone, kNone};
+  if (tri_.triangleAlive(t) && tri_surface_[t]) now = {tri_.origin(3 * t), tri_.origin(3 * t + 1), tri_.origin(3 * t + 2)};
+  countCorners(counted_corners_[t], -1);
+  countCorners(now, +1);
+  counted_corners_[t] = now;
 }
 
 void SplineModel::resumError() {
@@ -263,6 +287,7 @@ void SplineModel::beginStep() {
   step_triangles_.clear();
   old_errors_.clear();
   old_surface_.clear();
+  old_counted_.clear();
   old_heights_.clear();
   error_before_step_ = error_;
 }
@@ -301,6 +326,10 @@ double SplineModel::settle(std::int32_t moved, HeightMode mode) {
     if (support_) {
       old_surface_.push_back({t, tri_surface_[t]});
       tri_surface_[t] = surface;
+      old_counted_.push_back({t, t < static_cast<std::int32_t>(counted_corners_.size())
+                                     ? counted_corners_[t]
+                                     : std::array<std::int32_t, 3>{kNone, kNone, kNone}});
+      recount(t);
     }
     delta += now - old;
   }
@@ -318,6 +347,11 @@ void SplineModel::reject() {
   buckets_.rollback();
   for (auto it = old_errors_.rbegin(); it != old_errors_.rend(); ++it) setTriangleError(it->first, it->second);
   for (auto it = old_surface_.rbegin(); it != old_surface_.rend(); ++it) tri_surface_[it->first] = it->second;
+  for (auto it = old_counted_.rbegin(); it != old_counted_.rend(); ++it) {
+    countCorners(counted_corners_[it->first], -1);
+    countCorners(it->second, +1);
+    counted_corners_[it->first] = it->second;
+  }
   for (auto it = old_heights_.rbegin(); it != old_heights_.rend(); ++it) {
     heights_[it->first] = it->second[0];
     data_heights_[it->first] = it->second[1];

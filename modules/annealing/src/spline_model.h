@@ -8,6 +8,7 @@
 #include "point_buckets.h"
 #include <olsa/triangulation/triangulation.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -47,6 +48,9 @@ class SplineModel {
   /// Whether triangle t is output: always with the hull domain, else when enough of it is near data
   /// (kept with its energy: as of the last settle or recompute, O(1)).
   bool isSurface(std::int32_t t) const;
+  /// The vertices a surface triangle uses (all alive vertices with the hull domain); kept up to
+  /// date by every settle and reject, O(1).
+  std::int32_t usedVertices() const { return support_ ? used_vertices_ : tri_.vertexCount(); }
   /// Triangle t's energy: its squared residuals; with the data domain plus the uncovered part of
   /// a surface triangle, or a reach per point of a triangle that is not surface.
   double triangleEnergy(std::int32_t t) const;
@@ -67,6 +71,11 @@ class SplineModel {
   /// Global least-squares refit of all heights (sparse normal equations, Cholesky), with the same
   /// prior toward the data heights (at least a tiny one, so the system stays regular).
   void refitHeights();
+  /// Sets every height back to `heights` (as heights() returned them) and recomputes E.
+  void restoreHeights(const std::vector<double>& heights) {
+    heights_ = heights;
+    recomputeAll();
+  }
   /// The weight of the pull toward the data heights (Options::height_prior).
   void setHeightPrior(double weight) { height_prior_ = weight; }
   /// Releases memory left over from large re-bucketing steps (see PointBuckets::compact).
@@ -105,6 +114,15 @@ class SplineModel {
   double support_share_ = 0.5, near_ = 2.0, chord_ = 0.1, reach2_ = 0.0, outside2_ = 0.0;
   std::vector<double> fenwick_;  // prefix sums of tri_error_ (1-based)
 
+  // The data domain's vertex use: per vertex, the surface triangles using it; per triangle slot,
+  // the corners counted for it (kNone: not counted).
+  std::vector<std::int32_t> vertex_uses_;
+  std::vector<std::array<std::int32_t, 3>> counted_corners_;
+  std::int32_t used_vertices_ = 0;
+  /// Counts triangle slot t's corners as they are now (if alive and surface) instead of before.
+  void recount(std::int32_t t);
+  void countCorners(const std::array<std::int32_t, 3>& corners, std::int32_t delta);
+
   void setTriangleError(std::int32_t t, double e);
   /// Triangle t's energy and whether it is surface, from its current heights and bucket.
   double evaluate(std::int32_t t, bool& surface) const;
@@ -114,6 +132,7 @@ class SplineModel {
   std::vector<std::int32_t> step_triangles_;
   std::vector<std::pair<std::int32_t, double>> old_errors_;
   std::vector<std::pair<std::int32_t, char>> old_surface_;  // the data domain's surface flags
+  std::vector<std::pair<std::int32_t, std::array<std::int32_t, 3>>> old_counted_;  // and counted corners
   std::vector<std::pair<std::int32_t, std::array<double, 2>>> old_heights_;
   double error_before_step_ = 0.0;
 };

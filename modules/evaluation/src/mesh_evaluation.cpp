@@ -5,6 +5,7 @@
 #include <olsa/io/kd_tree.h>
 #include <olsa/io/mesh_io.h>
 #include <olsa/mesh/edge_table.h>
+#include <olsa/segmentation/plane_choice.h>
 
 
 #include <algorithm>
@@ -691,7 +692,14 @@ void verticalResiduals(const std::vector<Eigen::Vector3d>& points, const std::ve
                        const std::vector<Triangle>& triangles, const Options& options, Evaluation& ev) {
   geometry::HeightFieldProblem problem;
   try {
-    problem = geometry::projectHeightField(points, options.plane);
+    geometry::PlaneChoice plane = options.plane;
+    ev.plane_name = plane.describe();
+    if (plane.kind == geometry::PlaneChoice::Kind::Automatic) {
+      const segmentation::AutomaticPlane chosen = segmentation::chooseProjectionPlane(points);
+      plane = chosen.choice;
+      ev.plane_name = "automatic: " + chosen.name;
+    }
+    problem = geometry::projectHeightField(points, plane);
     ev.vertical_available = true;
   } catch (const std::invalid_argument&) {
     // Fewer than 3 points: no frame, no vertical statistics (a bad plane was rejected before).

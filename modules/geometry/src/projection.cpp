@@ -136,6 +136,8 @@ std::string PlaneChoice::describe() const {
       return "normal";
     case Kind::SensorView:
       return "viewpoint";
+    case Kind::Automatic:
+      return "automatic";
   }
   return "unknown";
 }
@@ -177,6 +179,8 @@ HeightFieldProblem projectHeightField(const std::vector<Eigen::Vector3d>& points
         problem.local_frame = frameFromPlane(abcd, local.points);
         break;
       }
+      case PlaneChoice::Kind::Automatic:
+        throw std::invalid_argument("the automatic choice is resolved by segmentation::chooseProjectionPlane first");
     }
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("olsa: projection plane (") + plane.describe() + "): " + e.what());

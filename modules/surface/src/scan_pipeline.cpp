@@ -361,10 +361,17 @@ void projectSubDomains(const LocalCloud& cloud, const std::vector<segmentation::
       throw std::invalid_argument("olsa: sub-domain " + std::to_string(s) + " has only " + std::to_string(subset.size()) +
                                   " points");
     }
-    HeightFieldProblem problem =
-        projectHeightField(subset, subDomainPlane(sel, subset, centre, sheet_up, cloud.pivot, options));
+    PlaneChoice plane = subDomainPlane(sel, subset, centre, sheet_up, cloud.pivot, options);
+    std::string plane_name = plane.describe();
+    if (plane.kind == PlaneChoice::Kind::Automatic) {
+      const segmentation::AutomaticPlane chosen = segmentation::chooseProjectionPlane(subset);
+      plane = chosen.choice;
+      plane_name = "automatic: " + chosen.name;
+    }
+    HeightFieldProblem problem = projectHeightField(subset, plane);
     problem.pivot += cloud.pivot;
     ShellSummary summary;
+    summary.plane_name = plane_name;
     summary.points = subset.size();
     summary.cut = sel.cut;
     summary.normal = problem.local_frame.n;
@@ -488,6 +495,8 @@ Model assemble(const Prepared& prepared, std::vector<annealing::Result>& results
 annealing::Options subDomainAnnealing(const Prepared& prepared, const ReconstructOptions& options) {
   annealing::Options a = options.annealing;
   if (prepared.domains.size() > 1) a.min_iterations = options.sub_domain_min_iterations;
+  if (a.domain == annealing::DomainMode::Automatic)
+    a.domain = prepared.domains.size() > 1 ? annealing::DomainMode::Hull : annealing::DomainMode::Data;
   return a;
 }
 

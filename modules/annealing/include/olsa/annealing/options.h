@@ -37,8 +37,12 @@ using geometry::SubDomain;  ///< a sub-domain's points in its projection frame
 /// height ranges of the points around it) and optimizes for that: the points under a triangle that
 /// is not surface cost their residual plus a reach each (leaving data out is never cheaper than
 /// fitting it), the uncovered part of a surface triangle costs like the points it lacks, and the
-/// vertex budget is spent on vertices that surface triangles use.
-enum class DomainMode : std::uint8_t { Hull, Data };
+/// vertex budget is spent on vertices that surface triangles use. Where the data domain finds no
+/// place on the data for the budget (a few points per vertex, a fold forced through), the hull
+/// domain's result is returned instead (Statistics::hull_fallback). Automatic is the data domain
+/// for one height field and the hull for the sub-domains of a stitched model (the seams of closed
+/// models are built on hull shells; surface::reconstruct decides).
+enum class DomainMode : std::uint8_t { Hull, Data, Automatic };
 
 /// The vertical error a bound applies to (approximateToError): RMS or the largest |residual|.
 enum class ErrorNorm : std::uint8_t { Rms, Max };
@@ -78,7 +82,7 @@ struct Options {
   /// data instead of shooting off into a spike; w = 0.5 weighs like half a point at the vertex,
   /// negligible wherever a vertex has points around it. 0: pure least squares.
   double height_prior = 0.5;
-  DomainMode domain = DomainMode::Hull;   ///< see DomainMode
+  DomainMode domain = DomainMode::Automatic;   ///< see DomainMode
   /// The data domain's geometry, in point spacings (sqrt of the occupied area per point): a
   /// triangle is surface when `support_share` of its samples lie within `support_near` spacings plus
   /// `support_chord` times its size (sqrt(2 area): a coarse triangle is a chord of a curved
@@ -107,7 +111,7 @@ std::int64_t defaultIterations(std::int32_t vertices, std::int64_t min_iteration
 
 /// The words of olsa_reconstruct's options for InitMode (-init: "random", "greedy", "greedy_max"),
 /// HeightMode (-heights: "lsq", "data"), ErrorNorm (-max_error_norm: "rms", "max") and DomainMode
-/// (-domain: "hull", "data"); each parse
+/// (-domain: "hull", "data", "auto"); each parse
 /// is the inverse of its toString and gives nothing for any other word.
 const char* toString(InitMode mode);
 const char* toString(HeightMode mode);

@@ -30,6 +30,9 @@ struct Statistics {
   double init_seconds = 0.0;    ///< building the initial configuration
   double anneal_seconds = 0.0;  ///< the annealing loop alone (steps per second = iterations / this)
   std::vector<double> level_errors;  ///< E at the end of each temperature level (first: the start)
+  /// Options::domain asked for the data domain, which found no place on the data for the budget
+  /// (a few points per vertex, a forced fold): the result is the hull domain's.
+  bool hull_fallback = false;
 };
 
 /// The optimized triangulation of a sub-domain, in its projection frame.

@@ -45,6 +45,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace olsa::evaluation {
@@ -75,7 +76,8 @@ class PointToMeshDistance {
 };
 
 struct Options {
-  geometry::PlaneChoice plane = geometry::PlaneChoice::leastSquares();  ///< projection frame
+  /// The projection frame; automatic: as olsa_reconstruct chooses it (segmentation::chooseProjectionPlane).
+  geometry::PlaneChoice plane = geometry::PlaneChoice::automatic();
   std::int64_t samples = -1;      ///< area samples for mesh -> cloud; -1: defaultSamples(points)
   std::uint64_t seed = 1;         ///< seed of the area sampling
   bool keep_distances = false;    ///< fill Evaluation::distances and Evaluation::vertical_residuals
@@ -142,6 +144,7 @@ struct Evaluation {
   double mean_vertical = 0.0;  ///< mean |residual|
   geometry::ProjectionFrame frame;   ///< world frame (origin = pivot + local origin)
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();  ///< a, b, c, d with unit normal n
+  std::string plane_name;            ///< how it was chosen: "given", "least-squares", "automatic: z axis", ...
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();   ///< re-centring offset (the first cloud point)
 
   Validity validity;

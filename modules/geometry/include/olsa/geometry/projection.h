@@ -82,12 +82,18 @@ struct PlaneChoice {
     Plane,         ///< the given plane a*x + b*y + c*z + d = 0; n = (a, b, c) normalized, sign kept
     Normal,        ///< the plane through the centroid with the given normal (sign kept)
     SensorView,    ///< Normal, the normal facing a sensor (fromViewDirection)
+    Automatic,     ///< the least-squares plane or an axis plane that folds less (segmentation::chooseProjectionPlane)
   };
   Kind kind = Kind::LeastSquares;
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();   ///< Kind::Plane, world coordinates
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< Kind::Normal and Kind::SensorView
 
   static PlaneChoice leastSquares() { return {}; }
+  static PlaneChoice automatic() {
+    PlaneChoice c;
+    c.kind = Kind::Automatic;
+    return c;
+  }
   static PlaneChoice fromPlane(const Eigen::Vector4d& abcd) {
     PlaneChoice c;
     c.kind = Kind::Plane;
@@ -107,7 +113,7 @@ struct PlaneChoice {
     c.kind = Kind::SensorView;
     return c;
   }
-  /// "least-squares", "given" (Kind::Plane), "normal" or "viewpoint" (Kind::SensorView).
+  /// "least-squares", "given" (Kind::Plane), "normal", "viewpoint" (Kind::SensorView) or "automatic".
   std::string describe() const;
 };
 
@@ -126,7 +132,8 @@ struct HeightFieldProblem {
 };
 
 /// Drops non-finite points, re-centres on the first finite point, chooses the frame and projects.
-/// Throws std::invalid_argument ("olsa: ...") for fewer than 3 usable points or a bad plane.
+/// Throws std::invalid_argument ("olsa: ...") for fewer than 3 usable points or a bad plane; the
+/// automatic choice must be resolved first (it needs the fold-over check of the segmentation layer).
 HeightFieldProblem projectHeightField(const std::vector<Eigen::Vector3d>& points, const PlaneChoice& plane);
 
 }  // namespace olsa::geometry

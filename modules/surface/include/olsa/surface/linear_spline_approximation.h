@@ -58,7 +58,7 @@ class LinearSplineApproximation : public ReconstructionBase<PointInT> {
   using ReconstructionBase<PointInT>::input_;
   using ReconstructionBase<PointInT>::indices_;
 
-  enum class PlaneSource : std::uint8_t { LeastSquares, Given, SensorViewpoint };
+  enum class PlaneSource : std::uint8_t { Automatic, LeastSquares, Given, SensorViewpoint };
 
   LinearSplineApproximation();
   ~LinearSplineApproximation() override = default;
@@ -76,15 +76,19 @@ class LinearSplineApproximation : public ReconstructionBase<PointInT> {
   }
   /// The given plane (meaningful when getPlaneSource() == PlaneSource::Given).
   const Eigen::Vector4d& getProjectionPlane() const { return plane_; }
-  /// Back to the default: the least-squares plane of the input.
+  /// The least-squares plane of the input (the paper's choice).
   void setUseLeastSquaresPlane() { plane_source_ = PlaneSource::LeastSquares; }
+  /// Back to the default: the least-squares plane, or the plane normal to a coordinate axis where
+  /// that one folds clearly less (segmentation::chooseProjectionPlane; a range scan in its
+  /// scanner's frame, an airborne tile).
+  void setUseAutomaticPlane() { plane_source_ = PlaneSource::Automatic; }
   /// Project along the input cloud's sensor view direction, sensor_orientation_ * (0, 0, 1); the
-  /// plane normal is its opposite (the mesh faces the sensor). false: back to least squares.
+  /// plane normal is its opposite (the mesh faces the sensor). false: back to the automatic plane.
   void setUseSensorViewpoint(bool use) {
     if (use) {
       plane_source_ = PlaneSource::SensorViewpoint;
     } else if (plane_source_ == PlaneSource::SensorViewpoint) {
-      plane_source_ = PlaneSource::LeastSquares;
+      plane_source_ = PlaneSource::Automatic;
     }
   }
   bool getUseSensorViewpoint() const { return plane_source_ == PlaneSource::SensorViewpoint; }
@@ -102,7 +106,7 @@ class LinearSplineApproximation : public ReconstructionBase<PointInT> {
  private:
   surface::ReconstructOptions pipelineOptions() const override;
 
-  PlaneSource plane_source_ = PlaneSource::LeastSquares;
+  PlaneSource plane_source_ = PlaneSource::Automatic;
   Eigen::Vector4d plane_ = Eigen::Vector4d(0.0, 0.0, 1.0, 0.0);
 };
 

@@ -28,6 +28,7 @@
 #include <olsa/segmentation/automatic_cuts.h>
 #include <olsa/segmentation/half_space_cuts.h>
 #include <olsa/segmentation/patches.h>
+#include <olsa/segmentation/plane_choice.h>
 #include <olsa/stitching/shell_trimming.h>
 #include <olsa/stitching/stitching.h>
 
@@ -95,7 +96,9 @@ struct ReconstructOptions {
   /// error (max_error_norm) is at most this; annealing.vertices is then ignored.
   std::optional<double> max_error;
   annealing::ErrorNorm max_error_norm = annealing::ErrorNorm::Rms;
-  PlaneChoice plane = PlaneChoice::leastSquares();  ///< Split::None: the projection plane
+  /// Split::None: the projection plane; automatic: the least-squares plane unless an axis plane
+  /// folds clearly less (segmentation::chooseProjectionPlane).
+  PlaneChoice plane = PlaneChoice::automatic();
   std::vector<segmentation::HalfSpace> cuts;        ///< Split::Given, world coordinates
   segmentation::AutoCutOptions auto_cuts;           ///< Split::HalfSpaces
   segmentation::PatchOptions patches;               ///< Split::Patches (threads 0: ReconstructOptions::threads)
@@ -132,6 +135,7 @@ struct ShellSummary {
   geometry::ProjectionFrame frame;           ///< projection frame (world coordinates)
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();  ///< that frame's plane a, b, c, d (unit normal)
   double folded_share = 0.0;           ///< height-field check of its projection
+  std::string plane_name;              ///< how its plane was chosen: PlaneChoice::describe, "automatic: z axis", ...
   annealing::Statistics stats;
 };
 

@@ -41,6 +41,9 @@ surface::ReconstructOptions LinearSplineApproximation<PointInT>::pipelineOptions
   surface::ReconstructOptions options = this->options_;
   options.split = surface::Split::None;
   switch (plane_source_) {
+    case PlaneSource::Automatic:
+      options.plane = surface::PlaneChoice::automatic();
+      break;
     case PlaneSource::LeastSquares:
       options.plane = surface::PlaneChoice::leastSquares();
       break;
