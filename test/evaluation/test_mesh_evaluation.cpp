@@ -492,6 +492,30 @@ TEST(MeshEvaluation, SamplingIsDeterministic) {
   EXPECT_NEAR(a.mesh_to_cloud.rms, c.mesh_to_cloud.rms, 0.05 * a.mesh_to_cloud.rms);
 }
 
+TEST(MeshEvaluation, WithoutVerticalResidualsTheDistancesAreTheSame) {
+  Points v;
+  std::vector<Triangle> t;
+  grid(4, v, t, {5}, [](int i, int j) { return 0.1 * i * j; });
+  const Points cloud{{0.5, 0.5, 0.1}, {3.5, 2.5, -0.2}, {1.5, 3.5, 0.3}, {2.2, 1.1, 0.4}};
+  Options o;
+  o.samples = 3000;
+  const Evaluation full = evaluateMesh(cloud, v, t, o);
+  o.vertical = false;
+  const Evaluation bare = evaluateMesh(cloud, v, t, o);
+  EXPECT_TRUE(full.vertical_available);
+  EXPECT_FALSE(bare.vertical_available);
+  EXPECT_EQ(bare.covered_points, 0u);
+  EXPECT_EQ(bare.uncovered_points, cloud.size());
+  EXPECT_EQ(bare.cloud_to_mesh.rms, full.cloud_to_mesh.rms);
+  EXPECT_EQ(bare.cloud_to_mesh.max, full.cloud_to_mesh.max);
+  EXPECT_EQ(bare.mesh_to_cloud.rms, full.mesh_to_cloud.rms);
+  EXPECT_EQ(bare.mesh_to_cloud.p95, full.mesh_to_cloud.p95);
+  EXPECT_EQ(bare.hausdorff, full.hausdorff);
+  EXPECT_EQ(bare.two_sided_rms, full.two_sided_rms);
+  EXPECT_EQ(bare.median_spacing, full.median_spacing);
+  EXPECT_EQ(bare.validity.boundary_edges, full.validity.boundary_edges);
+}
+
 }  // namespace
 
 namespace {

@@ -731,9 +731,16 @@ Evaluation evaluateMesh(const std::vector<Eigen::Vector3d>& points, const std::v
   start = Clock::now();
   meshToCloud(points, vertices, triangles, mesh, options, ev);
   ev.mesh_to_cloud_seconds = secondsSince(start);
+  ev.two_sided_rms = twoSidedRms(ev.cloud_to_mesh.rms, ev.mesh_to_cloud.rms);
 
   start = Clock::now();
-  verticalResiduals(points, vertices, triangles, options, ev);
+  ev.diagonal = boundingBoxDiagonal(points);
+  ev.median_spacing = medianSpacing(points, options.brute_force);
+  ev.spacing_seconds = secondsSince(start);
+
+  start = Clock::now();
+  if (options.vertical) verticalResiduals(points, vertices, triangles, options, ev);
+  else ev.uncovered_points = points.size();
   ev.vertical_seconds = secondsSince(start);
 
   start = Clock::now();

@@ -22,6 +22,9 @@
 //    mesh's extent plus Options::vertex_precision: float32 vertices move hull edges by rounding,
 //    and the points on the hull must stay covered); where several projected
 //    triangles cover a site (folds, overlaps), the residual of smallest magnitude counts.
+//  * both directions in one figure: two_sided_rms = sqrt((cloud->mesh RMS^2 + mesh->cloud RMS^2) / 2),
+//    and the cloud's scales they are quoted against: its bounding-box diagonal and its median
+//    nearest-neighbour spacing (cloud_scale.h);
 //  * orientation against the data (when the points carry oriented normals): at each area sample,
 //    the sign of the triangle's normal against the nearest point's normal;
 //  * validity: degenerate triangles (a repeated vertex, or three exactly collinear vertices:
@@ -35,6 +38,7 @@
 // Precision: all coordinates are re-centred on the first cloud point (the projection's pivot) in
 // double precision before anything else, so UTM-sized coordinates keep their digits.
 
+#include <olsa/evaluation/cloud_scale.h>
 #include <olsa/geometry/projection.h>
 
 #include <pcl/PolygonMesh.h>
@@ -79,6 +83,9 @@ struct Options {
   std::int64_t samples = -1;      ///< area samples for mesh -> cloud; -1: defaultSamples(points)
   std::uint64_t seed = 1;         ///< seed of the area sampling
   bool keep_distances = false;    ///< fill Evaluation::distances and Evaluation::vertical_residuals
+  /// false: no vertical residuals nor projected orientation (Evaluation::vertical_available false,
+  /// the fold counts 0), for callers that want the 3D distances only.
+  bool vertical = true;
   /// Reference mode for tests: loops over every triangle (and every cloud point) instead of the
   /// kd-trees. The results are identical; only the time differs.
   bool brute_force = false;
@@ -127,6 +134,9 @@ struct Evaluation {
   DistanceStatistics cloud_to_mesh;  ///< over the points
   DistanceStatistics mesh_to_cloud;  ///< rms, mean, p95 over the area samples (the vertices if none); max also over the vertices
   double hausdorff = 0.0;            ///< max(cloud_to_mesh.max, mesh_to_cloud.max)
+  double two_sided_rms = 0.0;        ///< twoSidedRms(cloud_to_mesh.rms, mesh_to_cloud.rms)
+  double diagonal = 0.0;             ///< the cloud's bounding-box diagonal
+  double median_spacing = 0.0;       ///< the cloud's median nearest-neighbour spacing (0: one point)
   /// With Options::point_normals: the share of the area samples whose triangle faces the same
   /// side as the normal of the nearest cloud point (its normal . triangle normal > 0), i.e. the
   /// share of the mesh's area oriented like the data; -1 without normals or samples. A closed
@@ -153,6 +163,7 @@ struct Evaluation {
   double index_seconds = 0.0;
   double cloud_to_mesh_seconds = 0.0;
   double mesh_to_cloud_seconds = 0.0;
+  double spacing_seconds = 0.0;
   double vertical_seconds = 0.0;
   double validity_seconds = 0.0;
 };

@@ -1,0 +1,33 @@
+#pragma once
+// The scales of a point cloud that distances are quoted against, and the two-sided RMS.
+//
+//  * bounding-box diagonal: of the points re-centred on the first one, in double precision;
+//  * median spacing: every point's exact (double) distance to its nearest other point, the lower
+//    median (the ceil(n/2)-th smallest). Candidates come from a FLANN kd-tree (io::KdTree, float32
+//    offsets from the first point): the 3 nearest, then, unless the farthest of them is clearly
+//    beyond the best exact distance, every point within that distance plus slack; the result is
+//    therefore the brute-force one. An exact duplicate is at distance 0.
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace olsa::evaluation {
+
+/// The length of the diagonal of the points' axis-aligned bounding box; 0 for no points.
+double boundingBoxDiagonal(const std::vector<Eigen::Vector3d>& points);
+
+/// Each point's distance to its nearest other point (exact, see above), in the points' order;
+/// empty for fewer than 2 points. `brute_force`: a loop over every pair (reference for tests).
+std::vector<double> nearestNeighbourDistances(const std::vector<Eigen::Vector3d>& points, bool brute_force = false);
+
+/// The lower median of nearestNeighbourDistances; 0 for fewer than 2 points.
+double medianSpacing(const std::vector<Eigen::Vector3d>& points, bool brute_force = false);
+
+/// sqrt((cloud_to_mesh_rms^2 + mesh_to_cloud_rms^2) / 2): one figure for both directions.
+double twoSidedRms(double cloud_to_mesh_rms, double mesh_to_cloud_rms);
+
+/// 100 * distance / diagonal; NaN when the diagonal is 0 (a single point).
+double percentOfDiagonal(double distance, double diagonal);
+
+}  // namespace olsa::evaluation
