@@ -5,9 +5,10 @@
 // Per point, the exact 3D distance to the mesh (closest point on a triangle, kd-tree candidates):
 // RMS, mean, max (one-sided Hausdorff cloud -> mesh) and 95th percentile; mesh -> cloud by sampling
 // the mesh uniformly by area (plus its vertices) with the distance to the nearest cloud point; the
-// symmetric Hausdorff distance; the vertical residuals in the projection frame (the optimizer's
-// error: the -plane, or the cloud's least-squares plane as olsa_reconstruct uses it) over the points
-// covered by the projected mesh; and validity counts (degenerate triangles, non-manifold and
+// symmetric Hausdorff distance; the two-sided RMS; the cloud's bounding-box diagonal and median
+// nearest-neighbour spacing, every distance also in % of that diagonal; the vertical residuals in
+// the projection frame (the optimizer's error: the -plane, or the cloud's least-squares plane as
+// olsa_reconstruct uses it) over the points covered by the projected mesh; and validity counts (degenerate triangles, non-manifold and
 // inconsistently oriented edges, boundary edges and loops, folds in the projection).
 // -report writes everything as JSON, atomically. Exit status 0 on success; on any error a one-line
 // message, a non-zero status and no report.
@@ -17,6 +18,7 @@
 #include <olsa/io/mesh_io.h>
 
 #include "command_line.h"
+#include "distance_report.h"
 #include "json.h"
 #include "load_points.h"
 #include "options.h"
@@ -121,20 +123,8 @@ bool checkPaths(const Settings& s) {
 struct EvaluateRun {
   olsa::io::LoadReport load_report;
   bool cloud_has_normals = false;
-  double diagonal = 0.0;
   double load_cloud_ms = 0.0, load_mesh_ms = 0.0, evaluate_ms = 0.0;
 };
-
-// The cloud's bounding-box diagonal (re-centred on the first point; the loader kept finite points
-// only, at least one): the scale that relative distances are quoted against.
-double boundingBoxDiagonal(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
-  for (const auto& p : points) {
-    lo = lo.cwiseMin(p - points.front());
-    hi = hi.cwiseMax(p - points.front());
-  }
-  return (hi - lo).norm();
-}
 
 bool loadMeshVerbosely(const Settings& s, pcl::PolygonMesh& mesh, EvaluateRun& run) {
   pcl::console::TicToc tt;
@@ -178,9 +168,9 @@ bool evaluateVerbosely(const std::vector<Eigen::Vector3d>& points, const pcl::Po
     print_highlight("Evaluating ");
     print_info("[done, ");
     print_value("%g", run.evaluate_ms);
-    print_info(" ms : index %.0f ms, cloud->mesh %.0f ms, mesh->cloud %.0f ms, vertical %.0f ms, validity %.0f ms]\n",
-               1e3 * ev.index_seconds, 1e3 * ev.cloud_to_mesh_seconds, 1e3 * ev.mesh_to_cloud_seconds,
-               1e3 * ev.vertical_seconds, 1e3 * ev.validity_seconds);
+    print_info(" ms : index %.0f ms, cloud->mesh %.0f ms, mesh->cloud %.0f ms, spacing %.0f ms, vertical %.0f ms, "
+               "validity %.0f ms]\n", 1e3 * ev.index_seconds, 1e3 * ev.cloud_to_mesh_seconds, 1e3 * ev.mesh_to_cloud_seconds,
+               1e3 * ev.spacing_seconds, 1e3 * ev.vertical_seconds, 1e3 * ev.validity_seconds);
   }
   return true;
 }
@@ -201,7 +191,7 @@ std::string buildReport(const Settings& s, const olsa::evaluation::Evaluation& e
       .add("skipped_points", static_cast<U>(run.load_report.nonfinite_skipped))
       .add("vertices", static_cast<U>(ev.vertices))
       .add("triangles", static_cast<U>(ev.triangles))
-      .add("cloud_diagonal", run.diagonal)
+      .add("cloud_diagonal", ev.diagonal)
       .add("rms_3d", ev.cloud_to_mesh.rms)
       .add("mean_3d", ev.cloud_to_mesh.mean)
       .add("max_3d", ev.cloud_to_mesh.max)
@@ -209,9 +199,9 @@ std::string buildReport(const Settings& s, const olsa::evaluation::Evaluation& e
       .add("mesh_to_cloud_rms", ev.mesh_to_cloud.rms)
       .add("mesh_to_cloud_mean", ev.mesh_to_cloud.mean)
       .add("mesh_to_cloud_max", ev.mesh_to_cloud.max)
-      .add("mesh_to_cloud_p95", ev.mesh_to_cloud.p95)
-      .add("hausdorff", ev.hausdorff)
-      .add("cloud_has_normals", run.cloud_has_normals)
+      .add("mesh_to_cloud_p95", ev.mesh_to_cloud.p95);
+  olsa::tools::addDistances(json, &ev);
+  json.add("cloud_has_normals", run.cloud_has_normals)
       .add("normal_agreement", ev.normal_agreement)
       .add("samples", ev.samples)
       .add("seed", static_cast<U>(s.evaluation.seed))
@@ -243,6 +233,7 @@ std::string buildReport(const Settings& s, const olsa::evaluation::Evaluation& e
       .add("index_ms", 1e3 * ev.index_seconds)
       .add("cloud_to_mesh_ms", 1e3 * ev.cloud_to_mesh_seconds)
       .add("mesh_to_cloud_ms", 1e3 * ev.mesh_to_cloud_seconds)
+      .add("spacing_ms", 1e3 * ev.spacing_seconds)
       .add("vertical_ms", 1e3 * ev.vertical_seconds)
       .add("validity_ms", 1e3 * ev.validity_seconds)
       .add("evaluate_ms", run.evaluate_ms);
@@ -251,15 +242,8 @@ std::string buildReport(const Settings& s, const olsa::evaluation::Evaluation& e
 
 void printSummary(const Settings& s, const olsa::evaluation::Evaluation& ev, const EvaluateRun& run, double total_ms) {
   const auto& v = ev.validity;
-  const double diagonal = run.diagonal;
   std::printf("olsa_evaluate: %zu points, %zu vertices, %zu triangles\n", ev.points, ev.vertices, ev.triangles);
-  std::printf("  cloud -> mesh (3D): RMS %.6g (%.3g %% of the bounding-box diagonal %.6g), mean %.6g, p95 %.6g, max %.6g\n",
-              ev.cloud_to_mesh.rms, diagonal > 0.0 ? 100.0 * ev.cloud_to_mesh.rms / diagonal : 0.0, diagonal,
-              ev.cloud_to_mesh.mean, ev.cloud_to_mesh.p95, ev.cloud_to_mesh.max);
-  std::printf("  mesh -> cloud (%lld area samples + vertices): RMS %.6g, mean %.6g, p95 %.6g, max %.6g\n",
-              static_cast<long long>(ev.samples), ev.mesh_to_cloud.rms, ev.mesh_to_cloud.mean, ev.mesh_to_cloud.p95,
-              ev.mesh_to_cloud.max);
-  std::printf("  Hausdorff distance: %.6g\n", ev.hausdorff);
+  olsa::tools::printDistanceTable(ev);
   if (ev.normal_agreement >= 0.0)
     std::printf("  orientation: %.1f %% of the area faces like the nearest point's normal (the cloud's normals)\n",
                 100.0 * ev.normal_agreement);
@@ -285,7 +269,8 @@ int main(int argc, char** argv) {
   declareOptions(options);
   if (const int status = olsa::tools::startTool(options, argc, argv,
           "Evaluates a triangle mesh against a point cloud: exact point-to-mesh distances, mesh-to-cloud\n"
-          "distances, Hausdorff distance, vertical residuals in the projection frame, mesh validity.",
+          "distances, Hausdorff distance, two-sided RMS, the cloud's median spacing (every distance also in % of\n"
+          "its bounding-box diagonal), vertical residuals in the projection frame, mesh validity.",
           "cloud.{pcd,ply,xyz,txt} mesh.ply", "a cloud and a mesh file");
       status >= 0)
     return status;
@@ -308,7 +293,6 @@ int main(int argc, char** argv) {
     if (!olsa::tools::loadPointsVerbosely(s.cloud, points, run.load_report, s.quiet, run.load_cloud_ms, &normals)) return 1;
     if (!normals.empty()) s.evaluation.point_normals = &normals;
     run.cloud_has_normals = !normals.empty();
-    run.diagonal = boundingBoxDiagonal(points);
     pcl::PolygonMesh mesh;
     if (!loadMeshVerbosely(s, mesh, run)) return 1;
 

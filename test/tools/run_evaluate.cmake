@@ -4,7 +4,9 @@
 #         -P run_evaluate.cmake
 # RECONSTRUCT: run first; it must succeed (exit 0).
 # ok:   expect.sh ok with the report as its output, then every required key is a number,
-#       covered + uncovered = points, hausdorff = max(max_3d, mesh_to_cloud_max), rms <= max;
+#       covered + uncovered = points, hausdorff = max(max_3d, mesh_to_cloud_max), rms <= max, the
+#       issue-13 names equal the earlier keys, percent_of_diagonal holds numbers, two_sided_rms lies
+#       between both directions' RMS;
 #       CLEAN: a valid height-field disc (no degenerate, non-manifold, inconsistent or folded
 #       triangles, one boundary loop, every point covered); VALUES: exact expected numbers.
 # fail: expect.sh fail (non-zero exit below 128, a message, no report nor temporary).
@@ -39,7 +41,8 @@ endif()
 file(READ "${REPORT}" json)
 set(numbers rms_3d mean_3d max_3d p95_3d hausdorff mesh_to_cloud_rms mesh_to_cloud_max rms_vertical max_vertical
     sse_vertical points vertices triangles covered_points uncovered_points degenerate_triangles non_manifold_edges
-    inconsistent_edges boundary_edges boundary_loops folded_triangles samples)
+    inconsistent_edges boundary_edges boundary_loops folded_triangles samples rms_cloud_to_mesh max_cloud_to_mesh
+    rms_mesh_to_cloud max_mesh_to_cloud two_sided_rms median_spacing diagonal cloud_diagonal)
 foreach(key IN LISTS numbers)
   string(JSON type ERROR_VARIABLE error TYPE "${json}" ${key})
   if(error)
@@ -50,6 +53,28 @@ foreach(key IN LISTS numbers)
   endif()
   string(JSON ${key} GET "${json}" ${key})
 endforeach()
+foreach(key rms_mesh_to_cloud max_mesh_to_cloud two_sided_rms hausdorff median_spacing)
+  string(JSON type ERROR_VARIABLE error TYPE "${json}" percent_of_diagonal ${key})
+  if(error OR NOT type STREQUAL "NUMBER")
+    message(FATAL_ERROR "report: percent_of_diagonal.${key} missing or not a number (${type}${error})")
+  endif()
+endforeach()
+foreach(pair "rms_3d|rms_cloud_to_mesh" "max_3d|max_cloud_to_mesh" "mesh_to_cloud_rms|rms_mesh_to_cloud"
+             "mesh_to_cloud_max|max_mesh_to_cloud" "cloud_diagonal|diagonal")
+  string(REPLACE "|" ";" pair "${pair}")
+  list(GET pair 0 old_key)
+  list(GET pair 1 new_key)
+  string(JSON old_value GET "${json}" ${old_key})
+  string(JSON new_value GET "${json}" ${new_key})
+  if(NOT old_value STREQUAL new_value)
+    message(FATAL_ERROR "report: ${old_key} ${old_value} != ${new_key} ${new_value}")
+  endif()
+endforeach()
+# two_sided_rms lies between the two RMS values.
+if((two_sided_rms LESS rms_3d AND two_sided_rms LESS mesh_to_cloud_rms) OR
+   (two_sided_rms GREATER rms_3d AND two_sided_rms GREATER mesh_to_cloud_rms))
+  message(FATAL_ERROR "report: two_sided_rms ${two_sided_rms} outside [${rms_3d}, ${mesh_to_cloud_rms}]")
+endif()
 math(EXPR sum "${covered_points} + ${uncovered_points}")
 if(NOT sum EQUAL points)
   message(FATAL_ERROR "report: covered ${covered_points} + uncovered ${uncovered_points} != points ${points}")
