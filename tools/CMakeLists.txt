@@ -1,12 +1,13 @@
 # Command-line tools (PCL style: -h prints every default, stages timed with TicToc).
 # olsa_tools_common: what the tools share beyond the header-only helpers: olsa_reconstruct's option
-# table and parsing, its report builder, and the output transaction (all files or none).
+# table and parsing, its report builder (with the distances of the mesh written, from olsa::evaluation),
+# and the output transaction (all files or none).
 add_library(olsa_tools_common STATIC
   common/output_transaction.cpp
   common/reconstruct_settings.cpp
   common/report.cpp)
 target_include_directories(olsa_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(olsa_tools_common PUBLIC olsa::surface olsa::io pcl_common)
+target_link_libraries(olsa_tools_common PUBLIC olsa::surface olsa::evaluation olsa::io pcl_common)
 olsa_target_warnings(olsa_tools_common)
 
 add_executable(olsa_triangulate olsa_triangulate.cpp)
@@ -15,7 +16,7 @@ olsa_target_warnings(olsa_triangulate)
 install(TARGETS olsa_triangulate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(olsa_reconstruct olsa_reconstruct.cpp)
-target_link_libraries(olsa_reconstruct PRIVATE olsa_tools_common olsa::surface olsa::io pcl_common pcl_io)
+target_link_libraries(olsa_reconstruct PRIVATE olsa_tools_common olsa::surface olsa::evaluation olsa::io pcl_common pcl_io)
 olsa_target_warnings(olsa_reconstruct)
 install(TARGETS olsa_reconstruct RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

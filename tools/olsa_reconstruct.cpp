@@ -7,10 +7,13 @@
 // -viewpoint: the PCD sensor's view direction), or with -cuts a split into height fields that are
 // optimized and stitched; a mesh with exactly -vertices vertices (or one per -levels count, or the
 // fewest within -max_error) minimizing the squared distance to the points, written atomically
-// (.ply binary by default, .obj, .vtk). -report writes the statistics as JSON; -svg draws the
-// triangulation coloured by each triangle's error and -plot the error per temperature level.
+// (.ply binary by default, .obj, .vtk). The finest mesh as written is measured against the points
+// both ways in 3D, as olsa_evaluate measures it (evaluation::evaluateMesh). -report writes the
+// statistics as JSON; -svg draws the triangulation coloured by each triangle's error and -plot the
+// error per temperature level.
 // Exit status 0 only when every file asked for was written; on failure none of them is left.
 
+#include <olsa/evaluation/mesh_evaluation.h>
 #include <olsa/io/cloud_io.h>
 #include <olsa/io/mesh_io.h>
 #include <olsa/io/svg.h>
@@ -18,6 +21,7 @@
 #include <olsa/surface/scan_pipeline.h>
 
 #include "command_line.h"
+#include "distance_report.h"
 #include "load_points.h"
 #include "options.h"
 #include "output_transaction.h"
@@ -173,6 +177,34 @@ bool saveMeshes(olsa::tools::OutputTransaction& files, const ReconstructSettings
   return true;
 }
 
+/// The finest mesh as written (its float32 or float64 coordinates) against the loaded points, with
+/// olsa_evaluate's defaults: the figures olsa_evaluate gives for the file (but the vertical
+/// residuals, which the optimizer's statistics give). Fills run.evaluation.
+void evaluateWritten(const std::vector<Eigen::Vector3d>& points, const ReconstructSettings& s, const surface::Reconstruction& r,
+                     olsa::evaluation::Evaluation& ev, olsa::tools::ReportRun& run) {
+  pcl::console::TicToc tt;
+  tt.tic();
+  const surface::Model& m = r.finest();
+  olsa::evaluation::Options options;
+  options.vertical = false;
+  ev = olsa::evaluation::evaluateMesh(points, olsa::io::makeMesh(m.vertices, m.triangles, run.float64), options);
+  run.evaluate_ms = tt.toc();
+  run.evaluation = &ev;
+  if (s.quiet) return;
+  print_highlight("Evaluating ");
+  print_info("%s [done, %g ms : both directions in 3D, %lld area samples]\n", run.output.c_str(), run.evaluate_ms,
+             static_cast<long long>(ev.samples));
+}
+
+/// The report, if asked for; false with `error`.
+bool saveReport(olsa::tools::OutputTransaction& files, const ReconstructSettings& s, const surface::Reconstruction& r,
+                const olsa::tools::ReportRun& run, std::string& error) {
+  if (s.report.empty()) return true;
+  const std::string report = olsa::tools::buildReport(s, r, run);
+  return files.write(s.report, [&](const std::string& path, std::string& e) { return olsa::io::writeFileAtomically(path, report, &e); },
+                     error);
+}
+
 /// -svg (the single field's triangulation coloured by the optimizer's per-triangle RMS) and -plot.
 bool savePictures(olsa::tools::OutputTransaction& files, const ReconstructSettings& s, const surface::Reconstruction& r,
                   std::string& error) {
@@ -227,9 +259,10 @@ void printSummary(const ReconstructSettings& s, const surface::Reconstruction& r
               static_cast<long long>(m.iterations()), r.iterations_automatic ? "automatic" : "given",
               anneal > 0.0 ? static_cast<double>(m.iterations()) / anneal : 0.0, m.stitch.boundary_edges,
               m.stitch.non_manifold_edges);
-  std::printf("  time: load %.2f s, cut %.2f s, optimize %.2f s, stitch %.2f s, save %.2f s, total %.2f s\n",
+  if (run.evaluation) olsa::tools::printDistanceLine(*run.evaluation);
+  std::printf("  time: load %.2f s, cut %.2f s, optimize %.2f s, stitch %.2f s, save %.2f s, evaluate %.2f s, total %.2f s\n",
               run.load_ms / 1000.0, r.seconds_cutting, r.seconds_optimizing, r.seconds_stitching, run.save_ms / 1000.0,
-              total_ms / 1000.0);
+              run.evaluate_ms / 1000.0, total_ms / 1000.0);
   for (const auto& [name, path] : {std::pair<const char*, const std::string*>{"report", &s.report}, {"picture", &s.svg}, {"plot", &s.plot}})
     if (!path->empty()) std::printf("  %s: %s\n", name, path->c_str());
 }
@@ -320,10 +353,9 @@ int main(int argc, char** argv) {
     }
     run.save_ms = tt.toc();
     if (!s.quiet) printSaved(s, run);
-    const std::string report = s.report.empty() ? std::string() : olsa::tools::buildReport(s, result, run);
-    if (!s.report.empty() &&
-        !files.write(s.report, [&](const std::string& path, std::string& e) { return olsa::io::writeFileAtomically(path, report, &e); },
-                     error)) {
+    olsa::evaluation::Evaluation evaluation;
+    if (s.evaluate) evaluateWritten(points, s, result, evaluation, run);
+    if (!saveReport(files, s, result, run, error)) {
       print_error("Error writing the report %s\n", error.c_str());
       return 1;
     }

@@ -157,6 +157,23 @@ if(TARGET olsa_reconstruct)
               -P "${CMAKE_CURRENT_SOURCE_DIR}/check_data_domain.cmake")
     set_tests_properties(tools.olsa_reconstruct.domain_data_lies_on_the_bunny PROPERTIES LABELS tools TIMEOUT 600)
   endif()
+  # Both tools give the same distances of the mesh written to the last digit: float32 coordinates
+  # (the bunny) and float64 ones (UTM LiDAR).
+  if(TARGET olsa_evaluate)
+    foreach(spec "bunny_float32|${share}/bun045.ply|-vertices|200|-iterations|20000"
+                 "lidar_float64|${share}/samp54.txt|-vertices|150|-iterations|10000")
+      string(REPLACE "|" ";" spec "${spec}")
+      list(GET spec 0 name)
+      list(GET spec 1 scan)
+      list(SUBLIST spec 2 -1 args)
+      string(JOIN "|" args ${args})
+      add_test(NAME tools.olsa_reconstruct.report_distances_equal_olsa_evaluate_${name}
+        COMMAND "${CMAKE_COMMAND}" -DRECONSTRUCT=$<TARGET_FILE:olsa_reconstruct> -DEVALUATE=$<TARGET_FILE:olsa_evaluate>
+                "-DSCAN=${scan}" "-DOUT=${r}/agree_${name}" "-DARGS=${args}"
+                -P "${CMAKE_CURRENT_SOURCE_DIR}/check_tools_agree.cmake")
+      set_tests_properties(tools.olsa_reconstruct.report_distances_equal_olsa_evaluate_${name} PROPERTIES LABELS tools TIMEOUT 300)
+    endforeach()
+  endif()
   olsa_reconstruct_case(cooling_out_of_range fail "${r}/f_cool.ply" "${r}/f_cool.json"
     ARGS "${pcd}" "${r}/f_cool.ply" -cooling 2)
   olsa_reconstruct_case(move_vertex_out_of_range fail "${r}/f_move.ply" "${r}/f_move.json"
@@ -240,7 +257,7 @@ if(TARGET olsa_evaluate AND TARGET olsa_reconstruct)
     VALUES samples=1000 folded_triangles=0 inconsistent_edges=0 boundary_loops=1)
   olsa_evaluate_case(square_known ok "${e}/square_eval.json"
     ARGS "${e}/square_cloud.xyz" "${e}/square.ply" -plane 0,0,1,0 -samples 0
-    VALUES rms_3d=1 mean_3d=1 max_3d=1 p95_3d=1 rms_vertical=1 max_vertical=1 sse_vertical=4 covered_points=4
+    VALUES rms_3d=1 mean_3d=1 max_3d=1 p95_3d=1 rms_cloud_to_mesh=1 max_cloud_to_mesh=1 median_spacing=0.625 rms_vertical=1 max_vertical=1 sse_vertical=4 covered_points=4
            uncovered_points=0 points=4 vertices=4 triangles=2 boundary_edges=4 boundary_loops=1 samples=0
            degenerate_triangles=0 non_manifold_edges=0 inconsistent_edges=0 folded_triangles=0)
   olsa_evaluate_case(help help - ARGS -h)

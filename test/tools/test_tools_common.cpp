@@ -1,11 +1,14 @@
-// The tools' shared code: every mode's report has every key, the output transaction leaves
-// nothing after a failing write, and every option word parses back to its value.
+// The tools' shared code: every mode's report has every key and the distances of the mesh written,
+// the output transaction leaves nothing after a failing write, and every option word parses back
+// to its value.
 #include "output_transaction.h"
 #include "reconstruct_settings.h"
 #include "report.h"
+#include "json.h"
 
 #include <olsa/annealing/options.h>
 #include <olsa/annealing/parallel.h>
+#include <olsa/evaluation/mesh_evaluation.h>
 #include <olsa/io/cloud_io.h>
 #include <olsa/io/mesh_io.h>
 #include <olsa/surface/scan_pipeline.h>
@@ -102,6 +105,45 @@ TEST(Report, EveryModeWritesEveryKey) {
     EXPECT_NE(report.find("\n  \"split\": \"" + olsa::tools::reportSplitName(result.split) + "\""), std::string::npos);
     EXPECT_EQ(report.back(), '\n');
   }
+}
+
+// The distance keys hold the evaluation of the mesh as written, in units and in % of the diagonal;
+// without one (-no_evaluate) they are null.
+TEST(Report, DistancesAreTheEvaluationOfTheMeshWritten) {
+  const olsa::tools::ReconstructSettings s = settings(Split::None, "");
+  const std::vector<Eigen::Vector3d> points = terrain();
+  const auto result = olsa::surface::reconstruct(points, s.options);
+  const auto& m = result.finest();
+  const olsa::evaluation::Evaluation ev = olsa::evaluation::evaluateMesh(points, olsa::io::makeMesh(m.vertices, m.triangles));
+  olsa::tools::ReportRun run;
+  run.output = "out.ply";
+  run.evaluation = &ev;
+  const std::string report = olsa::tools::buildReport(s, result, run);
+  expectEveryKey(report, "evaluated");
+  using olsa::tools::JsonObject;
+  const auto has = [&](const std::string& key, double value, const char* indent) {
+    EXPECT_NE(report.find(std::string("\n") + indent + "\"" + key + "\": " + JsonObject::number(value)), std::string::npos)
+        << key << " " << value;
+  };
+  EXPECT_NE(report.find("\n  \"evaluated\": true,"), std::string::npos);
+  has("diagonal", ev.diagonal, "  ");
+  has("rms_cloud_to_mesh", ev.cloud_to_mesh.rms, "  ");
+  has("rms_mesh_to_cloud", ev.mesh_to_cloud.rms, "  ");
+  has("max_mesh_to_cloud", ev.mesh_to_cloud.max, "  ");
+  has("two_sided_rms", ev.two_sided_rms, "  ");
+  has("median_spacing", ev.median_spacing, "  ");
+  has("mesh_to_cloud_rms_in_spacings", ev.mesh_to_cloud.rms / ev.median_spacing, "  ");
+  has("rms_mesh_to_cloud", 100.0 * ev.mesh_to_cloud.rms / ev.diagonal, "    ");
+  has("two_sided_rms", 100.0 * ev.two_sided_rms / ev.diagonal, "    ");
+  EXPECT_GT(ev.median_spacing, 0.5);
+  EXPECT_GT(ev.mesh_to_cloud.rms, 0.0);
+
+  run.evaluation = nullptr;
+  const std::string bare = olsa::tools::buildReport(s, result, run);
+  expectEveryKey(bare, "not evaluated");
+  EXPECT_NE(bare.find("\n  \"evaluated\": false,"), std::string::npos);
+  EXPECT_NE(bare.find("\n  \"rms_mesh_to_cloud\": null,"), std::string::npos);
+  EXPECT_NE(bare.find("\n    \"two_sided_rms\": null,"), std::string::npos);
 }
 
 // Both schemas the tool wrote before the one report builder: every key is still there.

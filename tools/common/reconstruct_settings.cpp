@@ -107,6 +107,9 @@ void declareOutputOptions(Options& options) {
                 "residual (viridis, log scale), SVG (default: no picture)");
   options.value("-plot", "file.svg",
                 "plot E relative to the start per temperature level, log y axis, SVG (default: no plot)");
+  options.flag("-no_evaluate",
+               "skip measuring the mesh written against the points (3D distances both ways, as olsa_evaluate; "
+               "the report's distance keys are then null) (default: measure it)");
   options.flag("-quiet", "print nothing but errors (default: print every stage and a summary)");
 }
 
@@ -253,6 +256,7 @@ bool readSplit(const Options& o, ReconstructSettings& s, std::string& e) {
 bool readOutputs(const Options& o, ReconstructSettings& s, std::string& e) {
   s.quiet = o.has("-quiet");
   s.binary = !o.has("-ascii");
+  s.evaluate = !o.has("-no_evaluate");
   if (o.has("-report")) {
     s.report = o.valueOf("-report");
     if (s.report.empty()) return (e = "-report needs a file name", false);

@@ -16,6 +16,7 @@ struct ReconstructSettings {
   bool quiet = false, binary = true;
   bool viewpoint = false;         ///< -viewpoint: project along the .pcd sensor's view direction
   bool estimate_normals = false;  ///< -estimate_normals: patches ignore the cloud's own normals
+  bool evaluate = true;           ///< false (-no_evaluate): no 3D distances of the mesh written
   /// -cuts as given: "" (one field), a split word (auto, halfspaces, patches) or a cut file.
   std::string cuts;
   /// Everything the pipeline needs but the points (and, for -viewpoint, the plane; for a cut

@@ -1,5 +1,6 @@
 #include "report.h"
 
+#include "distance_report.h"
 #include "json.h"
 
 #include <olsa/annealing/approximate.h>
@@ -105,6 +106,12 @@ void addModel(JsonObject& json, const surface::Reconstruction& r, const ReportRu
       .add("level_errors", one ? st->level_errors : std::vector<double>{});
 }
 
+/// The 3D distances of the finest mesh as written, both directions (null without an evaluation).
+void addEvaluation(JsonObject& json, const ReportRun& run) {
+  json.add("evaluated", run.evaluation != nullptr).add("evaluate_ms", run.evaluate_ms);
+  addDistances(json, run.evaluation);
+}
+
 /// The parameters as used.
 void addParameters(JsonObject& json, const ReconstructSettings& s) {
   const annealing::Options& a = s.options.annealing;
@@ -180,6 +187,7 @@ std::string buildReport(const ReconstructSettings& settings, const surface::Reco
   JsonObject json;
   json.add("input", settings.input).add("output", run.output);
   addModel(json, result, run);
+  addEvaluation(json, run);
   addParameters(json, settings);
   addStages(json, settings, result, run);
   addSplit(json, settings, result);
@@ -191,13 +199,16 @@ const std::vector<std::string>& reportKeys() {
       "input", "output", "input_points", "skipped_points", "points", "vertices", "triangles", "initial_error",
       "final_error", "initial_rms", "final_rms", "final_max", "iterations", "requested_iterations",
       "iterations_automatic", "accepted", "seconds", "init_seconds", "anneal_seconds", "iterations_per_second",
-      "initial_temperature", "level_errors", "seed", "init", "heights", "domain", "height_prior", "forced", "max_error",
-      "max_error_norm", "move_vertex", "local_factor", "cooling", "steps_per_temperature", "start_temperature_factor",
-      "refit_every", "budget", "plane_source", "plane", "plane_origin", "float64", "load_ms", "project_ms",
-      "optimize_ms", "save_ms", "cutting_seconds", "optimizing_seconds", "stitching_seconds", "hierarchy_vertices",
-      "hierarchy_final_errors", "hierarchy_boundary_edges", "cuts_source", "split", "split_trials", "strip_triangles",
-      "gap_triangles", "skipped_fill_triangles", "open_sheet", "boundary_edges", "non_manifold_edges",
-      "non_manifold_vertices", "orientation_conflicts", "components", "cuts", "shells"};
+      "initial_temperature", "level_errors", "evaluated", "evaluate_ms", "diagonal", "rms_cloud_to_mesh",
+      "mean_cloud_to_mesh", "p95_cloud_to_mesh", "max_cloud_to_mesh", "rms_mesh_to_cloud", "mean_mesh_to_cloud",
+      "p95_mesh_to_cloud", "max_mesh_to_cloud", "hausdorff", "two_sided_rms", "median_spacing",
+      "mesh_to_cloud_rms_in_spacings", "percent_of_diagonal", "seed", "init", "heights", "domain", "height_prior",
+      "forced", "max_error", "max_error_norm", "move_vertex", "local_factor", "cooling", "steps_per_temperature",
+      "start_temperature_factor", "refit_every", "budget", "plane_source", "plane", "plane_origin", "float64", "load_ms",
+      "project_ms", "optimize_ms", "save_ms", "cutting_seconds", "optimizing_seconds", "stitching_seconds",
+      "hierarchy_vertices", "hierarchy_final_errors", "hierarchy_boundary_edges", "cuts_source", "split",
+      "split_trials", "strip_triangles", "gap_triangles", "skipped_fill_triangles", "open_sheet", "boundary_edges",
+      "non_manifold_edges", "non_manifold_vertices", "orientation_conflicts", "components", "cuts", "shells"};
   return keys;
 }
 

@@ -4,6 +4,7 @@
 // mode (e.g. the projection plane of a split into several sub-domains) is written as null or [].
 #include "reconstruct_settings.h"
 
+#include <olsa/evaluation/mesh_evaluation.h>
 #include <olsa/surface/scan_pipeline.h>
 
 #include <cstddef>
@@ -19,6 +20,10 @@ struct ReportRun {
   std::size_t load_skipped = 0;     ///< non-finite points the loader dropped
   double load_ms = 0.0, save_ms = 0.0;
   bool float64 = false;             ///< the finest mesh was written with float64 coordinates
+  /// The finest mesh as written against the loaded points (olsa_evaluate's figures), or null:
+  /// the distance keys are then null.
+  const evaluation::Evaluation* evaluation = nullptr;
+  double evaluate_ms = 0.0;
 };
 
 /// The report text (ends with a newline).
