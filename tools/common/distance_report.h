@@ -69,13 +69,14 @@ inline void printDistanceTable(const evaluation::Evaluation& ev) {
   const auto pct = [&](double x) { return evaluation::percentOfDiagonal(x, ev.diagonal); };
   const auto& c = ev.cloud_to_mesh;
   const auto& m = ev.mesh_to_cloud;
-  std::printf("  3D distance   cloud -> mesh (%zu points)   mesh -> cloud (%lld area samples + vertices)\n", ev.points,
+  const std::string to_mesh = "cloud -> mesh (" + std::to_string(ev.points) + " points)";
+  std::printf("  3D distance   %-31s mesh -> cloud (%lld area samples + vertices)\n", to_mesh.c_str(),
               static_cast<long long>(ev.samples));
-  std::printf("                %-13s %-13s  %-13s %-13s\n", "units", "% diagonal", "units", "% diagonal");
+  std::printf("                %-14s %-14s   %-14s %s\n", "units", "% diagonal", "units", "% diagonal");
   const struct { const char* name; double c, m; } rows[] = {
       {"RMS", c.rms, m.rms}, {"mean", c.mean, m.mean}, {"p95", c.p95, m.p95}, {"max", c.max, m.max}};
   for (const auto& r : rows)
-    std::printf("    %-10s  %-13.6g %-13.4g  %-13.6g %-13.4g\n", r.name, r.c, pct(r.c), r.m, pct(r.m));
+    std::printf("    %-10s  %-14.6g %-14.4g   %-14.6g %.4g\n", r.name, r.c, pct(r.c), r.m, pct(r.m));
   std::printf("  two-sided RMS %.6g (%.4g %%), Hausdorff %.6g (%.4g %%)\n", ev.two_sided_rms, pct(ev.two_sided_rms),
               ev.hausdorff, pct(ev.hausdorff));
   std::printf("  cloud: bounding-box diagonal %.6g, median point spacing %.6g (%.4g %%); mesh -> cloud RMS = %.3g spacings\n",
