@@ -179,7 +179,8 @@ bool saveMeshes(olsa::tools::OutputTransaction& files, const ReconstructSettings
 
 /// The finest mesh as written (its float32 or float64 coordinates) against the loaded points, with
 /// olsa_evaluate's defaults: the figures olsa_evaluate gives for the file (but the vertical
-/// residuals, which the optimizer's statistics give). Fills run.evaluation.
+/// residuals, which the optimizer's statistics give). Fills run.evaluation; a mesh the evaluation
+/// refuses is still a result: a warning, and the report's distance keys stay null.
 void evaluateWritten(const std::vector<Eigen::Vector3d>& points, const ReconstructSettings& s, const surface::Reconstruction& r,
                      olsa::evaluation::Evaluation& ev, olsa::tools::ReportRun& run) {
   pcl::console::TicToc tt;
@@ -187,7 +188,12 @@ void evaluateWritten(const std::vector<Eigen::Vector3d>& points, const Reconstru
   const surface::Model& m = r.finest();
   olsa::evaluation::Options options;
   options.vertical = false;
-  ev = olsa::evaluation::evaluateMesh(points, olsa::io::makeMesh(m.vertices, m.triangles, run.float64), options);
+  try {
+    ev = olsa::evaluation::evaluateMesh(points, olsa::io::makeMesh(m.vertices, m.triangles, run.float64), options);
+  } catch (const std::invalid_argument& e) {
+    pcl::console::print_warn("%s: not evaluated: %s\n", run.output.c_str(), e.what());
+    return;
+  }
   run.evaluate_ms = tt.toc();
   run.evaluation = &ev;
   if (s.quiet) return;
