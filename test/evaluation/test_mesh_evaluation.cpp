@@ -317,6 +317,7 @@ TEST(PointToMeshDistance, ReconstructedBunnyEqualsBruteForce) {
   olsa::annealing::Options ao;
   ao.vertices = 120;
   ao.iterations = 4000;
+  ao.domain = olsa::annealing::DomainMode::Hull;  // a triangulated disc
   olsa::surface::ReconstructOptions one_field;
   one_field.annealing = ao;
   const auto reconstruction = olsa::surface::reconstruct(sub, one_field);

@@ -73,35 +73,53 @@ TEST(LinearSplineApproximation, ExactVertexCountAndConsistentOrientation) {
   for (std::size_t i = 0; i < points.size(); ++i) EXPECT_LT((points[i] - lsa.getWorldVertices()[i]).norm(), 1e-5);
 }
 
-TEST(LinearSplineApproximation, TheDataDomainLeavesAHoleOpenWithEveryVertexUsed) {
-  // A gently sloped grid with a square hole of 12 x 12 spacings in the middle.
+TEST(LinearSplineApproximation, TheDefaultDomainLeavesAHoleAndAConcaveOutlineOpenWithEveryVertexUsed) {
+  // A gently sloped grid with a square hole of 12 x 12 spacings in the middle and a notch of
+  // 12 x 12 spacings cut out of one corner (a concave outline).
   std::vector<Eigen::Vector3d> points;
   for (int j = 0; j < 40; ++j)
     for (int i = 0; i < 40; ++i)
-      if (i < 14 || i >= 26 || j < 14 || j >= 26) points.emplace_back(0.01 * i, 0.01 * j, 0.002 * i + 0.001 * j);
+      if ((i < 14 || i >= 26 || j < 14 || j >= 26) && !(i >= 28 && j >= 28))
+        points.emplace_back(0.01 * i, 0.01 * j, 0.002 * i + 0.001 * j);
   const auto cloud = toCloud<pcl::PointXYZ>(points);
   LinearSplineApproximation<pcl::PointXYZ> lsa;
   configure(lsa, 60, 20000);
   EXPECT_EQ(lsa.getDomain(), olsa::annealing::DomainMode::Automatic);  // the data domain for one field
   lsa.setDomain(olsa::annealing::DomainMode::Hull);
   EXPECT_EQ(lsa.getDomain(), olsa::annealing::DomainMode::Hull);
-  lsa.setDomain(olsa::annealing::DomainMode::Data);
-  EXPECT_EQ(lsa.getDomain(), olsa::annealing::DomainMode::Data);
   lsa.setInputCloud(cloud);
-  pcl::PolygonMesh mesh;
-  lsa.reconstruct(mesh);
-  ASSERT_TRUE(lsa.getLastError().empty()) << lsa.getLastError();
-  EXPECT_EQ(mesh.cloud.width * mesh.cloud.height, 60u);
-  std::set<std::uint32_t> used;
-  const auto vertices = lsa.getWorldVertices();
-  for (const auto& polygon : mesh.polygons) {
-    used.insert(polygon.vertices.begin(), polygon.vertices.end());
-    // No triangle's centroid lies 3 spacings or more inside the hole.
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (const auto v : polygon.vertices) c += vertices[v] / 3.0;
-    EXPECT_FALSE(c.x() > 0.17 && c.x() < 0.22 && c.y() > 0.17 && c.y() < 0.22) << c.transpose();
+  for (const auto mode : {olsa::annealing::DomainMode::Automatic, olsa::annealing::DomainMode::Data}) {
+    lsa.setDomain(mode);
+    EXPECT_EQ(lsa.getDomain(), mode);
+    pcl::PolygonMesh mesh;
+    lsa.reconstruct(mesh);
+    ASSERT_TRUE(lsa.getLastError().empty()) << lsa.getLastError();
+    EXPECT_FALSE(lsa.getStatistics().hull_fallback);
+    EXPECT_EQ(mesh.cloud.width * mesh.cloud.height, 60u);
+    std::set<std::uint32_t> used;
+    const auto vertices = lsa.getWorldVertices();
+    for (const auto& polygon : mesh.polygons) {
+      used.insert(polygon.vertices.begin(), polygon.vertices.end());
+      // No triangle's centroid lies 3 spacings or more inside the hole, or 4 inside the notch (the
+      // support reaches about 3 spacings past the data).
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (const auto v : polygon.vertices) c += vertices[v] / 3.0;
+      EXPECT_FALSE(c.x() > 0.17 && c.x() < 0.22 && c.y() > 0.17 && c.y() < 0.22) << c.transpose();
+      EXPECT_FALSE(c.x() > 0.31 && c.y() > 0.31) << c.transpose();
+    }
+    EXPECT_EQ(used.size(), 60u);
   }
-  EXPECT_EQ(used.size(), 60u);
+  // The paper's hull spans both.
+  lsa.setDomain(olsa::annealing::DomainMode::Hull);
+  pcl::PolygonMesh hull;
+  lsa.reconstruct(hull);
+  bool over_notch = false;
+  for (const auto& polygon : hull.polygons) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const auto v : polygon.vertices) c += lsa.getWorldVertices()[v] / 3.0;
+    over_notch = over_notch || (c.x() > 0.28 && c.y() > 0.28);
+  }
+  EXPECT_TRUE(over_notch);
 }
 
 TEST(LinearSplineApproximation, StatisticsDescribeTheRun) {

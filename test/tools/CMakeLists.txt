@@ -571,11 +571,16 @@ if(TARGET olsa_reconstruct)
   # opposite ways and the gap closing glued the outline into a closed bag (Euler 2). Re-enable
   # when shells end where their data ends.
   set_tests_properties(tools.olsa_reconstruct.cuts_file_open_terrain_stays_one_open_sheet PROPERTIES DISABLED TRUE)
-  # -cuts auto on an open range scan: no cut at all (it passes the single-scan fold limit), one
-  # connected mesh, no non-manifold edge.
+  # -cuts auto on an open range scan: no cut at all (it passes the single-scan fold limit); with
+  # the hull domain one connected mesh, no non-manifold edge.
   olsa_reconstruct_case(cuts_auto_bunny_scan ok "${c}/bunny_auto.ply" "${c}/bunny_auto.json" CUTS COMPONENTS 1 VERTICES 300 MAX_CUTS 0
     TRIALS 1
-    ARGS "${share}/bun045.ply" "${c}/bunny_auto.ply" -cuts auto -vertices 300 -iterations 5000 -threads 2 -quiet)
+    ARGS "${share}/bun045.ply" "${c}/bunny_auto.ply" -cuts auto -vertices 300 -iterations 5000 -threads 2 -domain hull -quiet)
+  # The same with the default domain (the data domain for the one field): the report counts the
+  # mesh's boundary edges, non-manifold edges and vertices and components as check_mesh does.
+  olsa_reconstruct_case(cuts_auto_bunny_scan_data ok "${c}/bunny_auto_data.ply" "${c}/bunny_auto_data.json" CUTS VERTICES 300
+    MAX_CUTS 0 TRIALS 1
+    ARGS "${share}/bun045.ply" "${c}/bunny_auto_data.ply" -cuts auto -vertices 300 -iterations 5000 -threads 2 -quiet)
   add_test(NAME tools.olsa_reconstruct.cuts_auto_bunny_scan_is_manifold
     COMMAND "${CMAKE_COMMAND}" "-DREPORT=${c}/bunny_auto.json" -DKEY=non_manifold_edges -DEXPECT_EQ=0
       -P "${CMAKE_CURRENT_SOURCE_DIR}/check_report.cmake")

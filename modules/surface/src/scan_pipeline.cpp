@@ -1,4 +1,5 @@
 #include <olsa/surface/scan_pipeline.h>
+#include <olsa/mesh/disjoint_sets.h>
 
 #include <olsa/io/kd_tree.h>
 #include <olsa/mesh/boundary_loops.h>
@@ -439,6 +440,20 @@ void trimShells(const Prepared& prepared, std::vector<annealing::Result>& result
 }
 
 /// Step 5: the shells in world coordinates, stitched into one model.
+/// Connected components of the used vertices over shared triangles.
+std::size_t vertexComponents(std::size_t vertices, const std::vector<stitching::Triangle>& triangles) {
+  mesh::DisjointSets sets(vertices);
+  std::vector<char> used(vertices, 0);
+  for (const auto& t : triangles) {
+    for (const auto v : t) used[static_cast<std::size_t>(v)] = 1;
+    sets.unite(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]));
+    sets.unite(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[2]));
+  }
+  std::size_t components = 0;
+  for (std::size_t v = 0; v < vertices; ++v) components += used[v] && sets.isRoot(v) ? 1 : 0;
+  return components;
+}
+
 Model stitchModel(const Prepared& prepared, const std::vector<annealing::Result>& results, const ReconstructOptions& options,
                   std::vector<ShellSummary> summaries) {
   Model out;
@@ -462,10 +477,16 @@ Model stitchModel(const Prepared& prepared, const std::vector<annealing::Result>
     shells.push_back(std::move(tris));
   }
   if (shells.size() == 1) {
+    // One field: its own counts (the data domain's surface can have islands, holes and fans
+    // meeting at a vertex).
     out.triangles = shells[0];
     out.stitch.shell_triangles = out.triangles.size();
-    out.stitch.components = 1;
-    out.stitch.boundary_edges = mesh::edgeStatistics(out.triangles).boundary_edges;
+    const mesh::EdgeStatistics counts = mesh::edgeStatistics(out.triangles);
+    out.stitch.boundary_edges = counts.boundary_edges;
+    out.stitch.non_manifold_edges = counts.non_manifold_edges;
+    out.stitch.non_manifold_vertices = counts.non_manifold_vertices;
+    out.stitch.orientation_conflicts = counts.inconsistent_edges;
+    out.stitch.components = vertexComponents(out.vertices.size(), out.triangles);
     return out;
   }
   const BoundaryIndex index(out.vertices, owner, shells);

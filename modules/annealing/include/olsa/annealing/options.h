@@ -87,7 +87,7 @@ struct Options {
   /// triangle is surface when `support_share` of its samples lie within `support_near` spacings plus
   /// `support_chord` times its size (sqrt(2 area): a coarse triangle is a chord of a curved
   /// surface) of the height ranges of the points in cells of `support_cell` spacings around them.
-  double support_share = 0.5;
+  double support_share = 0.7;
   double support_near = 2.0;
   double support_chord = 0.1;
   double support_cell = 1.5;
