@@ -14,7 +14,7 @@
 #include <olsa/io/cloud_io.h>
 #include <olsa/io/mesh_io.h>
 #include <olsa/io/svg.h>
-#include <olsa/surface/height_field_reconstruction.h>
+#include <olsa/surface/float32_rounding.h>
 #include <olsa/surface/scan_pipeline.h>
 
 #include "command_line.h"
@@ -155,14 +155,15 @@ void printStages(const ReconstructSettings& s, const surface::Reconstruction& r)
   }
 }
 
-/// Every level's mesh; `float64` tells how the finest was written.
+/// Every level's mesh, float64 where float32 would quantize it or break a triangle; `rounding` is
+/// the finest's check.
 bool saveMeshes(olsa::tools::OutputTransaction& files, const ReconstructSettings& s, const surface::Reconstruction& r,
-                bool& float64, std::string& error) {
+                surface::Float32Rounding& rounding, std::string& error) {
   const std::vector<std::string> paths = meshPaths(s);
   for (std::size_t k = 0; k < r.levels.size(); ++k) {
     const surface::Model& level = r.levels[k];
-    float64 = surface::needsFloat64(level.vertices);
-    const pcl::PolygonMesh mesh = olsa::io::makeMesh(level.vertices, level.triangles, float64);
+    rounding = surface::checkFloat32Rounding(level.vertices, level.triangles, surface::orientationFrames(r, level));
+    const pcl::PolygonMesh mesh = olsa::io::makeMesh(level.vertices, level.triangles, rounding.needsFloat64());
     if (!files.write(paths[k], [&](const std::string& path, std::string& e) { return olsa::io::saveMesh(path, mesh, s.binary, &e); },
                      error))
       return false;
@@ -250,12 +251,18 @@ bool prepareOutputs(olsa::tools::OutputTransaction& files, ReconstructSettings& 
   return true;
 }
 
-void printSaved(const ReconstructSettings& s, const olsa::tools::ReportRun& run) {
+/// The save line: the format and the coordinate type, and why float64 if it is.
+void printSaved(const ReconstructSettings& s, const olsa::tools::ReportRun& run, const surface::Float32Rounding& rounding) {
   const std::string out_ext = olsa::io::extensionOf(s.output);
+  std::string why;
+  if (rounding.large_offset) why = ": float32 would quantize the offset coordinates";
+  else if (rounding.folded + rounding.flattened > 0)
+    why = ": float32 would fold " + std::to_string(rounding.folded) + " and flatten " + std::to_string(rounding.flattened) +
+          " triangles";
   print_highlight("Saving ");
-  print_info("%s [done, %g ms : %s, %s coordinates]\n", run.output.c_str(), run.save_ms,
+  print_info("%s [done, %g ms : %s, %s coordinates%s]\n", run.output.c_str(), run.save_ms,
              out_ext == ".ply" ? (s.binary ? "binary PLY" : "ASCII PLY") : out_ext.c_str() + 1,
-             run.float64 ? "float64" : "float32");
+             run.float64 ? "float64" : "float32", why.c_str());
 }
 
 }  // namespace
@@ -314,12 +321,14 @@ int main(int argc, char** argv) {
     // --- Save: every mesh, the report, the pictures; a failure removes all of them ---
     tt.tic();
     run.output = meshPaths(s).back();
-    if (!saveMeshes(files, s, result, run.float64, error)) {
+    surface::Float32Rounding rounding;
+    if (!saveMeshes(files, s, result, rounding, error)) {
       print_error("Error saving %s\n", error.c_str());
       return 1;
     }
+    run.float64 = rounding.needsFloat64();
     run.save_ms = tt.toc();
-    if (!s.quiet) printSaved(s, run);
+    if (!s.quiet) printSaved(s, run, rounding);
     const std::string report = s.report.empty() ? std::string() : olsa::tools::buildReport(s, result, run);
     if (!s.report.empty() &&
         !files.write(s.report, [&](const std::string& path, std::string& e) { return olsa::io::writeFileAtomically(path, report, &e); },

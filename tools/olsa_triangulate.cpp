@@ -10,7 +10,7 @@
 #include <olsa/io/cloud_io.h>
 #include <olsa/io/mesh_io.h>
 #include <olsa/geometry/projection.h>
-#include <olsa/surface/height_field_reconstruction.h>
+#include <olsa/surface/float32_rounding.h>
 #include <olsa/triangulation/triangulation.h>
 
 #include "command_line.h"
@@ -190,8 +190,8 @@ int main(int argc, char** argv) {
     print_error("%s: internal error: a vertex has no input point\n", input.c_str());
     return 1;
   }
-  // float32 (PCL's convention) unless the coordinates' offset dwarfs the extent (e.g. UTM).
-  const bool float64 = olsa::surface::needsFloat64(vertices);
+  // float32 (PCL's convention) unless it would quantize the vertices (e.g. UTM) or break a triangle.
+  const bool float64 = olsa::surface::needsFloat64(vertices, triangles, {{0, vertices.size(), frame}});
   const pcl::PolygonMesh mesh = olsa::io::makeMesh(vertices, triangles, float64);
   const double mesh_ms = tt.toc();
 

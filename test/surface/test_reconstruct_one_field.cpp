@@ -3,6 +3,7 @@
 // on the projected problem.
 #include <olsa/annealing/approximate.h>
 #include <olsa/surface/height_field_reconstruction.h>
+#include <olsa/surface/float32_rounding.h>
 #include <olsa/surface/scan_pipeline.h>
 
 #include "test_util.h"
@@ -129,13 +130,15 @@ TEST(OneField, UtmOffsetGivesTheShiftedMesh) {
     near.push_back(q);
     far.push_back(q + offset);
   }
-  const auto a = oneField(near, PlaneChoice::leastSquares(), smallOptions()).finest();
-  const auto b = oneField(far, PlaneChoice::leastSquares(), smallOptions()).finest();
+  const Reconstruction ra = oneField(near, PlaneChoice::leastSquares(), smallOptions());
+  const Reconstruction rb = oneField(far, PlaneChoice::leastSquares(), smallOptions());
+  const auto& a = ra.finest();
+  const auto& b = rb.finest();
   ASSERT_EQ(a.vertices.size(), b.vertices.size());
   EXPECT_EQ(a.triangles, b.triangles);
   for (std::size_t i = 0; i < a.vertices.size(); ++i) EXPECT_LT((b.vertices[i] - (a.vertices[i] + offset)).norm(), 1e-8) << i;
-  EXPECT_TRUE(olsa::surface::needsFloat64(b.vertices));
-  EXPECT_FALSE(olsa::surface::needsFloat64(a.vertices));
+  EXPECT_TRUE(olsa::surface::needsFloat64(rb, b));
+  EXPECT_FALSE(olsa::surface::needsFloat64(ra, a));
 }
 
 TEST(OneField, GivenPlaneIsInWorldCoordinates) {

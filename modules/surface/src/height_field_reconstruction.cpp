@@ -46,16 +46,4 @@ void requireHeightField(const HeightFieldProblem& problem, const segmentation::H
                               "; cut the cloud into height fields, choose another plane, or force it");
 }
 
-bool needsFloat64(const std::vector<Eigen::Vector3d>& vertices) {
-  if (vertices.empty()) return false;
-  Eigen::Vector3d lo = vertices.front(), hi = vertices.front();
-  double max_abs = 0.0;
-  for (const auto& p : vertices) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-    max_abs = std::max(max_abs, p.cwiseAbs().maxCoeff());
-  }
-  return max_abs > 100.0 * (hi - lo).norm();
-}
-
 }  // namespace olsa::surface

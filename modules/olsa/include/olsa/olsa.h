@@ -20,6 +20,7 @@
 #include <olsa/stitching/stitching.h>
 #include <olsa/io/cloud_io.h>
 #include <olsa/io/mesh_io.h>
+#include <olsa/surface/float32_rounding.h>
 #include <olsa/surface/linear_spline_approximation.h>
 #include <olsa/surface/scan_pipeline.h>
 #include <olsa/surface/scan_reconstruction.h>

@@ -56,8 +56,4 @@ void requireHeightField(const HeightFieldProblem& problem, double max_folded_sha
 /// The same with the check already made (segmentation::checkHeightField of problem.domain).
 void requireHeightField(const HeightFieldProblem& problem, const segmentation::HeightFieldCheck& check, double max_folded_share);
 
-/// True when float32 would visibly quantize `vertices`: the largest coordinate magnitude exceeds
-/// 100 times the extent (e.g. UTM coordinates). Writers should then use float64.
-bool needsFloat64(const std::vector<Eigen::Vector3d>& vertices);
-
 }  // namespace olsa::surface
