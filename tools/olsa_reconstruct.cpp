@@ -174,7 +174,8 @@ bool saveMeshes(olsa::tools::OutputTransaction& files, const ReconstructSettings
   return true;
 }
 
-/// -svg (the single field's triangulation coloured by the optimizer's per-triangle RMS) and -plot.
+/// -svg (the single field's triangulation coloured by the optimizer's per-triangle RMS; with the data
+/// domain its removed triangles hatched, and a legend of both) and -plot.
 bool savePictures(olsa::tools::OutputTransaction& files, const ReconstructSettings& s, const surface::Reconstruction& r,
                   std::string& error) {
   if (!r.field) return s.svg.empty() && s.plot.empty();
@@ -191,7 +192,9 @@ bool savePictures(olsa::tools::OutputTransaction& files, const ReconstructSettin
                                          ? std::sqrt(field.triangle_errors[t] / static_cast<double>(field.triangle_points[t]))
                                          : std::nan(""));
     panel.points = r.field->points.sites;
+    panel.removed = field.removed_triangles;
     olsa::io::SvgOptions options;
+    options.surface_legend = s.options.annealing.domain == olsa::annealing::DomainMode::Data;
     const std::size_t n = panel.points.size(), stride = (n + options.max_points - 1) / options.max_points;
     std::snprintf(text, sizeof text, "projection plane (s, t), %zu points", n);
     panel.title = text;

@@ -54,6 +54,33 @@ TEST(Svg, PanelsShareOneColourBarAndEscapeText) {
   EXPECT_EQ(svg.rfind("</svg>\n"), svg.size() - 7);
 }
 
+TEST(Svg, RemovedTrianglesAreHatchedAndCountedInTheLegend) {
+  // The square's triangle (0, 1, 2) kept; a removed triangle of three times its area beside it.
+  const Square sq;
+  SvgPanel p;
+  p.sites = sq.sites;
+  p.triangles = {sq.triangles[0]};
+  p.triangle_error = {1e-2};
+  p.removed = {{Point2{1, 0}, Point2{4, 0}, Point2{1, 1}}};
+  SvgOptions options;
+  options.surface_legend = true;
+  const std::string svg = triangulationSvg({p}, options);
+  EXPECT_EQ(countOf(svg, "<polygon points="), 1u) << "kept: coloured as before";
+  EXPECT_EQ(countOf(svg, "<polygon class=\"removed\""), 1u);
+  EXPECT_LT(svg.find("class=\"removed\""), svg.find("class=\"triangles\"")) << "removed ones are drawn under the kept";
+  EXPECT_EQ(countOf(svg, "<pattern id=\"removed-hatch\""), 1u);
+  EXPECT_NE(svg.find("kept (output): 1<"), std::string::npos);
+  EXPECT_NE(svg.find("removed: 1<"), std::string::npos);
+  EXPECT_NE(svg.find("area 0.5 (25.0 %)"), std::string::npos);
+  EXPECT_NE(svg.find("area 1.5 (75.0 %)"), std::string::npos);
+  // Without removed triangles and without the legend the picture is the one of before.
+  SvgPanel all = p;
+  all.removed.clear();
+  const std::string plain = triangulationSvg({all}, SvgOptions{});
+  EXPECT_EQ(plain.find("removed"), std::string::npos);
+  EXPECT_EQ(plain.find("surface-legend"), std::string::npos);
+}
+
 TEST(Svg, PointsAreSubsampled) {
   const Square sq;
   SvgPanel p;

@@ -380,7 +380,8 @@ if(TARGET olsa_reconstruct)
 
   # --- Pictures: -svg (triangulation coloured by triangle error) and -plot (E per level) ---------
   # picture_case.sh checks the files written (well-formed XML, one polygon per triangle, colour bar,
-  # a log-scale curve) or, after a failure, that none of mesh, report and pictures remains.
+  # the data domain's removed triangles and legend, a log-scale curve) or, after a failure, that
+  # none of mesh, report and pictures remains.
   set(p "${r}/pictures")
   file(MAKE_DIRECTORY "${p}")
   function(olsa_picture_case name mode mesh report svg plot)
@@ -392,6 +393,9 @@ if(TARGET olsa_reconstruct)
   olsa_picture_case(pictures_bunny ok "${p}/bun.ply" "${p}/bun.json" "${p}/bun_tri.svg" "${p}/bun_err.svg"
     "${share}/bun045.ply" "${p}/bun.ply" -vertices 200 -iterations 20000 -quiet
     -report "${p}/bun.json" -svg "${p}/bun_tri.svg" -plot "${p}/bun_err.svg")
+  olsa_picture_case(pictures_bunny_data_domain ok "${p}/bun_data.ply" "${p}/bun_data.json" "${p}/bun_data_tri.svg" -
+    "${share}/bun045.ply" "${p}/bun_data.ply" -vertices 200 -iterations 20000 -domain data -quiet
+    -report "${p}/bun_data.json" -svg "${p}/bun_data_tri.svg")
   olsa_picture_case(pictures_lidar_utm ok "${p}/samp54.vtk" "${p}/samp54.json" "${p}/samp54_tri.svg" -
     "${share}/samp54.txt" "${p}/samp54.vtk" -vertices 150 -iterations 10000 -quiet
     -report "${p}/samp54.json" -svg "${p}/samp54_tri.svg")

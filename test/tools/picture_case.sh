@@ -2,8 +2,9 @@
 # Runs one olsa_reconstruct invocation with -svg / -plot and checks every file it should (not) write.
 #   picture_case.sh ok   MESH REPORT SVG PLOT -- command...
 #       exit 0; all four files exist; both SVGs are well-formed XML (xmllint --noout); the picture
-#       has one <polygon> per triangle of the report and a colour bar; the plot has a curve and a
-#       log-scale y axis with decade ticks.
+#       has one coloured <polygon> per triangle of the report and a colour bar; with -domain data
+#       also hatched polygons of the removed triangles and the legend of both, without it none;
+#       the plot has a curve and a log-scale y axis with decade ticks.
 #   picture_case.sh fail MESH REPORT SVG PLOT -- command...
 #       exit 1..127 (an error, not a crash), a one-line message, and none of the files (nor a
 #       temporary <file>.tmp-*) exists afterwards.
@@ -43,10 +44,21 @@ case "$mode" in
     command -v xmllint >/dev/null || problem "xmllint is missing (scripts/setup.sh installs libxml2-utils)"
     if [ "$svg" != "-" ]; then
       xmllint --noout "$svg" || problem "$svg is not well-formed XML"
-      polygons=$(grep -c '<polygon ' "$svg")
+      polygons=$(grep -c '<polygon points=' "$svg")
+      removed=$(grep -c '<polygon class="removed"' "$svg")
       triangles=$(sed -n 's/^  "triangles": *\([0-9]*\).*/\1/p' "$report" | head -n 1)
       [ -n "$triangles" ] || problem "no triangle count in $report"
-      [ "$polygons" -eq "$triangles" ] || problem "$svg has $polygons polygons for $triangles triangles"
+      [ "$polygons" -eq "$triangles" ] || problem "$svg has $polygons kept polygons for $triangles triangles"
+      if printf '%s\n' "$*" | grep -q -- '-domain data'; then
+        [ "$removed" -gt 0 ] || problem "$svg draws no removed triangle of the data domain"
+        grep -q 'class="surface-legend"' "$svg" || problem "$svg has no legend of kept and removed triangles"
+        grep -q ">kept (output): $triangles<" "$svg" || problem "$svg's legend does not count $triangles kept triangles"
+        grep -q ">removed: $removed<" "$svg" || problem "$svg's legend does not count $removed removed triangles"
+      else
+        [ "$removed" -eq 0 ] || problem "$svg draws $removed removed triangles with the hull domain"
+        ! grep -q 'surface-legend' "$svg" || problem "$svg has a data domain legend with the hull domain"
+      fi
+      echo "picture_case.sh: $polygons kept and $removed removed triangles drawn"
       grep -q 'class="colorbar"' "$svg" || problem "$svg has no colour bar"
       grep -q 'linearGradient id="viridis"' "$svg" || problem "$svg has no colour map gradient"
       grep -q 'class="points"' "$svg" || problem "$svg draws no points"

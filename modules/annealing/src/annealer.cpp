@@ -63,7 +63,7 @@ std::size_t countDistinct(std::vector<Point2> sites) {
 }
 
 /// The output arrays of the model's current state: its surface triangles (all of them with the
-/// hull domain) and the vertices they use.
+/// hull domain) and the vertices they use; the other triangles by their corners.
 Result extract(const SplineModel& model, bool data_domain) {
   Result r;
   const Triangulation& tri = model.triangulation();
@@ -75,13 +75,17 @@ Result extract(const SplineModel& model, bool data_domain) {
     r.sites.push_back(tri.site(v));
     r.heights.push_back(model.height(v));
   }
-  for (std::int32_t t = 0; t < tri.triangleSlots(); ++t)
-    if (tri.triangleAlive(t) && (!data_domain || model.isSurface(t))) {
-      r.triangles.push_back({index[tri.origin(3 * t)], index[tri.origin(3 * t + 1)], index[tri.origin(3 * t + 2)]});
-      const TriangleFit fit = model.fitTriangle(t);
-      r.triangle_errors.push_back(fit.sse);
-      r.triangle_points.push_back(model.buckets().points(t).size());
+  for (std::int32_t t = 0; t < tri.triangleSlots(); ++t) {
+    if (!tri.triangleAlive(t)) continue;
+    if (data_domain && !model.isSurface(t)) {
+      r.removed_triangles.push_back({tri.site(tri.origin(3 * t)), tri.site(tri.origin(3 * t + 1)), tri.site(tri.origin(3 * t + 2))});
+      continue;
     }
+    r.triangles.push_back({index[tri.origin(3 * t)], index[tri.origin(3 * t + 1)], index[tri.origin(3 * t + 2)]});
+    const TriangleFit fit = model.fitTriangle(t);
+    r.triangle_errors.push_back(fit.sse);
+    r.triangle_points.push_back(model.buckets().points(t).size());
+  }
   return r;
 }
 

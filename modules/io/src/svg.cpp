@@ -161,6 +161,8 @@ Box boundsOf(const SvgPanel& p) {
   };
   for (const Point2& q : p.sites) grow(q);
   for (const Point2& q : p.points) grow(q);
+  for (const auto& t : p.removed)
+    for (const Point2& q : t) grow(q);
   if (!(b.max_x >= b.min_x)) return Box{};
   if (b.max_x == b.min_x) {
     b.min_x -= 0.5;
@@ -210,7 +212,7 @@ PanelGrid panelGrid(std::size_t panel_count, const SvgOptions& options) {
   g.cell_w = g.size + 2 * g.margin;
   g.cell_h = g.size + 2 * g.margin + g.panel_title;
   g.width = static_cast<double>(g.columns) * g.cell_w + g.bar_width;
-  g.height = std::max(g.header + static_cast<double>(g.rows) * g.cell_h, g.header + 360.0);
+  g.height = std::max(g.header + static_cast<double>(g.rows) * g.cell_h, g.header + (options.surface_legend ? 480.0 : 360.0));
   return g;
 }
 
@@ -238,6 +240,15 @@ void drawPanel(std::string& out, const SvgPanel& p, std::size_t k, const PanelGr
   if (!p.title.empty()) {
     put(out, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"14\">", ox, oy + panel_title - 4);
     out += escape(p.title) + "</text>\n";
+  }
+  // Removed triangles (not output): hatched, grey outlines, under the others.
+  if (!p.removed.empty()) {
+    out += "<g class=\"removed\" fill=\"url(#removed-hatch)\" stroke=\"#8c8c8c\" stroke-width=\"0.4\" "
+           "stroke-linejoin=\"round\">\n";
+    for (const auto& r : p.removed)
+      put(out, "<polygon class=\"removed\" points=\"%.2f,%.2f %.2f,%.2f %.2f,%.2f\"/>\n", X(r[0]), Y(r[0]), X(r[1]), Y(r[1]),
+          X(r[2]), Y(r[2]));
+    out += "</g>\n";
   }
   // Triangles, filled by error, thin dark edges.
   out += "<g class=\"triangles\" stroke=\"#202020\" stroke-width=\"0.4\" stroke-linejoin=\"round\">\n";
@@ -311,6 +322,48 @@ void drawColourBar(std::string& out, const PanelGrid& g, const Scale& scale, con
   out += "</g>\n";
 }
 
+double triangleArea(const Point2& a, const Point2& b, const Point2& c) {
+  return 0.5 * std::fabs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+}
+
+// The hatch of removed triangles: light grey diagonal lines on a near-white ground.
+void defineRemovedHatch(std::string& out) {
+  out += "<defs><pattern id=\"removed-hatch\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\" "
+         "patternTransform=\"rotate(45)\"><rect width=\"6\" height=\"6\" fill=\"#f7f7f7\"/>"
+         "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#bdbdbd\" stroke-width=\"1.5\"/></pattern></defs>\n";
+}
+
+// Under the colour bar: a swatch, the count and the area share of the kept and of the removed
+// triangles over all panels.
+void drawSurfaceLegend(std::string& out, const PanelGrid& g, const std::vector<SvgPanel>& panels) {
+  std::size_t kept = 0, removed = 0;
+  double kept_area = 0.0, removed_area = 0.0;
+  for (const SvgPanel& p : panels) {
+    kept += p.triangles.size();
+    removed += p.removed.size();
+    for (const auto& t : p.triangles)
+      kept_area += triangleArea(p.sites[static_cast<std::size_t>(t[0])], p.sites[static_cast<std::size_t>(t[1])],
+                                p.sites[static_cast<std::size_t>(t[2])]);
+    for (const auto& t : p.removed) removed_area += triangleArea(t[0], t[1], t[2]);
+  }
+  const double total = kept_area + removed_area;
+  const double share = total > 0.0 ? 100.0 / total : 0.0;
+  const double bx = static_cast<double>(g.columns) * g.cell_w + 10.0, by = g.header + 40.0 + 280.0 + 56.0, bw = 20.0;
+  out += "<g class=\"surface-legend\">\n";
+  put(out, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"12\">data domain triangles</text>\n", bx, by);
+  put(out, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"12\" fill=\"url(#viridis)\" stroke=\"black\" "
+           "stroke-width=\"0.5\"/>\n", bx, by + 12, bw);
+  put(out, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\">kept (output): %zu</text>\n", bx + bw + 8, by + 22, kept);
+  put(out, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\">area %.3g (%.1f %%)</text>\n", bx + bw + 8, by + 36, kept_area,
+      kept_area * share);
+  put(out, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"12\" fill=\"url(#removed-hatch)\" stroke=\"#8c8c8c\" "
+           "stroke-width=\"0.5\"/>\n", bx, by + 50, bw);
+  put(out, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\">removed: %zu</text>\n", bx + bw + 8, by + 60, removed);
+  put(out, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\">area %.3g (%.1f %%)</text>\n", bx + bw + 8, by + 74, removed_area,
+      removed_area * share);
+  out += "</g>\n";
+}
+
 }  // namespace
 
 std::string triangulationSvg(const std::vector<SvgPanel>& panels, const SvgOptions& options) {
@@ -324,8 +377,12 @@ std::string triangulationSvg(const std::vector<SvgPanel>& panels, const SvgOptio
     put(out, "<text class=\"title\" x=\"%.1f\" y=\"24\" font-size=\"16\" font-weight=\"bold\">", grid.margin);
     out += escape(options.title) + "</text>\n";
   }
+  const bool hatch = options.surface_legend ||
+                     std::any_of(panels.begin(), panels.end(), [](const SvgPanel& p) { return !p.removed.empty(); });
+  if (hatch) defineRemovedHatch(out);
   for (std::size_t k = 0; k < panels.size(); ++k) drawPanel(out, panels[k], k, grid, scale, options);
   drawColourBar(out, grid, scale, options);
+  if (options.surface_legend) drawSurfaceLegend(out, grid, panels);
   out += "</svg>\n";
   return out;
 }

@@ -41,6 +41,9 @@ struct Result {
   /// buckets give it, and how many points that is (each point belongs to exactly one triangle).
   std::vector<double> triangle_errors;
   std::vector<std::size_t> triangle_points;
+  /// The data domain (DomainMode::Data): the optimizer's triangles that are not surface and so not
+  /// in `triangles`, by their corner sites (for pictures; empty with the hull domain).
+  std::vector<std::array<Point2, 3>> removed_triangles;
   Statistics stats;
 };
 

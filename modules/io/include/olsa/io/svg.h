@@ -6,7 +6,8 @@
 // Colours: the viridis colour map (perceptually uniform; sRGB-linear interpolation between its 10
 // standard stops), on a log10 scale of the per-triangle RMS residual by default. Triangles without
 // any point (error NaN) are drawn light grey. All panels of one picture share one scale and one
-// colour bar, so several sub-domains can be compared side by side.
+// colour bar, so several sub-domains can be compared side by side. Removed triangles (the data
+// domain's triangles that are not surface) are hatched grey, outlined, with no error colour.
 
 #include <olsa/geometry/predicates.h>
 
@@ -28,6 +29,9 @@ struct SvgPanel {
   std::vector<std::array<std::int32_t, 3>> triangles;  ///< vertex indices into sites
   std::vector<double> triangle_error;                  ///< one per triangle (NaN: no points); may be empty
   std::vector<Point2> points;                          ///< data sites, drawn as dots (subsampled)
+  /// Triangles of the triangulation that are not output (the data domain's removed region), by
+  /// their corners: drawn grey hatched under the others, without an error colour.
+  std::vector<std::array<Point2, 3>> removed;
 };
 
 struct SvgOptions {
@@ -37,6 +41,9 @@ struct SvgOptions {
   std::size_t max_points = 20000;                      ///< dots per panel at most (evenly subsampled)
   double panel_size = 720.0;                           ///< longer side of a panel, in px
   int columns = 0;                                     ///< panels per row; 0: automatic
+  /// A legend of the kept (output, coloured) and the removed (hatched) triangles with their counts
+  /// and areas, under the colour bar: for the data domain.
+  bool surface_legend = false;
 };
 
 /// The SVG document (a string) for `panels`. Throws std::invalid_argument on an index out of range
