@@ -131,6 +131,27 @@ TEST(Float32Rounding, ReconstructedHeightFieldStaysFloat32) {
   EXPECT_FALSE(needsFloat64(r, r.finest()));
 }
 
+TEST(Float32Rounding, ShellFramesCountForAnOpenSheetOnly) {
+  // Two shells of 3 and 2 vertices: a closed object's triangles are judged by their 3D normals,
+  // an open sheet's in their shells' frames, over each shell's vertex range.
+  olsa::surface::Reconstruction r;
+  olsa::surface::Model model;
+  model.vertices.resize(5);
+  model.shells.resize(2);
+  model.shells[0].vertices = 3;
+  model.shells[1].vertices = 2;
+  model.shells[1].frame.origin = Eigen::Vector3d(1.0, 2.0, 3.0);
+  EXPECT_TRUE(olsa::surface::orientationFrames(r, model).empty());
+  r.open_sheet = true;
+  const auto frames = olsa::surface::orientationFrames(r, model);
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0].first, 0u);
+  EXPECT_EQ(frames[0].count, 3u);
+  EXPECT_EQ(frames[1].first, 3u);
+  EXPECT_EQ(frames[1].count, 2u);
+  EXPECT_EQ(frames[1].frame.origin, model.shells[1].frame.origin);
+}
+
 TEST(Float32Rounding, BadIndexOrFramesThrow) {
   const Sliver m = sliverMesh(1.5, 2.0);
   EXPECT_THROW(checkFloat32Rounding(m.vertices, {{0, 1, 5}}, {}), std::invalid_argument);
