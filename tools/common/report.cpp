@@ -1,5 +1,6 @@
 #include "report.h"
 
+#include "distance_report.h"
 #include "json.h"
 
 #include <olsa/annealing/approximate.h>
@@ -31,6 +32,8 @@ std::string shellsJson(const surface::Model& model) {
         .add("normal", vec(sh.normal))
         .add("plane", vec(sh.plane))
         .add("folded_share", sh.folded_share)
+        .add("plane_source", sh.plane_name)
+        .add("hull_fallback", sh.stats.hull_fallback)
         .add("trimmed_triangles", count(sh.trimmed_triangles))
         .add("initial_error", sh.stats.initial_error)
         .add("final_error", sh.stats.final_error)
@@ -73,6 +76,16 @@ std::string cutsJson(const std::vector<segmentation::HalfSpace>& cuts) {
   return out + "]";
 }
 
+/// The domain the sub-domains were optimized in: "hull", "data" or "mixed" (a data-domain
+/// sub-domain that fell back to the hull beside others that did not).
+std::string domainUsed(annealing::DomainMode asked, const surface::Model& model) {
+  using annealing::DomainMode;
+  if (asked == DomainMode::Hull || (asked == DomainMode::Automatic && model.shells.size() > 1)) return "hull";
+  std::size_t fallbacks = 0;
+  for (const auto& sh : model.shells) fallbacks += sh.stats.hull_fallback ? 1 : 0;
+  return fallbacks == 0 ? "data" : (fallbacks == model.shells.size() ? "hull" : "mixed");
+}
+
 /// The input, the model's counts and errors, the steps and times of the optimizer.
 void addModel(JsonObject& json, const surface::Reconstruction& r, const ReportRun& run) {
   const surface::Model& m = r.finest();
@@ -105,6 +118,12 @@ void addModel(JsonObject& json, const surface::Reconstruction& r, const ReportRu
       .add("level_errors", one ? st->level_errors : std::vector<double>{});
 }
 
+/// The 3D distances of the finest mesh as written, both directions (null without an evaluation).
+void addEvaluation(JsonObject& json, const ReportRun& run) {
+  json.add("evaluated", run.evaluation != nullptr).add("evaluate_ms", run.evaluate_ms);
+  addDistances(json, run.evaluation);
+}
+
 /// The parameters as used.
 void addParameters(JsonObject& json, const ReconstructSettings& s) {
   const annealing::Options& a = s.options.annealing;
@@ -129,7 +148,8 @@ void addParameters(JsonObject& json, const ReconstructSettings& s) {
 void addStages(JsonObject& json, const ReconstructSettings& s, const surface::Reconstruction& r, const ReportRun& run) {
   const surface::Model& m = r.finest();
   const bool one = m.shells.size() == 1;
-  json.add("plane_source", planeSource(s))
+  json.add("domain_used", domainUsed(s.options.annealing.domain, m))
+      .add("plane_source", one && r.split == surface::Split::None ? m.shells[0].plane_name : planeSource(s))
       .add("plane", one ? vec(m.shells[0].plane) : std::vector<double>{})
       .add("plane_origin", one ? vec(m.shells[0].frame.origin) : std::vector<double>{})
       .add("float64", run.float64)
@@ -180,6 +200,7 @@ std::string buildReport(const ReconstructSettings& settings, const surface::Reco
   JsonObject json;
   json.add("input", settings.input).add("output", run.output);
   addModel(json, result, run);
+  addEvaluation(json, run);
   addParameters(json, settings);
   addStages(json, settings, result, run);
   addSplit(json, settings, result);
@@ -191,13 +212,16 @@ const std::vector<std::string>& reportKeys() {
       "input", "output", "input_points", "skipped_points", "points", "vertices", "triangles", "initial_error",
       "final_error", "initial_rms", "final_rms", "final_max", "iterations", "requested_iterations",
       "iterations_automatic", "accepted", "seconds", "init_seconds", "anneal_seconds", "iterations_per_second",
-      "initial_temperature", "level_errors", "seed", "init", "heights", "domain", "height_prior", "forced", "max_error",
-      "max_error_norm", "move_vertex", "local_factor", "cooling", "steps_per_temperature", "start_temperature_factor",
-      "refit_every", "budget", "plane_source", "plane", "plane_origin", "float64", "load_ms", "project_ms",
-      "optimize_ms", "save_ms", "cutting_seconds", "optimizing_seconds", "stitching_seconds", "hierarchy_vertices",
-      "hierarchy_final_errors", "hierarchy_boundary_edges", "cuts_source", "split", "split_trials", "strip_triangles",
-      "gap_triangles", "skipped_fill_triangles", "open_sheet", "boundary_edges", "non_manifold_edges",
-      "non_manifold_vertices", "orientation_conflicts", "components", "cuts", "shells"};
+      "initial_temperature", "level_errors", "evaluated", "evaluate_ms", "diagonal", "rms_cloud_to_mesh",
+      "mean_cloud_to_mesh", "p95_cloud_to_mesh", "max_cloud_to_mesh", "rms_mesh_to_cloud", "mean_mesh_to_cloud",
+      "p95_mesh_to_cloud", "max_mesh_to_cloud", "hausdorff", "two_sided_rms", "median_spacing",
+      "mesh_to_cloud_rms_in_spacings", "percent_of_diagonal", "seed", "init", "heights", "domain", "height_prior",
+      "forced", "max_error", "max_error_norm", "move_vertex", "local_factor", "cooling", "steps_per_temperature",
+      "start_temperature_factor", "refit_every", "budget", "domain_used", "plane_source", "plane", "plane_origin", "float64", "load_ms",
+      "project_ms", "optimize_ms", "save_ms", "cutting_seconds", "optimizing_seconds", "stitching_seconds",
+      "hierarchy_vertices", "hierarchy_final_errors", "hierarchy_boundary_edges", "cuts_source", "split",
+      "split_trials", "strip_triangles", "gap_triangles", "skipped_fill_triangles", "open_sheet", "boundary_edges",
+      "non_manifold_edges", "non_manifold_vertices", "orientation_conflicts", "components", "cuts", "shells"};
   return keys;
 }
 

@@ -22,6 +22,9 @@
 //    mesh's extent plus Options::vertex_precision: float32 vertices move hull edges by rounding,
 //    and the points on the hull must stay covered); where several projected
 //    triangles cover a site (folds, overlaps), the residual of smallest magnitude counts.
+//  * both directions in one figure: two_sided_rms = sqrt((cloud->mesh RMS^2 + mesh->cloud RMS^2) / 2),
+//    and the cloud's scales they are quoted against: its bounding-box diagonal and its median
+//    nearest-neighbour spacing (cloud_scale.h);
 //  * orientation against the data (when the points carry oriented normals): at each area sample,
 //    the sign of the triangle's normal against the nearest point's normal;
 //  * validity: degenerate triangles (a repeated vertex, or three exactly collinear vertices:
@@ -35,6 +38,7 @@
 // Precision: all coordinates are re-centred on the first cloud point (the projection's pivot) in
 // double precision before anything else, so UTM-sized coordinates keep their digits.
 
+#include <olsa/evaluation/cloud_scale.h>
 #include <olsa/geometry/projection.h>
 
 #include <pcl/PolygonMesh.h>
@@ -45,6 +49,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace olsa::evaluation {
@@ -75,10 +80,14 @@ class PointToMeshDistance {
 };
 
 struct Options {
-  geometry::PlaneChoice plane = geometry::PlaneChoice::leastSquares();  ///< projection frame
+  /// The projection frame; automatic: as olsa_reconstruct chooses it (segmentation::chooseProjectionPlane).
+  geometry::PlaneChoice plane = geometry::PlaneChoice::automatic();
   std::int64_t samples = -1;      ///< area samples for mesh -> cloud; -1: defaultSamples(points)
   std::uint64_t seed = 1;         ///< seed of the area sampling
   bool keep_distances = false;    ///< fill Evaluation::distances and Evaluation::vertical_residuals
+  /// false: no vertical residuals nor projected orientation (Evaluation::vertical_available false,
+  /// the fold counts 0), for callers that want the 3D distances only.
+  bool vertical = true;
   /// Reference mode for tests: loops over every triangle (and every cloud point) instead of the
   /// kd-trees. The results are identical; only the time differs.
   bool brute_force = false;
@@ -127,6 +136,9 @@ struct Evaluation {
   DistanceStatistics cloud_to_mesh;  ///< over the points
   DistanceStatistics mesh_to_cloud;  ///< rms, mean, p95 over the area samples (the vertices if none); max also over the vertices
   double hausdorff = 0.0;            ///< max(cloud_to_mesh.max, mesh_to_cloud.max)
+  double two_sided_rms = 0.0;        ///< twoSidedRms(cloud_to_mesh.rms, mesh_to_cloud.rms)
+  double diagonal = 0.0;             ///< the cloud's bounding-box diagonal
+  double median_spacing = 0.0;       ///< the cloud's median nearest-neighbour spacing (0: one point)
   /// With Options::point_normals: the share of the area samples whose triangle faces the same
   /// side as the normal of the nearest cloud point (its normal . triangle normal > 0), i.e. the
   /// share of the mesh's area oriented like the data; -1 without normals or samples. A closed
@@ -142,6 +154,7 @@ struct Evaluation {
   double mean_vertical = 0.0;  ///< mean |residual|
   geometry::ProjectionFrame frame;   ///< world frame (origin = pivot + local origin)
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();  ///< a, b, c, d with unit normal n
+  std::string plane_name;            ///< how it was chosen: "given", "least-squares", "automatic: z axis", ...
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();   ///< re-centring offset (the first cloud point)
 
   Validity validity;
@@ -153,6 +166,7 @@ struct Evaluation {
   double index_seconds = 0.0;
   double cloud_to_mesh_seconds = 0.0;
   double mesh_to_cloud_seconds = 0.0;
+  double spacing_seconds = 0.0;
   double vertical_seconds = 0.0;
   double validity_seconds = 0.0;
 };
