@@ -164,11 +164,12 @@ if(TARGET olsa_reconstruct)
               "-DSCAN=${share}/bun045.ply" "-DOUT=${r}/domain" -DVERTICES=300
               -P "${CMAKE_CURRENT_SOURCE_DIR}/check_data_domain.cmake")
     set_tests_properties(tools.olsa_reconstruct.domain_data_lies_on_the_bunny PROPERTIES LABELS tools TIMEOUT 600)
-    # The default job of the data domain on the bunny (2M steps), read back as written: no folded
-    # and no degenerate triangle, whichever coordinate type was chosen.
+    # The data domain on the bunny over its least-squares plane (2M steps), a mesh with a triangle
+    # that float32 folds: read back as written, no folded and no degenerate triangle, whichever
+    # coordinate type was chosen.
     add_test(NAME tools.olsa_reconstruct.written_mesh_is_valid_as_written
       COMMAND "${CMAKE_COMMAND}" -DRECONSTRUCT=$<TARGET_FILE:olsa_reconstruct> -DEVALUATE=$<TARGET_FILE:olsa_evaluate>
-              "-DSCAN=${share}/bun045.ply" "-DOUT=${r}/bun045_data_default.ply" "-DARGS=-domain|data"
+              "-DSCAN=${share}/bun045.ply" "-DOUT=${r}/bun045_data_lsq.ply" "-DARGS=-domain|data|-plane|lsq" "-DEVALUATE_ARGS=-plane|lsq"
               -P "${CMAKE_CURRENT_SOURCE_DIR}/check_written_valid.cmake")
     set_tests_properties(tools.olsa_reconstruct.written_mesh_is_valid_as_written PROPERTIES LABELS tools TIMEOUT 600)
   endif()
