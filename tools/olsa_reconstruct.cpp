@@ -17,7 +17,7 @@
 #include <olsa/io/cloud_io.h>
 #include <olsa/io/mesh_io.h>
 #include <olsa/io/svg.h>
-#include <olsa/surface/height_field_reconstruction.h>
+#include <olsa/surface/float32_rounding.h>
 #include <olsa/surface/scan_pipeline.h>
 
 #include "command_line.h"
@@ -165,14 +165,15 @@ void printStages(const ReconstructSettings& s, const surface::Reconstruction& r)
   }
 }
 
-/// Every level's mesh; `float64` tells how the finest was written.
+/// Every level's mesh, float64 where float32 would quantize it or break a triangle; `rounding` is
+/// the finest's check.
 bool saveMeshes(olsa::tools::OutputTransaction& files, const ReconstructSettings& s, const surface::Reconstruction& r,
-                bool& float64, std::string& error) {
+                surface::Float32Rounding& rounding, std::string& error) {
   const std::vector<std::string> paths = meshPaths(s);
   for (std::size_t k = 0; k < r.levels.size(); ++k) {
     const surface::Model& level = r.levels[k];
-    float64 = surface::needsFloat64(level.vertices);
-    const pcl::PolygonMesh mesh = olsa::io::makeMesh(level.vertices, level.triangles, float64);
+    rounding = surface::checkFloat32Rounding(level.vertices, level.triangles, surface::orientationFrames(r, level));
+    const pcl::PolygonMesh mesh = olsa::io::makeMesh(level.vertices, level.triangles, rounding.needsFloat64());
     if (!files.write(paths[k], [&](const std::string& path, std::string& e) { return olsa::io::saveMesh(path, mesh, s.binary, &e); },
                      error))
       return false;
@@ -217,7 +218,8 @@ bool saveReport(olsa::tools::OutputTransaction& files, const ReconstructSettings
                      error);
 }
 
-/// -svg (the single field's triangulation coloured by the optimizer's per-triangle RMS) and -plot.
+/// -svg (the single field's triangulation coloured by the optimizer's per-triangle RMS; with the data
+/// domain its removed triangles hatched, and a legend of both) and -plot.
 bool savePictures(olsa::tools::OutputTransaction& files, const ReconstructSettings& s, const surface::Reconstruction& r,
                   std::string& error) {
   if (!r.field) return s.svg.empty() && s.plot.empty();
@@ -234,7 +236,9 @@ bool savePictures(olsa::tools::OutputTransaction& files, const ReconstructSettin
                                          ? std::sqrt(field.triangle_errors[t] / static_cast<double>(field.triangle_points[t]))
                                          : std::nan(""));
     panel.points = r.field->points.sites;
+    panel.removed = field.removed_triangles;
     olsa::io::SvgOptions options;
+    options.surface_legend = s.options.annealing.domain != olsa::annealing::DomainMode::Hull && !st.hull_fallback;
     const std::size_t n = panel.points.size(), stride = (n + options.max_points - 1) / options.max_points;
     std::snprintf(text, sizeof text, "projection plane (s, t), %zu points", n);
     panel.title = text;
@@ -295,12 +299,18 @@ bool prepareOutputs(olsa::tools::OutputTransaction& files, ReconstructSettings& 
   return true;
 }
 
-void printSaved(const ReconstructSettings& s, const olsa::tools::ReportRun& run) {
+/// The save line: the format and the coordinate type, and why float64 if it is.
+void printSaved(const ReconstructSettings& s, const olsa::tools::ReportRun& run, const surface::Float32Rounding& rounding) {
   const std::string out_ext = olsa::io::extensionOf(s.output);
+  std::string why;
+  if (rounding.large_offset) why = ": float32 would quantize the offset coordinates";
+  else if (rounding.folded + rounding.flattened > 0)
+    why = ": float32 would fold " + std::to_string(rounding.folded) + " and flatten " + std::to_string(rounding.flattened) +
+          " triangles";
   print_highlight("Saving ");
-  print_info("%s [done, %g ms : %s, %s coordinates]\n", run.output.c_str(), run.save_ms,
+  print_info("%s [done, %g ms : %s, %s coordinates%s]\n", run.output.c_str(), run.save_ms,
              out_ext == ".ply" ? (s.binary ? "binary PLY" : "ASCII PLY") : out_ext.c_str() + 1,
-             run.float64 ? "float64" : "float32");
+             run.float64 ? "float64" : "float32", why.c_str());
 }
 
 }  // namespace
@@ -359,12 +369,14 @@ int main(int argc, char** argv) {
     // --- Save: every mesh, the report, the pictures; a failure removes all of them ---
     tt.tic();
     run.output = meshPaths(s).back();
-    if (!saveMeshes(files, s, result, run.float64, error)) {
+    surface::Float32Rounding rounding;
+    if (!saveMeshes(files, s, result, rounding, error)) {
       print_error("Error saving %s\n", error.c_str());
       return 1;
     }
+    run.float64 = rounding.needsFloat64();
     run.save_ms = tt.toc();
-    if (!s.quiet) printSaved(s, run);
+    if (!s.quiet) printSaved(s, run, rounding);
     olsa::evaluation::Evaluation evaluation;
     if (s.evaluate) evaluateWritten(points, s, result, evaluation, run);
     if (!saveReport(files, s, result, run, error)) {

@@ -164,6 +164,14 @@ if(TARGET olsa_reconstruct)
               "-DSCAN=${share}/bun045.ply" "-DOUT=${r}/domain" -DVERTICES=300
               -P "${CMAKE_CURRENT_SOURCE_DIR}/check_data_domain.cmake")
     set_tests_properties(tools.olsa_reconstruct.domain_data_lies_on_the_bunny PROPERTIES LABELS tools TIMEOUT 600)
+    # The data domain on the bunny over its least-squares plane (2M steps), a mesh with a triangle
+    # that float32 folds: read back as written, no folded and no degenerate triangle, whichever
+    # coordinate type was chosen.
+    add_test(NAME tools.olsa_reconstruct.written_mesh_is_valid_as_written
+      COMMAND "${CMAKE_COMMAND}" -DRECONSTRUCT=$<TARGET_FILE:olsa_reconstruct> -DEVALUATE=$<TARGET_FILE:olsa_evaluate>
+              "-DSCAN=${share}/bun045.ply" "-DOUT=${r}/bun045_data_lsq.ply" "-DARGS=-domain|data|-plane|lsq" "-DEVALUATE_ARGS=-plane|lsq"
+              -P "${CMAKE_CURRENT_SOURCE_DIR}/check_written_valid.cmake")
+    set_tests_properties(tools.olsa_reconstruct.written_mesh_is_valid_as_written PROPERTIES LABELS tools TIMEOUT 600)
   endif()
   # Both tools give the same distances of the mesh written to the last digit: float32 coordinates
   # (the bunny) and float64 ones (UTM LiDAR).
@@ -412,7 +420,8 @@ if(TARGET olsa_reconstruct)
 
   # --- Pictures: -svg (triangulation coloured by triangle error) and -plot (E per level) ---------
   # picture_case.sh checks the files written (well-formed XML, one polygon per triangle, colour bar,
-  # a log-scale curve) or, after a failure, that none of mesh, report and pictures remains.
+  # the data domain's removed triangles and legend, a log-scale curve) or, after a failure, that
+  # none of mesh, report and pictures remains.
   set(p "${r}/pictures")
   file(MAKE_DIRECTORY "${p}")
   function(olsa_picture_case name mode mesh report svg plot)
@@ -424,6 +433,12 @@ if(TARGET olsa_reconstruct)
   olsa_picture_case(pictures_bunny ok "${p}/bun.ply" "${p}/bun.json" "${p}/bun_tri.svg" "${p}/bun_err.svg"
     "${share}/bun045.ply" "${p}/bun.ply" -vertices 200 -iterations 20000 -quiet
     -report "${p}/bun.json" -svg "${p}/bun_tri.svg" -plot "${p}/bun_err.svg")
+  olsa_picture_case(pictures_bunny_hull_domain ok "${p}/bun_hull.ply" "${p}/bun_hull.json" "${p}/bun_hull_tri.svg" -
+    "${share}/bun045.ply" "${p}/bun_hull.ply" -vertices 200 -iterations 20000 -domain hull -quiet
+    -report "${p}/bun_hull.json" -svg "${p}/bun_hull_tri.svg")
+  olsa_picture_case(pictures_bunny_data_domain ok "${p}/bun_data.ply" "${p}/bun_data.json" "${p}/bun_data_tri.svg" -
+    "${share}/bun045.ply" "${p}/bun_data.ply" -vertices 200 -iterations 20000 -domain data -quiet
+    -report "${p}/bun_data.json" -svg "${p}/bun_data_tri.svg")
   olsa_picture_case(pictures_lidar_utm ok "${p}/samp54.vtk" "${p}/samp54.json" "${p}/samp54_tri.svg" -
     "${share}/samp54.txt" "${p}/samp54.vtk" -vertices 150 -iterations 10000 -quiet
     -report "${p}/samp54.json" -svg "${p}/samp54_tri.svg")
