@@ -55,7 +55,8 @@ std::vector<double> treeNeighbours(const std::vector<Eigen::Vector3d>& local) {
     consider();
     const double margin = kTreeSlack * (q.cwiseAbs().maxCoeff() + scale) + 1e-300;
     const double bound = std::sqrt(best) * (1.0 + kTreeSlack) + margin;
-    if (items.size() < local.size() && !(std::sqrt(*std::max_element(sq.begin(), sq.end())) > bound)) {
+    // An exact copy is the nearest possible (and a radius search among many copies is quadratic).
+    if (best > 0.0 && items.size() < local.size() && !(std::sqrt(*std::max_element(sq.begin(), sq.end())) > bound)) {
       tree.within(q, bound, items, sq);
       consider();
     }
