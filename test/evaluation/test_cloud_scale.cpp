@@ -149,4 +149,37 @@ TEST(CloudScale, BruteForceEvaluationAgrees) {
   EXPECT_EQ(a.diagonal, b.diagonal);
 }
 
+TEST(CloudScale, DistinctPointsKeepTheFirstOccurrenceOrderAndCountCopies) {
+  const Points p = {{1, 0, 0}, {0, 0, 0}, {1, 0, 0}, {0, 0, 1}, {0, 0, 0}, {1, 0, 0}};
+  const olsa::evaluation::DistinctPoints d = olsa::evaluation::distinctPoints(p);
+  ASSERT_EQ(d.points.size(), 3u);
+  EXPECT_EQ(d.points[0], p[0]);
+  EXPECT_EQ(d.points[1], p[1]);
+  EXPECT_EQ(d.points[2], p[3]);
+  EXPECT_EQ(d.first, (std::vector<std::size_t>{0, 1, 3}));
+  EXPECT_EQ(d.of, (std::vector<std::size_t>{0, 1, 0, 2, 1, 0}));
+  EXPECT_EQ(d.count, (std::vector<std::size_t>{3, 2, 1}));
+}
+
+TEST(CloudScale, ManyCopiesOfFewPointsGiveTheBruteForceAnswers) {
+  // 3 positions, each 400 times, and one single point: copies are at distance 0, the single one
+  // at its nearest position; the mesh->cloud distances equal brute force.
+  Points p;
+  for (int k = 0; k < 400; ++k)
+    for (const Eigen::Vector3d& q : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)}) p.push_back(q);
+  p.emplace_back(0.5, 0.5, 0.25);
+  EXPECT_EQ(nearestNeighbourDistances(p), nearestNeighbourDistances(p, true));
+  EXPECT_EQ(nearestNeighbourDistances(p).back(), 0.75);  // sqrt(0.25 + 0.25 + 0.0625) to each position
+  EXPECT_EQ(medianSpacing(p), 0.0);
+  const Points mesh = {{0, 0, 0.1}, {1, 0, 0.1}, {0, 1, 0.1}};
+  olsa::evaluation::Options fast, slow;
+  fast.samples = slow.samples = 2000;
+  slow.brute_force = true;
+  const auto a = evaluateMesh(p, mesh, {{0, 1, 2}}, fast);
+  const auto b = evaluateMesh(p, mesh, {{0, 1, 2}}, slow);
+  EXPECT_EQ(a.mesh_to_cloud.rms, b.mesh_to_cloud.rms);
+  EXPECT_EQ(a.mesh_to_cloud.max, b.mesh_to_cloud.max);
+  EXPECT_EQ(a.cloud_to_mesh.rms, b.cloud_to_mesh.rms);
+}
+
 }  // namespace

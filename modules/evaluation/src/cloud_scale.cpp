@@ -67,6 +67,39 @@ std::vector<double> treeNeighbours(const std::vector<Eigen::Vector3d>& local) {
 
 }  // namespace
 
+DistinctPoints distinctPoints(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto less = [&](std::size_t a, std::size_t b) {
+    const Eigen::Vector3d &p = points[a], &q = points[b];
+    if (p.x() != q.x()) return p.x() < q.x();
+    if (p.y() != q.y()) return p.y() < q.y();
+    if (p.z() != q.z()) return p.z() < q.z();
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  // Each run of equal positions points at its first occurrence.
+  std::vector<std::size_t> representative(points.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const bool same = k > 0 && points[order[k]] == points[order[k - 1]];
+    representative[order[k]] = same ? representative[order[k - 1]] : order[k];
+  }
+  DistinctPoints out;
+  out.of.resize(points.size());
+  std::vector<std::size_t> id(points.size(), 0);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (representative[i] == i) {
+      id[i] = out.points.size();
+      out.points.push_back(points[i]);
+      out.first.push_back(i);
+      out.count.push_back(0);
+    }
+    out.of[i] = id[representative[i]];
+    ++out.count[out.of[i]];
+  }
+  return out;
+}
+
 double boundingBoxDiagonal(const std::vector<Eigen::Vector3d>& points) {
   Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
   for (const auto& p : points) {
@@ -82,7 +115,14 @@ std::vector<double> nearestNeighbourDistances(const std::vector<Eigen::Vector3d>
   std::vector<Eigen::Vector3d> local;
   local.reserve(points.size());
   for (const auto& p : points) local.push_back(p - points.front());
-  return brute_force ? bruteForceNeighbours(local) : treeNeighbours(local);
+  if (brute_force) return bruteForceNeighbours(local);
+  // Among distinct positions only: a point with a copy is at distance 0.
+  const DistinctPoints distinct = distinctPoints(local);
+  if (distinct.points.size() < 2) return std::vector<double>(local.size(), 0.0);
+  const std::vector<double> nearest = treeNeighbours(distinct.points);
+  std::vector<double> out(local.size());
+  for (std::size_t i = 0; i < local.size(); ++i) out[i] = distinct.count[distinct.of[i]] > 1 ? 0.0 : nearest[distinct.of[i]];
+  return out;
 }
 
 double medianSpacing(const std::vector<Eigen::Vector3d>& points, bool brute_force) {

@@ -1,4 +1,5 @@
 #include <olsa/evaluation/mesh_evaluation.h>
+#include <olsa/evaluation/cloud_scale.h>
 
 #include <olsa/geometry/point_triangle_distance.h>
 #include <olsa/geometry/predicates.h>
@@ -375,10 +376,14 @@ class NearestCloudPoint {
  public:
   NearestCloudPoint(const std::vector<Eigen::Vector3d>& points, const MeshEngine& mesh, bool brute_force)
       : brute_force_(brute_force) {
-    local_.reserve(points.size());
+    // The distinct positions only (distinctPoints: copies make the tree degenerate); an index
+    // found is a position's first occurrence.
+    DistinctPoints distinct = distinctPoints(points);
+    first_ = std::move(distinct.first);
+    local_.reserve(distinct.points.size());
     std::vector<Eigen::Vector3d> tree_points;
-    tree_points.reserve(points.size());
-    for (const auto& p : points) {
+    tree_points.reserve(distinct.points.size());
+    for (const auto& p : distinct.points) {
       local_.push_back(mesh.local(p));
       scale_ = std::max(scale_, maxAbs(local_.back()));
       tree_points.push_back(toEigen(local_.back()));
@@ -418,11 +423,12 @@ class NearestCloudPoint {
     }
   }
   double done(std::size_t* index) const {
-    if (index) *index = best_index_;
+    if (index) *index = first_[best_index_];
     return std::sqrt(best_);
   }
 
   bool brute_force_;
+  std::vector<std::size_t> first_;  // per tree point, the cloud index it stands for
   std::vector<Vec3> local_;
   double scale_ = 0.0;
   io::KdTree tree_{false};

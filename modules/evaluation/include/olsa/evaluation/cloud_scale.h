@@ -10,9 +10,21 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <vector>
 
 namespace olsa::evaluation {
+
+/// The distinct positions of a cloud, in the order they first occur. Exact copies are common
+/// (merged returns, repeated scans) and make a kd-tree degenerate: a query among k copies of one
+/// position costs k, so every nearest-point search runs on the distinct positions.
+struct DistinctPoints {
+  std::vector<Eigen::Vector3d> points;  ///< each position once, in first-occurrence order
+  std::vector<std::size_t> first;       ///< per distinct position, the index of its first occurrence
+  std::vector<std::size_t> of;          ///< per input point, its distinct position
+  std::vector<std::size_t> count;       ///< per distinct position, how many input points have it
+};
+DistinctPoints distinctPoints(const std::vector<Eigen::Vector3d>& points);
 
 /// The length of the diagonal of the points' axis-aligned bounding box; 0 for no points.
 double boundingBoxDiagonal(const std::vector<Eigen::Vector3d>& points);
