@@ -440,17 +440,14 @@ void trimShells(const Prepared& prepared, std::vector<annealing::Result>& result
 }
 
 /// Step 5: the shells in world coordinates, stitched into one model.
-/// Connected components of the used vertices over shared triangles.
-std::size_t vertexComponents(std::size_t vertices, const std::vector<stitching::Triangle>& triangles) {
-  mesh::DisjointSets sets(vertices);
-  std::vector<char> used(vertices, 0);
-  for (const auto& t : triangles) {
-    for (const auto v : t) used[static_cast<std::size_t>(v)] = 1;
-    sets.unite(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]));
-    sets.unite(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[2]));
-  }
+/// Connected components over edges in exactly two triangles, as the stitching counts them
+/// (StitchResult::components): fans that touch at a single vertex are two components.
+std::size_t edgeComponents(const std::vector<stitching::Triangle>& triangles) {
+  mesh::DisjointSets sets(triangles.size());
+  for (const auto& [edge, users] : mesh::edgeTriangles(triangles))
+    if (users.size() == 2) sets.unite(static_cast<std::size_t>(users[0]), static_cast<std::size_t>(users[1]));
   std::size_t components = 0;
-  for (std::size_t v = 0; v < vertices; ++v) components += used[v] && sets.isRoot(v) ? 1 : 0;
+  for (std::size_t t = 0; t < triangles.size(); ++t) components += sets.isRoot(t) ? 1 : 0;
   return components;
 }
 
@@ -486,7 +483,7 @@ Model stitchModel(const Prepared& prepared, const std::vector<annealing::Result>
     out.stitch.non_manifold_edges = counts.non_manifold_edges;
     out.stitch.non_manifold_vertices = counts.non_manifold_vertices;
     out.stitch.orientation_conflicts = counts.inconsistent_edges;
-    out.stitch.components = vertexComponents(out.vertices.size(), out.triangles);
+    out.stitch.components = edgeComponents(out.triangles);
     return out;
   }
   const BoundaryIndex index(out.vertices, owner, shells);
