@@ -698,14 +698,14 @@ void verticalResiduals(const std::vector<Eigen::Vector3d>& points, const std::ve
                        const std::vector<Triangle>& triangles, const Options& options, Evaluation& ev) {
   geometry::HeightFieldProblem problem;
   try {
-    geometry::PlaneChoice plane = options.plane;
-    ev.plane_name = plane.describe();
-    if (plane.kind == geometry::PlaneChoice::Kind::Automatic) {
-      const segmentation::AutomaticPlane chosen = segmentation::chooseProjectionPlane(points);
-      plane = chosen.choice;
+    ev.plane_name = options.plane.describe();
+    if (options.plane.kind == geometry::PlaneChoice::Kind::Automatic) {
+      segmentation::AutomaticPlane chosen = segmentation::chooseProjectionPlane(points);
       ev.plane_name = "automatic: " + chosen.name;
+      problem = std::move(chosen.problem);
+    } else {
+      problem = geometry::projectHeightField(points, options.plane);
     }
-    problem = geometry::projectHeightField(points, plane);
     ev.vertical_available = true;
   } catch (const std::invalid_argument&) {
     // Fewer than 3 points: no frame, no vertical statistics (a bad plane was rejected before).

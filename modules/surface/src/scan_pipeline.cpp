@@ -362,21 +362,24 @@ void projectSubDomains(const LocalCloud& cloud, const std::vector<segmentation::
       throw std::invalid_argument("olsa: sub-domain " + std::to_string(s) + " has only " + std::to_string(subset.size()) +
                                   " points");
     }
-    PlaneChoice plane = subDomainPlane(sel, subset, centre, sheet_up, cloud.pivot, options);
-    std::string plane_name = plane.describe();
-    if (plane.kind == PlaneChoice::Kind::Automatic) {
-      const segmentation::AutomaticPlane chosen = segmentation::chooseProjectionPlane(subset);
-      plane = chosen.choice;
-      plane_name = "automatic: " + chosen.name;
-    }
-    HeightFieldProblem problem = projectHeightField(subset, plane);
-    problem.pivot += cloud.pivot;
+    const PlaneChoice plane = subDomainPlane(sel, subset, centre, sheet_up, cloud.pivot, options);
     ShellSummary summary;
-    summary.plane_name = plane_name;
+    HeightFieldProblem problem;
+    segmentation::HeightFieldCheck check;
+    if (plane.kind == PlaneChoice::Kind::Automatic) {
+      segmentation::AutomaticPlane chosen = segmentation::chooseProjectionPlane(subset);
+      summary.plane_name = "automatic: " + chosen.name;
+      problem = std::move(chosen.problem);
+      check = chosen.check;
+    } else {
+      summary.plane_name = plane.describe();
+      problem = projectHeightField(subset, plane);
+      check = segmentation::checkHeightField(problem.domain);
+    }
+    problem.pivot += cloud.pivot;
     summary.points = subset.size();
     summary.cut = sel.cut;
     summary.normal = problem.local_frame.n;
-    const segmentation::HeightFieldCheck check = segmentation::checkHeightField(problem.domain);
     summary.folded_share = check.foldedShare();
     if (!options.force) {
       try {

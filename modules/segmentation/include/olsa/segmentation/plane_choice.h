@@ -8,6 +8,7 @@
 // (checkHeightField) of each candidate's projection.
 
 #include <olsa/geometry/projection.h>
+#include <olsa/segmentation/height_field_check.h>
 
 #include <Eigen/Core>
 
@@ -26,6 +27,8 @@ struct AutomaticPlane {
   geometry::PlaneChoice choice;          ///< Kind::LeastSquares or Kind::Normal
   std::string name;                      ///< the chosen candidate's name
   std::vector<PlaneCandidate> candidates;  ///< least-squares first, then z, y, x
+  geometry::HeightFieldProblem problem;  ///< the points projected onto the chosen plane
+  HeightFieldCheck check;                ///< its fold-over check
 };
 
 /// An axis candidate replaces the least-squares plane only if its folded share is below
