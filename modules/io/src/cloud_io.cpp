@@ -21,25 +21,31 @@ namespace {
 
 using detail::fail;
 
-// Drops non-finite points, counting them.
-/// Drops the non-finite points (and their normals, when `normals` has one per point).
-void dropNonFinite(std::vector<Eigen::Vector3d>& points, LoadReport& report, std::vector<Eigen::Vector3d>* normals = nullptr) {
+/// Drops the non-finite points (and their attributes), counting them.
+void dropNonFinite(std::vector<Eigen::Vector3d>& points, LoadReport& report, Attributes& attributes) {
   report.points_read = points.size();
-  const bool paired = normals && normals->size() == points.size();
+  const std::size_t n = points.size();
+  if (attributes.normals.size() != n) attributes.normals.clear();
+  if (attributes.colors.size() != n) attributes.colors.clear();
+  if (attributes.intensities.size() != n) attributes.intensities.clear();
   std::size_t kept = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     if (!points[i].allFinite()) continue;
     points[kept] = points[i];
-    if (paired) (*normals)[kept] = (*normals)[i];
+    if (!attributes.normals.empty()) attributes.normals[kept] = attributes.normals[i];
+    if (!attributes.colors.empty()) attributes.colors[kept] = attributes.colors[i];
+    if (!attributes.intensities.empty()) attributes.intensities[kept] = attributes.intensities[i];
     ++kept;
   }
-  report.nonfinite_skipped = points.size() - kept;
+  report.nonfinite_skipped = n - kept;
   points.resize(kept);
-  if (paired) {
-    normals->resize(kept);
-    for (auto& n : *normals)
-      if (!n.allFinite()) n.setZero();  // a point without a usable normal
-  }
+  if (!attributes.normals.empty()) attributes.normals.resize(kept);
+  if (!attributes.colors.empty()) attributes.colors.resize(kept);
+  if (!attributes.intensities.empty()) attributes.intensities.resize(kept);
+  for (auto& normal : attributes.normals)
+    if (!normal.allFinite()) normal.setZero();  // a point without a usable normal
+  for (auto& intensity : attributes.intensities)
+    if (!std::isfinite(intensity)) intensity = 0.0f;
 }
 
 bool loadText(const std::string& path, std::vector<Eigen::Vector3d>& out, std::string* error) {
@@ -369,8 +375,38 @@ bool validatePcdHeader(const std::string& path, std::string* error) {
   return h.format == "ascii" ? checkPcdAsciiBody(data, h, path, error) : checkPcdBinaryBody(data, h, path, error);
 }
 
+// The field named `name` if it is numeric and lies inside the point, else null.
+const pcl::PCLPointField* pcdField(const pcl::PCLPointCloud2& cloud, const std::string& name) {
+  for (const auto& f : cloud.fields)
+    if (f.name == name && fieldSize(f.datatype) != 0 && f.offset + fieldSize(f.datatype) <= cloud.point_step) return &f;
+  return nullptr;
+}
+
+// The colours and intensities of a PCD cloud, when it has rgb / rgba and intensity fields.
+void readPcdColorsAndIntensities(const pcl::PCLPointCloud2& cloud, std::size_t count, Attributes& attributes) {
+  const pcl::PCLPointField* rgb = pcdField(cloud, "rgb");
+  if (!rgb) rgb = pcdField(cloud, "rgba");
+  if (rgb && fieldSize(rgb->datatype) != 4) rgb = nullptr;
+  const pcl::PCLPointField* intensity = pcdField(cloud, "intensity");
+  if (rgb) attributes.colors.reserve(count);
+  if (intensity) attributes.intensities.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint8_t* point = cloud.data.data() + i * cloud.point_step;
+    if (rgb) {
+      // PCL packs 0x00RRGGBB into the field's four bytes, whatever its declared type.
+      std::uint32_t packed = 0;
+      std::memcpy(&packed, point + rgb->offset, 4);
+      attributes.colors.push_back({static_cast<std::uint8_t>((packed >> 16) & 0xff),
+                                   static_cast<std::uint8_t>((packed >> 8) & 0xff),
+                                   static_cast<std::uint8_t>(packed & 0xff)});
+    }
+    if (intensity) attributes.intensities.push_back(static_cast<float>(readField(point + intensity->offset, intensity->datatype)));
+  }
+}
+
 bool loadPcd(const std::string& path, std::vector<Eigen::Vector3d>& out, std::string* error,
-             std::vector<Eigen::Vector3d>* normals = nullptr) {
+             Attributes* attributes = nullptr) {
+  std::vector<Eigen::Vector3d>* normals = attributes ? &attributes->normals : nullptr;
   if (!validatePcdHeader(path, error)) return false;
   pcl::PCLPointCloud2 cloud;
   pcl::PCDReader reader;
@@ -392,12 +428,8 @@ bool loadPcd(const std::string& path, std::vector<Eigen::Vector3d>& out, std::st
   const std::size_t count = static_cast<std::size_t>(cloud.width) * cloud.height;
   if (count == 0) return fail(error, path, "PCD file has no points");
   if (cloud.data.size() < count * cloud.point_step) return fail(error, path, "PCD data is shorter than its header says");
-  const pcl::PCLPointField* normal_fields[3] = {nullptr, nullptr, nullptr};
-  for (const auto& f : cloud.fields)
-    for (int k = 0; k < 3; ++k)
-      if (f.name == "normal_" + std::string(1, static_cast<char>('x' + k)) && fieldSize(f.datatype) != 0 &&
-          f.offset + fieldSize(f.datatype) <= cloud.point_step)
-        normal_fields[k] = &f;
+  const pcl::PCLPointField* normal_fields[3] = {pcdField(cloud, "normal_x"), pcdField(cloud, "normal_y"),
+                                                pcdField(cloud, "normal_z")};
   const bool with_normals = normals && normal_fields[0] && normal_fields[1] && normal_fields[2];
   out.reserve(count);
   if (with_normals) normals->reserve(count);
@@ -411,6 +443,7 @@ bool loadPcd(const std::string& path, std::vector<Eigen::Vector3d>& out, std::st
                             readField(point + normal_fields[1]->offset, normal_fields[1]->datatype),
                             readField(point + normal_fields[2]->offset, normal_fields[2]->datatype));
   }
+  if (attributes) readPcdColorsAndIntensities(cloud, count, *attributes);
   return true;
 }
 
@@ -431,20 +464,32 @@ bool loadPoints(const std::string& path, std::vector<Eigen::Vector3d>& out, Load
 
 bool loadPointsWithNormals(const std::string& path, std::vector<Eigen::Vector3d>& out, std::vector<Eigen::Vector3d>* normals,
                 LoadReport* report, std::string* error) {
+  Attributes attributes;
+  const bool ok = loadPointsWithAttributes(path, out, normals ? &attributes : nullptr, report, error);
+  if (normals) *normals = std::move(attributes.normals);
+  return ok;
+}
+
+bool loadPointsWithAttributes(const std::string& path, std::vector<Eigen::Vector3d>& out, Attributes* attributes,
+                              LoadReport* report, std::string* error) {
   out.clear();
-  if (normals) normals->clear();
+  Attributes local_attributes;
+  Attributes& attrs = attributes ? *attributes : local_attributes;
+  attrs = Attributes{};
   LoadReport local;
   const std::string ext = extensionOf(path);
   bool ok = false;
   if (ext == ".pcd") {
     local.format = "pcd";
-    ok = loadPcd(path, out, error, normals);
+    ok = loadPcd(path, out, error, &attrs);
   } else if (ext == ".ply") {
     detail::PlyData ply;
     ok = detail::readPly(path, false, ply, error);
     local.format = "ply-" + ply.format;
     out = std::move(ply.vertices);
-    if (normals) *normals = std::move(ply.normals);
+    attrs.normals = std::move(ply.normals);
+    attrs.colors = std::move(ply.colors);
+    attrs.intensities = std::move(ply.intensities);
     if (ok && out.empty()) ok = fail(error, path, "PLY file has no vertices");
   } else if (ext == ".xyz" || ext == ".txt") {
     local.format = "xyz";
@@ -454,13 +499,15 @@ bool loadPointsWithNormals(const std::string& path, std::vector<Eigen::Vector3d>
               "unsupported extension '" + ext + "' (expected .pcd, .ply, .xyz or .txt)");
   }
   if (ok) {
-    dropNonFinite(out, local, normals);
+    dropNonFinite(out, local, attrs);
     if (out.empty()) {
       ok = fail(error, path, "no finite point (" + std::to_string(local.nonfinite_skipped) + " NaN/Inf points)");
     }
   }
-  if (!ok) out.clear();
-  if (normals && (!ok || normals->size() != out.size())) normals->clear();
+  if (!ok) {
+    out.clear();
+    attrs = Attributes{};
+  }
   if (report) *report = local;
   return ok;
 }

@@ -84,6 +84,7 @@ bool hostIsLittleEndian() {
 // Vertices, their storage type and the polygons of a mesh, validated.
 struct MeshView {
   std::vector<Eigen::Vector3d> vertices;
+  Attributes attributes;
   bool float64 = false;
   const std::vector<pcl::Vertices>* polygons = nullptr;
 };
@@ -110,7 +111,44 @@ bool viewOf(const std::string& path, const pcl::PolygonMesh& mesh, MeshView& vie
     }
   }
   view.polygons = &mesh.polygons;
+  view.attributes = meshAttributes(mesh);
   return true;
+}
+
+void appendPlyAttributeProperties(std::string& out, const Attributes& attributes) {
+  if (!attributes.normals.empty()) out += "\nproperty float nx\nproperty float ny\nproperty float nz";
+  if (!attributes.colors.empty()) out += "\nproperty uchar red\nproperty uchar green\nproperty uchar blue";
+  if (!attributes.intensities.empty()) out += "\nproperty float intensity";
+}
+
+void appendPlyAttributes(std::string& out, const Attributes& attributes, std::size_t i, bool binary) {
+  if (!attributes.normals.empty())
+    for (int k = 0; k < 3; ++k) {
+      const auto value = static_cast<float>(attributes.normals[i][k]);
+      if (binary) {
+        appendBinary(out, value);
+      } else {
+        out += ' ';
+        appendNumber(out, value);
+      }
+    }
+  if (!attributes.colors.empty())
+    for (const std::uint8_t channel : attributes.colors[i]) {
+      if (binary) {
+        appendBinary(out, channel);
+      } else {
+        out += ' ';
+        appendInt(out, channel);
+      }
+    }
+  if (!attributes.intensities.empty()) {
+    if (binary) {
+      appendBinary(out, attributes.intensities[i]);
+    } else {
+      out += ' ';
+      appendNumber(out, attributes.intensities[i]);
+    }
+  }
 }
 
 std::string plyText(const MeshView& view, bool binary) {
@@ -127,10 +165,12 @@ std::string plyText(const MeshView& view, bool binary) {
     out += ' ';
     out += axis;
   }
+  appendPlyAttributeProperties(out, view.attributes);
   out += "\nelement face ";
   appendInt(out, view.polygons->size());
   out += "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const auto& p : view.vertices) {
+  for (std::size_t i = 0; i < view.vertices.size(); ++i) {
+    const Eigen::Vector3d& p = view.vertices[i];
     for (int k = 0; k < 3; ++k) {
       if (binary) {
         if (view.float64) {
@@ -147,6 +187,7 @@ std::string plyText(const MeshView& view, bool binary) {
         }
       }
     }
+    appendPlyAttributes(out, view.attributes, i, binary);
     if (!binary) out += '\n';
   }
   for (const auto& polygon : *view.polygons) {
@@ -178,15 +219,64 @@ std::string objText(const MeshView& view) {
     }
     out += '\n';
   }
+  // Vertex normals, one per vertex: face corner i//i refers to vertex i and normal i.
+  const bool normals = !view.attributes.normals.empty();
+  for (const auto& n : view.attributes.normals) {
+    out += "vn";
+    for (int k = 0; k < 3; ++k) {
+      out += ' ';
+      appendNumber(out, static_cast<float>(n[k]));
+    }
+    out += '\n';
+  }
   for (const auto& polygon : *view.polygons) {
     out += 'f';
     for (const auto index : polygon.vertices) {
       out += ' ';
       appendInt(out, static_cast<std::uint64_t>(index) + 1);
+      if (normals) {
+        out += "//";
+        appendInt(out, static_cast<std::uint64_t>(index) + 1);
+      }
     }
     out += '\n';
   }
   return out;
+}
+
+void appendVtkAttributes(std::string& out, const Attributes& attributes, std::size_t n) {
+  if (attributes.empty()) return;
+  out += "POINT_DATA ";
+  appendInt(out, n);
+  out += '\n';
+  if (!attributes.normals.empty()) {
+    out += "NORMALS normals float\n";
+    for (const auto& v : attributes.normals) {
+      for (int k = 0; k < 3; ++k) {
+        if (k) out += ' ';
+        appendNumber(out, static_cast<float>(v[k]));
+      }
+      out += '\n';
+    }
+  }
+  if (!attributes.colors.empty()) {
+    // VTK's colour scalars are floats in [0, 1].
+    out += "COLOR_SCALARS rgb 3\n";
+    for (const auto& c : attributes.colors) {
+      for (int k = 0; k < 3; ++k) {
+        if (k) out += ' ';
+        appendNumber(out, static_cast<float>(c[k]) / 255.0f);
+      }
+      out += '\n';
+    }
+  }
+  if (!attributes.intensities.empty()) {
+    out += "SCALARS intensity float 1\nLOOKUP_TABLE default\n";
+    for (const float v : attributes.intensities) {
+      appendNumber(out, v);
+      out += '\n';
+    }
+  }
 }
 
 std::string vtkText(const MeshView& view) {
@@ -210,30 +300,66 @@ std::string vtkText(const MeshView& view) {
   for (const auto& polygon : *view.polygons) {
     appendAsciiPolygon(out, polygon);
   }
+  appendVtkAttributes(out, view.attributes, view.vertices.size());
   return out;
 }
 
-pcl::PCLPointCloud2 makeCloud(const std::vector<Eigen::Vector3d>& vertices, bool float64) {
+void addField(pcl::PCLPointCloud2& cloud, const std::string& name, std::uint8_t datatype, std::uint32_t size) {
+  pcl::PCLPointField field;
+  field.name = name;
+  field.offset = cloud.point_step;
+  field.datatype = datatype;
+  field.count = 1;
+  cloud.fields.push_back(field);
+  cloud.point_step += size;
+}
+
+// The attributes that have one value per vertex.
+Attributes perVertex(const Attributes* attributes, std::size_t n) {
+  Attributes kept;
+  if (!attributes) return kept;
+  if (attributes->normals.size() == n) kept.normals = attributes->normals;
+  if (attributes->colors.size() == n) kept.colors = attributes->colors;
+  if (attributes->intensities.size() == n) kept.intensities = attributes->intensities;
+  return kept;
+}
+
+// Writes vertex i's attributes into its record, after its x, y, z.
+void writeAttributes(std::uint8_t* record, const Attributes& a, std::size_t i) {
+  if (!a.normals.empty())
+    for (int k = 0; k < 3; ++k) {
+      const auto value = static_cast<float>(a.normals[i][k]);
+      std::memcpy(record, &value, 4);
+      record += 4;
+    }
+  if (!a.colors.empty()) {
+    const std::uint32_t packed = (std::uint32_t{a.colors[i][0]} << 16) | (std::uint32_t{a.colors[i][1]} << 8) | a.colors[i][2];
+    std::memcpy(record, &packed, 4);
+    record += 4;
+  }
+  if (!a.intensities.empty()) std::memcpy(record, &a.intensities[i], 4);
+}
+
+pcl::PCLPointCloud2 makeCloud(const std::vector<Eigen::Vector3d>& vertices, bool float64, const Attributes& attributes) {
   pcl::PCLPointCloud2 cloud;
   const std::uint32_t size = float64 ? 8u : 4u;
   const std::uint8_t type = float64 ? pcl::PCLPointField::FLOAT64 : pcl::PCLPointField::FLOAT32;
-  for (std::uint32_t k = 0; k < 3; ++k) {
-    pcl::PCLPointField field;
-    field.name = std::string(1, static_cast<char>('x' + k));
-    field.offset = k * size;
-    field.datatype = type;
-    field.count = 1;
-    cloud.fields.push_back(field);
-  }
+  for (const char* axis : {"x", "y", "z"}) addField(cloud, axis, type, size);
+  const std::uint32_t position_bytes = cloud.point_step;
+  if (!attributes.normals.empty())
+    for (const char* name : {"normal_x", "normal_y", "normal_z"}) addField(cloud, name, pcl::PCLPointField::FLOAT32, 4);
+  if (!attributes.colors.empty()) addField(cloud, "rgb", pcl::PCLPointField::FLOAT32, 4);
+  if (!attributes.intensities.empty()) addField(cloud, "intensity", pcl::PCLPointField::FLOAT32, 4);
   cloud.height = 1;
   cloud.width = static_cast<std::uint32_t>(vertices.size());
   cloud.is_bigendian = !hostIsLittleEndian();
-  cloud.point_step = 3 * size;
   cloud.row_step = cloud.point_step * cloud.width;
   cloud.is_dense = true;
   cloud.data.resize(static_cast<std::size_t>(cloud.row_step));
-  std::uint8_t* out = cloud.data.data();
-  for (const auto& p : vertices) {
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    std::uint8_t* out = cloud.data.data() + i * cloud.point_step;
+    writeAttributes(out + position_bytes, attributes, i);
+    const Eigen::Vector3d& p = vertices[i];
     for (int k = 0; k < 3; ++k) {
       if (float64) {
         const double value = p[k];
@@ -288,6 +414,58 @@ bool writeFileAtomically(const std::string& path, const std::string& data, std::
   return true;
 }
 
+namespace {
+
+// A float32 / float64 field named `name` (or a 4-byte one, for `four_bytes`) inside the point.
+const pcl::PCLPointField* attributeField(const pcl::PCLPointCloud2& cloud, const std::string& name, bool four_bytes) {
+  for (const auto& f : cloud.fields) {
+    if (f.name != name) continue;
+    const bool is_float = f.datatype == pcl::PCLPointField::FLOAT32 || f.datatype == pcl::PCLPointField::FLOAT64;
+    const bool is_four = f.datatype == pcl::PCLPointField::FLOAT32 || f.datatype == pcl::PCLPointField::UINT32 ||
+                         f.datatype == pcl::PCLPointField::INT32;
+    const std::uint32_t size = f.datatype == pcl::PCLPointField::FLOAT64 ? 8u : 4u;
+    if ((four_bytes ? is_four : is_float) && f.offset + size <= cloud.point_step) return &f;
+  }
+  return nullptr;
+}
+
+double floatAt(const std::uint8_t* point, const pcl::PCLPointField& f) {
+  if (f.datatype == pcl::PCLPointField::FLOAT64) {
+    double v;
+    std::memcpy(&v, point + f.offset, 8);
+    return v;
+  }
+  float v;
+  std::memcpy(&v, point + f.offset, 4);
+  return static_cast<double>(v);
+}
+
+}  // namespace
+
+Attributes meshAttributes(const pcl::PolygonMesh& mesh) {
+  Attributes a;
+  const pcl::PCLPointCloud2& cloud = mesh.cloud;
+  const std::size_t count = static_cast<std::size_t>(cloud.width) * cloud.height;
+  if (cloud.data.size() < count * cloud.point_step) return a;
+  const pcl::PCLPointField* normal[3] = {attributeField(cloud, "normal_x", false), attributeField(cloud, "normal_y", false),
+                                         attributeField(cloud, "normal_z", false)};
+  const pcl::PCLPointField* rgb = attributeField(cloud, "rgb", true);
+  if (!rgb) rgb = attributeField(cloud, "rgba", true);
+  const pcl::PCLPointField* intensity = attributeField(cloud, "intensity", false);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint8_t* point = cloud.data.data() + i * cloud.point_step;
+    if (normal[0] && normal[1] && normal[2]) a.normals.emplace_back(floatAt(point, *normal[0]), floatAt(point, *normal[1]), floatAt(point, *normal[2]));
+    if (rgb) {
+      std::uint32_t packed = 0;
+      std::memcpy(&packed, point + rgb->offset, 4);
+      a.colors.push_back({static_cast<std::uint8_t>((packed >> 16) & 0xff), static_cast<std::uint8_t>((packed >> 8) & 0xff),
+                          static_cast<std::uint8_t>(packed & 0xff)});
+    }
+    if (intensity) a.intensities.push_back(static_cast<float>(floatAt(point, *intensity)));
+  }
+  return a;
+}
+
 bool meshVertices(const pcl::PolygonMesh& mesh, std::vector<Eigen::Vector3d>& out, std::string* error) {
   out.clear();
   const pcl::PCLPointCloud2& cloud = mesh.cloud;
@@ -337,9 +515,10 @@ bool meshVertices(const pcl::PolygonMesh& mesh, std::vector<Eigen::Vector3d>& ou
 }
 
 pcl::PolygonMesh makeMesh(const std::vector<Eigen::Vector3d>& vertices,
-                          const std::vector<std::array<std::int32_t, 3>>& triangles, bool float64) {
+                          const std::vector<std::array<std::int32_t, 3>>& triangles, bool float64,
+                          const Attributes* attributes) {
   pcl::PolygonMesh mesh;
-  mesh.cloud = makeCloud(vertices, float64);
+  mesh.cloud = makeCloud(vertices, float64, perVertex(attributes, vertices.size()));
   mesh.polygons.reserve(triangles.size());
   for (const auto& t : triangles) {
     pcl::Vertices polygon;
@@ -371,7 +550,11 @@ bool loadMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string* erro
   if (extensionOf(path) != ".ply") return fail(error, path, "loadMesh reads .ply files only");
   detail::PlyData ply;
   if (!detail::readPly(path, true, ply, error)) return false;
-  mesh.cloud = makeCloud(ply.vertices, ply.float64);
+  Attributes attributes;
+  attributes.normals = std::move(ply.normals);
+  attributes.colors = std::move(ply.colors);
+  attributes.intensities = std::move(ply.intensities);
+  mesh.cloud = makeCloud(ply.vertices, ply.float64, perVertex(&attributes, ply.vertices.size()));
   mesh.polygons.reserve(ply.faces.size());
   for (const auto& face : ply.faces) {
     pcl::Vertices polygon;

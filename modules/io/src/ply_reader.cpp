@@ -293,8 +293,30 @@ struct PlyLayout {
   int face_element = -1;
   int xyz[3] = {-1, -1, -1};
   int nxyz[3] = {-1, -1, -1};
+  int rgb[3] = {-1, -1, -1};
+  Type rgb_type = Type::UInt8;
+  int intensity = -1;
   int face_list = -1;
+  bool hasNormals() const { return nxyz[0] >= 0 && nxyz[1] >= 0 && nxyz[2] >= 0; }
+  bool hasColors() const { return rgb[0] >= 0 && rgb[1] >= 0 && rgb[2] >= 0; }
 };
+
+// The vertex properties of one record that we keep.
+struct VertexRecord {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  double rgb[3] = {0.0, 0.0, 0.0};
+  double intensity = 0.0;
+};
+
+// An 8-bit colour channel from a stored value of type `type`.
+std::uint8_t colorChannel(double value, Type type) {
+  double v = value;
+  if (type == Type::Float32 || type == Type::Float64) v = value * 255.0;
+  else if (type == Type::UInt16 || type == Type::Int16) v = value / 257.0;
+  if (!(v > 0.0)) return 0;
+  return static_cast<std::uint8_t>(std::min(255.0, std::round(v)));
+}
 
 PlyLayout findLayout(const std::vector<Element>& elements, PlyData& out) {
   PlyLayout l;
@@ -310,7 +332,14 @@ PlyLayout findLayout(const std::vector<Element>& elements, PlyData& out) {
           }
           const std::string axis(1, static_cast<char>('x' + k));
           if ((property.name == "n" + axis || property.name == "normal_" + axis) && !property.is_list) l.nxyz[k] = static_cast<int>(p);
+          static const char* const channel[3] = {"red", "green", "blue"};
+          if ((property.name == channel[k] || property.name == std::string("diffuse_") + channel[k]) && !property.is_list) {
+            l.rgb[k] = static_cast<int>(p);
+            l.rgb_type = property.type;
+          }
         }
+        if ((property.name == "intensity" || property.name == "scalar_intensity") && !property.is_list)
+          l.intensity = static_cast<int>(p);
       }
     } else if (elements[e].name == "face" && l.face_element < 0) {
       l.face_element = static_cast<int>(e);
@@ -329,8 +358,8 @@ PlyLayout findLayout(const std::vector<Element>& elements, PlyData& out) {
 // One record of an element: the vertex position and normal or the face's indices when the
 // element is the one kept; false with `problem` set on a read error.
 bool readRecord(BodyReader& reader, const Element& element, const PlyLayout& layout, bool is_vertex, bool is_face,
-                std::uint64_t vertex_count, Eigen::Vector3d& position, Eigen::Vector3d& normal,
-                std::vector<std::int32_t>& face, std::string& problem) {
+                std::uint64_t vertex_count, VertexRecord& vertex, std::vector<std::int32_t>& face,
+                std::string& problem) {
   for (std::size_t p = 0; p < element.properties.size(); ++p) {
     const Property& property = element.properties[p];
     double value = 0.0;
@@ -338,9 +367,11 @@ bool readRecord(BodyReader& reader, const Element& element, const PlyLayout& lay
       if (!reader.read(property.type, value, problem)) return false;
       if (is_vertex) {
         for (int k = 0; k < 3; ++k) {
-          if (layout.xyz[k] == static_cast<int>(p)) position[k] = value;
-          if (layout.nxyz[k] == static_cast<int>(p)) normal[k] = value;
+          if (layout.xyz[k] == static_cast<int>(p)) vertex.position[k] = value;
+          if (layout.nxyz[k] == static_cast<int>(p)) vertex.normal[k] = value;
+          if (layout.rgb[k] == static_cast<int>(p)) vertex.rgb[k] = value;
         }
+        if (layout.intensity == static_cast<int>(p)) vertex.intensity = value;
       }
       continue;
     }
@@ -367,6 +398,16 @@ bool readRecord(BodyReader& reader, const Element& element, const PlyLayout& lay
     }
   }
   return true;
+}
+
+void keepVertex(const VertexRecord& vertex, const PlyLayout& layout, bool normals, bool colors, bool intensities,
+                PlyData& out) {
+  out.vertices.push_back(vertex.position);
+  if (normals) out.normals.push_back(vertex.normal);
+  if (colors)
+    out.colors.push_back({colorChannel(vertex.rgb[0], layout.rgb_type), colorChannel(vertex.rgb[1], layout.rgb_type),
+                          colorChannel(vertex.rgb[2], layout.rgb_type)});
+  if (intensities) out.intensities.push_back(static_cast<float>(vertex.intensity));
 }
 
 }  // namespace
@@ -402,8 +443,10 @@ bool readPly(const std::string& path, bool want_faces, PlyData& out, std::string
   }
   const std::uint64_t vertex_count = elements[static_cast<std::size_t>(layout.vertex_element)].count;
   out.vertices.reserve(static_cast<std::size_t>(vertex_count));
-  const bool normals = layout.nxyz[0] >= 0 && layout.nxyz[1] >= 0 && layout.nxyz[2] >= 0;
+  const bool normals = layout.hasNormals(), colors = layout.hasColors(), intensities = layout.intensity >= 0;
   if (normals) out.normals.reserve(static_cast<std::size_t>(vertex_count));
+  if (colors) out.colors.reserve(static_cast<std::size_t>(vertex_count));
+  if (intensities) out.intensities.reserve(static_cast<std::size_t>(vertex_count));
   std::string problem;
   for (std::size_t e = 0; e < elements.size(); ++e) {
     const Element& element = elements[e];
@@ -411,15 +454,14 @@ bool readPly(const std::string& path, bool want_faces, PlyData& out, std::string
     const bool is_face = want_faces && static_cast<int>(e) == layout.face_element;
     if (is_face) out.faces.reserve(static_cast<std::size_t>(element.count));
     for (std::uint64_t r = 0; r < element.count; ++r) {
-      Eigen::Vector3d position = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+      VertexRecord vertex;
       std::vector<std::int32_t> face;
-      if (!readRecord(reader, element, layout, is_vertex, is_face, vertex_count, position, normal, face, problem)) {
+      if (!readRecord(reader, element, layout, is_vertex, is_face, vertex_count, vertex, face, problem)) {
         return fail(error, path,
                     problem + " in element '" + element.name + "' record " + std::to_string(r + 1) + " of " +
                         std::to_string(element.count) + " (" + reader.where() + ")");
       }
-      if (is_vertex) out.vertices.push_back(position);
-      if (is_vertex && normals) out.normals.push_back(normal);
+      if (is_vertex) keepVertex(vertex, layout, normals, colors, intensities, out);
       if (is_face) out.faces.push_back(std::move(face));
     }
   }

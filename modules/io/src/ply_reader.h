@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -17,6 +18,10 @@ struct PlyData {
   bool float64 = false;                ///< x, y or z is stored as double
   std::vector<Eigen::Vector3d> vertices;
   std::vector<Eigen::Vector3d> normals;  ///< per vertex when it has scalar nx, ny, nz (or normal_x, ...), else empty
+  /// Per vertex when it has red, green, blue (or diffuse_red, ...): 8-bit values, 16-bit ones
+  /// scaled down, floating-point ones in [0, 1] scaled up; else empty.
+  std::vector<std::array<std::uint8_t, 3>> colors;
+  std::vector<float> intensities;  ///< per vertex when it has `intensity` (or scalar_intensity), else empty
   std::vector<std::vector<std::int32_t>> faces;  ///< only filled when faces are requested
 };
 

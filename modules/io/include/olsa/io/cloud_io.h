@@ -9,9 +9,13 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <olsa/io/attributes.h>
+
 #include <Eigen/Core>
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -35,6 +39,10 @@ bool loadPoints(const std::string& path, std::vector<Eigen::Vector3d>& out, Load
 /// one per kept point (a non-finite normal becomes zero), or stays empty without such fields.
 bool loadPointsWithNormals(const std::string& path, std::vector<Eigen::Vector3d>& out, std::vector<Eigen::Vector3d>* normals,
                 LoadReport* report = nullptr, std::string* error = nullptr);
+
+/// Same as loadPoints, and every attribute the file has (a non-finite normal becomes zero).
+bool loadPointsWithAttributes(const std::string& path, std::vector<Eigen::Vector3d>& out, Attributes* attributes,
+                              LoadReport* report = nullptr, std::string* error = nullptr);
 
 /// Same as loadPoints, into a PCL cloud (float32: UTM-sized coordinates lose precision).
 bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& out, LoadReport* report = nullptr,

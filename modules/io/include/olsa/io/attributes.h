@@ -1,0 +1,23 @@
+#pragma once
+// What a point of a cloud file, or a vertex of a mesh file, holds besides its position.
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace olsa::io {
+
+/// Each vector is empty or has one entry per point (vertex).
+struct Attributes {
+  /// Normals: PCD normal_x/y/z, PLY nx, ny, nz (or normal_x, ...); zero where not finite.
+  std::vector<Eigen::Vector3d> normals;
+  /// 8-bit colours: PCD rgb / rgba, PLY red, green, blue (or diffuse_red, ...).
+  std::vector<std::array<std::uint8_t, 3>> colors;
+  /// PCD intensity, PLY intensity or scalar_intensity.
+  std::vector<float> intensities;
+  bool empty() const { return normals.empty() && colors.empty() && intensities.empty(); }
+};
+
+}  // namespace olsa::io
