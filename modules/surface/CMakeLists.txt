@@ -8,6 +8,7 @@ olsa_add_module(surface
   SOURCES
     src/height_field_reconstruction.cpp
     src/float32_rounding.cpp
+    src/vertex_attributes.cpp
     src/scan_pipeline.cpp
     src/reconstruction_base.cpp
     src/linear_spline_approximation.cpp

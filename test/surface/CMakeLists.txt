@@ -9,7 +9,7 @@ endif()
 include(GoogleTest)
 
 add_executable(test_surface test_linear_spline_approximation.cpp test_reconstruct_one_field.cpp
-  test_levels_and_error_bound.cpp test_scan_reconstruction.cpp test_float32_rounding.cpp)
+  test_levels_and_error_bound.cpp test_scan_reconstruction.cpp test_float32_rounding.cpp test_vertex_attributes.cpp)
 target_link_libraries(test_surface PRIVATE olsa::olsa GTest::gtest_main)
 target_compile_definitions(test_surface PRIVATE OLSA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 olsa_target_warnings(test_surface)

@@ -4,3 +4,5 @@
 template class olsa::LinearSplineApproximation<pcl::PointXYZ>;
 template class olsa::LinearSplineApproximation<pcl::PointXYZI>;
 template class olsa::LinearSplineApproximation<pcl::PointNormal>;
+template class olsa::LinearSplineApproximation<pcl::PointXYZRGB>;
+template class olsa::LinearSplineApproximation<pcl::PointXYZRGBNormal>;

@@ -4,3 +4,5 @@
 template class olsa::ReconstructionBase<pcl::PointXYZ>;
 template class olsa::ReconstructionBase<pcl::PointXYZI>;
 template class olsa::ReconstructionBase<pcl::PointNormal>;
+template class olsa::ReconstructionBase<pcl::PointXYZRGB>;
+template class olsa::ReconstructionBase<pcl::PointXYZRGBNormal>;

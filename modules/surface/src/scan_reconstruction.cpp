@@ -4,3 +4,5 @@
 template class olsa::ScanReconstruction<pcl::PointXYZ>;
 template class olsa::ScanReconstruction<pcl::PointXYZI>;
 template class olsa::ScanReconstruction<pcl::PointNormal>;
+template class olsa::ScanReconstruction<pcl::PointXYZRGB>;
+template class olsa::ScanReconstruction<pcl::PointXYZRGBNormal>;

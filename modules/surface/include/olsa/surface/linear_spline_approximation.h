@@ -24,7 +24,8 @@
 // after re-centring (see olsa/surface/height_field_reconstruction.h); getWorldVertices() gives
 // the vertices in double precision, as float32 cannot hold UTM-sized coordinates exactly.
 //
-// Precompiled for pcl::PointXYZ, pcl::PointXYZI and pcl::PointNormal; for other point types
+// Precompiled for pcl::PointXYZ, pcl::PointXYZI, pcl::PointNormal, pcl::PointXYZRGB and
+// pcl::PointXYZRGBNormal; for other point types
 // define PCL_NO_PRECOMPILE or include <olsa/surface/impl/linear_spline_approximation.hpp>.
 
 #include <olsa/annealing/options.h>

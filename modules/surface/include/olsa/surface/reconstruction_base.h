@@ -11,6 +11,7 @@
 // normal, or its shell's projection normal for a vertex without area) and pcl::Vertices.
 
 #include <olsa/annealing/options.h>
+#include <olsa/io/attributes.h>
 #include <olsa/surface/scan_pipeline.h>
 
 #include <pcl/PolygonMesh.h>
@@ -138,11 +139,15 @@ class ReconstructionBase : public pcl::SurfaceReconstruction<PointInT> {
   /// The points of indices_ in double precision; `nonfinite` counts those with NaN/Inf (kept:
   /// the pipeline drops and counts them itself).
   std::vector<Eigen::Vector3d> selectedPoints(std::size_t& nonfinite) const;
+  /// The colours (with rgb in PointInT) and intensities (with intensity) of the finite selected
+  /// points, and those points.
+  io::Attributes selectedAttributes(std::vector<Eigen::Vector3d>& finite_points) const;
   /// Vertices (as float32 PointInT) and triangles into `points` and `polygons`; with normals in
-  /// PointInT, the area-weighted vertex normal, or fallback_normal(i) for a vertex without area.
+  /// PointInT, the area-weighted vertex normal, or fallback_normal(i) for a vertex without area;
+  /// with rgb or intensity, the vertex's from `attributes` (see surface::transferAttributes).
   static void fillMesh(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<std::int32_t, 3>>& triangles,
-                       const std::function<Eigen::Vector3d(std::size_t)>& fallback_normal, pcl::PointCloud<PointInT>& points,
-                       std::vector<pcl::Vertices>& polygons);
+                       const std::function<Eigen::Vector3d(std::size_t)>& fallback_normal, const io::Attributes& attributes,
+                       pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons);
 
   surface::ReconstructOptions options_;
   surface::Reconstruction result_;

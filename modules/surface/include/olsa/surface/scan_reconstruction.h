@@ -44,7 +44,8 @@
 // cuts used, one summary per shell (points, vertices, projection normal, statistics) and the
 // stitching counts (boundary edges, non-manifold edges, components).
 //
-// Precompiled for pcl::PointXYZ, pcl::PointXYZI and pcl::PointNormal; for other point types
+// Precompiled for pcl::PointXYZ, pcl::PointXYZI, pcl::PointNormal, pcl::PointXYZRGB and
+// pcl::PointXYZRGBNormal; for other point types
 // define PCL_NO_PRECOMPILE or include <olsa/surface/impl/scan_reconstruction.hpp>.
 
 #include <olsa/annealing/options.h>

@@ -3,6 +3,7 @@
 // the reconstructions (instantiated with them), or by users with PCL_NO_PRECOMPILE.
 
 #include <olsa/surface/reconstruction_base.h>
+#include <olsa/surface/vertex_attributes.h>
 
 #include <pcl/common/io.h>
 #include <pcl/conversions.h>
@@ -116,6 +117,10 @@ bool ReconstructionBase<PointInT>::compute(pcl::PointCloud<PointInT>& points, st
   // A vertex without area around it gets its shell's projection normal (the shells' vertices
   // come one shell after the other).
   const surface::Model& model = result.finest();
+  std::vector<Eigen::Vector3d> finite_points;
+  const io::Attributes point_attributes = selectedAttributes(finite_points);
+  const io::Attributes attributes =
+      surface::transferAttributes(finite_points, point_attributes, model.vertices, model.triangles, false);
   std::vector<std::size_t> shell_end;
   for (const auto& shell : model.shells)
     shell_end.push_back((shell_end.empty() ? 0 : shell_end.back()) + static_cast<std::size_t>(shell.vertices));
@@ -125,7 +130,7 @@ bool ReconstructionBase<PointInT>::compute(pcl::PointCloud<PointInT>& points, st
              return it == shell_end.end() ? Eigen::Vector3d(Eigen::Vector3d::UnitZ())
                                           : model.shells[static_cast<std::size_t>(it - shell_end.begin())].normal;
            },
-           points, polygons);
+           attributes, points, polygons);
   skipped_points_ = result.skipped_points;
   result_ = std::move(result);
   return true;
@@ -146,10 +151,27 @@ std::vector<Eigen::Vector3d> ReconstructionBase<PointInT>::selectedPoints(std::s
 }
 
 template <typename PointInT>
+io::Attributes ReconstructionBase<PointInT>::selectedAttributes(std::vector<Eigen::Vector3d>& finite_points) const {
+  io::Attributes attributes;
+  finite_points.clear();
+  if constexpr (!pcl::traits::has_color_v<PointInT> && !pcl::traits::has_intensity_v<PointInT>) return attributes;
+  for (const auto index : *indices_) {
+    const PointInT& p = (*input_)[static_cast<std::size_t>(index)];
+    const Eigen::Vector3d q(static_cast<double>(p.x), static_cast<double>(p.y), static_cast<double>(p.z));
+    if (!q.allFinite()) continue;
+    finite_points.push_back(q);
+    if constexpr (pcl::traits::has_color_v<PointInT>) attributes.colors.push_back({p.r, p.g, p.b});
+    if constexpr (pcl::traits::has_intensity_v<PointInT>) attributes.intensities.push_back(p.intensity);
+  }
+  return attributes;
+}
+
+template <typename PointInT>
 void ReconstructionBase<PointInT>::fillMesh(const std::vector<Eigen::Vector3d>& vertices,
                                             const std::vector<std::array<std::int32_t, 3>>& triangles,
                                             const std::function<Eigen::Vector3d(std::size_t)>& fallback_normal,
-                                            pcl::PointCloud<PointInT>& points, std::vector<pcl::Vertices>& polygons) {
+                                            const io::Attributes& attributes, pcl::PointCloud<PointInT>& points,
+                                            std::vector<pcl::Vertices>& polygons) {
   const std::size_t n = vertices.size();
   points.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -157,6 +179,17 @@ void ReconstructionBase<PointInT>::fillMesh(const std::vector<Eigen::Vector3d>& 
     p.x = static_cast<float>(vertices[i].x());
     p.y = static_cast<float>(vertices[i].y());
     p.z = static_cast<float>(vertices[i].z());
+    if constexpr (pcl::traits::has_color_v<PointInT>) {
+      if (attributes.colors.size() == n) {
+        p.r = attributes.colors[i][0];
+        p.g = attributes.colors[i][1];
+        p.b = attributes.colors[i][2];
+        p.a = 255;
+      }
+    }
+    if constexpr (pcl::traits::has_intensity_v<PointInT>) {
+      if (attributes.intensities.size() == n) p.intensity = attributes.intensities[i];
+    }
   }
   points.width = static_cast<std::uint32_t>(n);
   points.height = 1;
@@ -164,17 +197,9 @@ void ReconstructionBase<PointInT>::fillMesh(const std::vector<Eigen::Vector3d>& 
 
   if constexpr (pcl::traits::has_normal_v<PointInT>) {
     // Area-weighted vertex normals (the triangles are oriented, so they agree with its side).
-    std::vector<Eigen::Vector3d> normals(n, Eigen::Vector3d::Zero());
-    for (const auto& t : triangles) {
-      const Eigen::Vector3d& a = vertices[static_cast<std::size_t>(t[0])];
-      const Eigen::Vector3d& b = vertices[static_cast<std::size_t>(t[1])];
-      const Eigen::Vector3d& c = vertices[static_cast<std::size_t>(t[2])];
-      const Eigen::Vector3d area = (b - a).cross(c - a);
-      for (const auto v : t) normals[static_cast<std::size_t>(v)] += area;
-    }
+    const std::vector<Eigen::Vector3d> normals = surface::vertexNormals(vertices, triangles);
     for (std::size_t i = 0; i < n; ++i) {
-      const double length = normals[i].norm();
-      const Eigen::Vector3d unit = length > 0.0 ? Eigen::Vector3d(normals[i] / length) : fallback_normal(i);
+      const Eigen::Vector3d unit = normals[i].squaredNorm() > 0.0 ? normals[i] : fallback_normal(i);
       points[i].normal_x = static_cast<float>(unit.x());
       points[i].normal_y = static_cast<float>(unit.y());
       points[i].normal_z = static_cast<float>(unit.z());
