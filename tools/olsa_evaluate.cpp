@@ -292,9 +292,11 @@ int main(int argc, char** argv) {
     pcl::console::TicToc total;
     total.tic();
     // --- Load ---
-    std::vector<Eigen::Vector3d> points, normals;
+    std::vector<Eigen::Vector3d> points;
+    olsa::io::Attributes attributes;
     EvaluateRun run;
-    if (!olsa::tools::loadPointsVerbosely(s.cloud, points, run.load_report, s.quiet, run.load_cloud_ms, &normals)) return 1;
+    if (!olsa::tools::loadPointsVerbosely(s.cloud, points, run.load_report, s.quiet, run.load_cloud_ms, &attributes)) return 1;
+    const std::vector<Eigen::Vector3d>& normals = attributes.normals;
     if (!normals.empty()) s.evaluation.point_normals = &normals;
     run.cloud_has_normals = !normals.empty();
     pcl::PolygonMesh mesh;

@@ -19,6 +19,7 @@
 #include <olsa/io/svg.h>
 #include <olsa/surface/float32_rounding.h>
 #include <olsa/surface/scan_pipeline.h>
+#include <olsa/surface/vertex_attributes.h>
 
 #include "command_line.h"
 #include "distance_report.h"
@@ -168,12 +169,18 @@ void printStages(const ReconstructSettings& s, const surface::Reconstruction& r)
 /// Every level's mesh, float64 where float32 would quantize it or break a triangle; `rounding` is
 /// the finest's check.
 bool saveMeshes(olsa::tools::OutputTransaction& files, const ReconstructSettings& s, const surface::Reconstruction& r,
+                const std::vector<Eigen::Vector3d>& points, const olsa::io::Attributes& point_attributes,
                 surface::Float32Rounding& rounding, std::string& error) {
   const std::vector<std::string> paths = meshPaths(s);
   for (std::size_t k = 0; k < r.levels.size(); ++k) {
     const surface::Model& level = r.levels[k];
     rounding = surface::checkFloat32Rounding(level.vertices, level.triangles, surface::orientationFrames(r, level));
-    const pcl::PolygonMesh mesh = olsa::io::makeMesh(level.vertices, level.triangles, rounding.needsFloat64());
+    // OBJ faces refer to vertex normals; the other formats carry them on request.
+    const bool normals = s.attributes && (s.normals || olsa::io::extensionOf(paths[k]) == ".obj");
+    olsa::io::Attributes attributes;
+    if (s.attributes)
+      attributes = surface::transferAttributes(points, point_attributes, level.vertices, level.triangles, normals);
+    const pcl::PolygonMesh mesh = olsa::io::makeMesh(level.vertices, level.triangles, rounding.needsFloat64(), &attributes);
     if (!files.write(paths[k], [&](const std::string& path, std::string& e) { return olsa::io::saveMesh(path, mesh, s.binary, &e); },
                      error))
       return false;
@@ -345,9 +352,10 @@ int main(int argc, char** argv) {
     olsa::tools::ReportRun run;
     const bool want_normals = (s.options.split == surface::Split::Patches || s.options.split == surface::Split::Auto) &&
                               !s.estimate_normals;
-    if (!olsa::tools::loadPointsVerbosely(s.input, points, load_report, s.quiet, run.load_ms,
-                                          want_normals ? &s.options.normals : nullptr))
+    olsa::io::Attributes point_attributes;
+    if (!olsa::tools::loadPointsVerbosely(s.input, points, load_report, s.quiet, run.load_ms, &point_attributes))
       return 1;
+    if (want_normals) s.options.normals = std::move(point_attributes.normals);
     run.loaded_points = points.size();
     run.load_skipped = load_report.nonfinite_skipped;
 
@@ -370,7 +378,7 @@ int main(int argc, char** argv) {
     tt.tic();
     run.output = meshPaths(s).back();
     surface::Float32Rounding rounding;
-    if (!saveMeshes(files, s, result, rounding, error)) {
+    if (!saveMeshes(files, s, result, points, point_attributes, rounding, error)) {
       print_error("Error saving %s\n", error.c_str());
       return 1;
     }

@@ -173,6 +173,10 @@ if(TARGET olsa_reconstruct)
               -P "${CMAKE_CURRENT_SOURCE_DIR}/check_written_valid.cmake")
     set_tests_properties(tools.olsa_reconstruct.written_mesh_is_valid_as_written PROPERTIES LABELS tools TIMEOUT 600)
   endif()
+  add_test(NAME tools.olsa_reconstruct.cloud_attributes_reach_the_vertices
+    COMMAND "${CMAKE_COMMAND}" -DRECONSTRUCT=$<TARGET_FILE:olsa_reconstruct> "-DOUT=${r}/attributes"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/check_attributes.cmake")
+  set_tests_properties(tools.olsa_reconstruct.cloud_attributes_reach_the_vertices PROPERTIES LABELS tools)
   # Both tools give the same distances of the mesh written to the last digit: float32 coordinates
   # (the bunny) and float64 ones (UTM LiDAR).
   if(TARGET olsa_evaluate)

@@ -13,9 +13,10 @@
 namespace olsa::tools {
 
 /// False (after printing the error) when the file cannot be loaded; `ms` gets the time taken.
-/// With `normals`, also the points' normals if the file has them (see io::loadPointsWithNormals).
+/// With `attributes`, also the points' normals, colours and intensities the file has (see
+/// io::loadPointsWithAttributes).
 inline bool loadPointsVerbosely(const std::string& path, std::vector<Eigen::Vector3d>& points, io::LoadReport& report,
-                                bool quiet, double& ms, std::vector<Eigen::Vector3d>* normals = nullptr) {
+                                bool quiet, double& ms, io::Attributes* attributes = nullptr) {
   using pcl::console::print_error;
   using pcl::console::print_highlight;
   using pcl::console::print_info;
@@ -23,7 +24,7 @@ inline bool loadPointsVerbosely(const std::string& path, std::vector<Eigen::Vect
   pcl::console::TicToc tt;
   tt.tic();
   std::string error;
-  if (!io::loadPointsWithNormals(path, points, normals, &report, &error)) {
+  if (!io::loadPointsWithAttributes(path, points, attributes, &report, &error)) {
     print_error("Error loading %s\n", error.c_str());
     return false;
   }
@@ -37,7 +38,11 @@ inline bool loadPointsVerbosely(const std::string& path, std::vector<Eigen::Vect
     print_value("%zu", points.size());
     print_info(" points (%s), ", report.format.c_str());
     print_value("%zu", report.nonfinite_skipped);
-    print_info(" non-finite skipped%s]\n", normals && !normals->empty() ? ", with normals" : "");
+    std::string with;
+    if (attributes && !attributes->normals.empty()) with += ", with normals";
+    if (attributes && !attributes->colors.empty()) with += ", with colours";
+    if (attributes && !attributes->intensities.empty()) with += ", with intensities";
+    print_info(" non-finite skipped%s]\n", with.c_str());
   }
   return true;
 }

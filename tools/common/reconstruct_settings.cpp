@@ -110,6 +110,11 @@ void declareOutputOptions(Options& options) {
                 "residual (viridis, log scale), SVG (default: no picture)");
   options.value("-plot", "file.svg",
                 "plot E relative to the start per temperature level, log y axis, SVG (default: no plot)");
+  options.flag("-normals",
+               "write the mesh's vertex normals in .ply and .vtk too (default: only in .obj, where faces refer to them)");
+  options.flag("-no_attributes",
+               "write positions only: no vertex colours or intensities from the cloud's, no normals (default: the "
+               "cloud's colours and intensities, each vertex the mean over the points nearest to it)");
   options.flag("-no_evaluate",
                "skip measuring the mesh written against the points (3D distances both ways, as olsa_evaluate; "
                "the report's distance keys are then null) (default: measure it)");
@@ -267,6 +272,9 @@ bool readOutputs(const Options& o, ReconstructSettings& s, std::string& e) {
   s.quiet = o.has("-quiet");
   s.binary = !o.has("-ascii");
   s.evaluate = !o.has("-no_evaluate");
+  s.attributes = !o.has("-no_attributes");
+  s.normals = o.has("-normals");
+  if (s.normals && !s.attributes) return (e = "-normals and -no_attributes exclude each other", false);
   if (o.has("-report")) {
     s.report = o.valueOf("-report");
     if (s.report.empty()) return (e = "-report needs a file name", false);

@@ -17,6 +17,8 @@ struct ReconstructSettings {
   bool viewpoint = false;         ///< -viewpoint: project along the .pcd sensor's view direction
   bool estimate_normals = false;  ///< -estimate_normals: patches ignore the cloud's own normals
   bool evaluate = true;           ///< false (-no_evaluate): no 3D distances of the mesh written
+  bool attributes = true;         ///< false (-no_attributes): positions only
+  bool normals = false;           ///< -normals: vertex normals in .ply and .vtk too (always in .obj)
   /// -cuts as given: "" (one field), a split word (auto, halfspaces, patches) or a cut file.
   std::string cuts;
   /// Everything the pipeline needs but the points (and, for -viewpoint, the plane; for a cut
