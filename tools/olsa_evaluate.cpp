@@ -54,6 +54,7 @@ struct Settings {
   bool quiet = false, have_plane = false;
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();
   olsa::evaluation::Options evaluation;
+  olsa::io::LoadOptions load;  // -classes
 };
 
 bool readSettings(const Options& options, Settings& s, std::string& error) {
@@ -88,12 +89,13 @@ bool readSettings(const Options& options, Settings& s, std::string& error) {
       return false;
     }
   }
-  return true;
+  return olsa::tools::readClassesOption(options, s.cloud, s.load, error);
 }
 
 void declareOptions(Options& options) {
   const olsa::evaluation::Options defaults;
   options.flag("-h", "print this help and exit");
+  olsa::tools::declareClassesOption(options);
   options.value("-plane", "auto|lsq|a,b,c,d",
                 "projection plane for the vertical residuals and folds: auto, chosen from the cloud as "
                 "olsa_reconstruct chooses it; lsq, the cloud's least-squares plane; or a*x+b*y+c*z+d=0 (default: auto)");
@@ -275,7 +277,7 @@ int main(int argc, char** argv) {
           "Evaluates a triangle mesh against a point cloud: exact point-to-mesh distances, mesh-to-cloud\n"
           "distances, Hausdorff distance, two-sided RMS, the cloud's median spacing (every distance also in % of\n"
           "its bounding-box diagonal), vertical residuals in the projection frame, mesh validity.",
-          "cloud.{pcd,ply,xyz,txt} mesh.ply", "a cloud and a mesh file");
+          "cloud.{pcd,ply,las,xyz,txt,csv,pts} mesh.ply", "a cloud and a mesh file");
       status >= 0)
     return status;
   std::string error;
@@ -294,7 +296,8 @@ int main(int argc, char** argv) {
     // --- Load ---
     std::vector<Eigen::Vector3d> points, normals;
     EvaluateRun run;
-    if (!olsa::tools::loadPointsVerbosely(s.cloud, points, run.load_report, s.quiet, run.load_cloud_ms, &normals)) return 1;
+    if (!olsa::tools::loadPointsVerbosely(s.cloud, points, run.load_report, s.quiet, run.load_cloud_ms, &normals, s.load))
+      return 1;
     if (!normals.empty()) s.evaluation.point_normals = &normals;
     run.cloud_has_normals = !normals.empty();
     pcl::PolygonMesh mesh;

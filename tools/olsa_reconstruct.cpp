@@ -323,7 +323,7 @@ int main(int argc, char** argv) {
   if (const int status = olsa::tools::startTool(options, argc, argv,
           "Optimal linear spline approximation of a scan: a mesh with exactly -vertices vertices\n"
           "minimizing the squared distance to the points (simulated annealing).",
-          "input.{pcd,ply,xyz,txt} output.{ply,obj,vtk}", "an input and an output file");
+          "input.{pcd,ply,las,xyz,txt,csv,pts} output.{ply,obj,vtk}", "an input and an output file");
       status >= 0)
     return status;
   ReconstructSettings s;
@@ -346,7 +346,7 @@ int main(int argc, char** argv) {
     const bool want_normals = (s.options.split == surface::Split::Patches || s.options.split == surface::Split::Auto) &&
                               !s.estimate_normals;
     if (!olsa::tools::loadPointsVerbosely(s.input, points, load_report, s.quiet, run.load_ms,
-                                          want_normals ? &s.options.normals : nullptr))
+                                          want_normals ? &s.options.normals : nullptr, s.load))
       return 1;
     run.loaded_points = points.size();
     run.load_skipped = load_report.nonfinite_skipped;

@@ -82,6 +82,7 @@ bool readPlane(const olsa::tools::Options& options, const char* tool, Eigen::Vec
 
 void declareOptions(olsa::tools::Options& options) {
   options.flag("-h", "print this help and exit");
+  olsa::tools::declareClassesOption(options);
   options.flag("-ascii", "write ASCII PLY (default: binary little-endian PLY; ignored for .obj/.vtk)");
   options.value("-plane", "a,b,c,d",
                 "project onto the plane a*x+b*y+c*z+d=0, normal (a,b,c) (default: least-squares plane)");
@@ -145,7 +146,7 @@ int main(int argc, char** argv) {
   declareOptions(options);
   if (const int status = olsa::tools::startTool(options, argc, argv,
           "Delaunay triangulation of a scan in its projection plane.",
-          "input.{pcd,ply,xyz,txt} output.{ply,obj,vtk}", "an input and an output file");
+          "input.{pcd,ply,las,xyz,txt,csv,pts} output.{ply,obj,vtk}", "an input and an output file");
       status >= 0)
     return status;
   std::string error;
@@ -155,6 +156,11 @@ int main(int argc, char** argv) {
   const bool binary = !options.has("-ascii");
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();
   if (!readPlane(options, argv[0], plane)) return 1;
+  olsa::io::LoadOptions load;
+  if (!olsa::tools::readClassesOption(options, input, load, error)) {
+    print_error("%s: %s\n", argv[0], error.c_str());
+    return 1;
+  }
   const std::string out_ext = olsa::io::extensionOf(output);
   if (out_ext != ".ply" && out_ext != ".obj" && out_ext != ".vtk") {
     print_error("%s: unsupported output extension '%s' (expected .ply, .obj or .vtk)\n", output.c_str(),
@@ -174,7 +180,7 @@ int main(int argc, char** argv) {
   std::vector<Eigen::Vector3d> points;
   olsa::io::LoadReport load_report;
   double load_ms = 0.0;
-  if (!olsa::tools::loadPointsVerbosely(input, points, load_report, quiet, load_ms)) return 1;
+  if (!olsa::tools::loadPointsVerbosely(input, points, load_report, quiet, load_ms, nullptr, load)) return 1;
   olsa::geometry::ProjectionFrame frame;
   olsa::geometry::SubDomain projected;
   if (!projectVerbosely(input, points, options.has("-plane") ? &plane : nullptr, quiet, frame, projected)) return 1;

@@ -8,6 +8,7 @@ olsa_add_module(io
     src/cloud_io.cpp
     src/file_util.cpp
     src/kd_tree.cpp
+    src/las_reader.cpp
     src/mesh_io.cpp
     src/ply_reader.cpp
     src/svg.cpp

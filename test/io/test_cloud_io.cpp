@@ -208,9 +208,11 @@ TEST(CloudIo, EmptyFilesAreRejected) {
 
 TEST(CloudIo, UnknownExtensionIsRejected) {
   const std::string dir = scratchDir();
-  const Loaded l = load(writeFile(dir + "/a.las", "1 2 3\n"));
+  const Loaded l = load(writeFile(dir + "/a.e57", "1 2 3\n"));
   EXPECT_FALSE(l.ok);
-  EXPECT_NE(l.error.find("unsupported extension"), std::string::npos) << l.error;
+  EXPECT_NE(l.error.find("unsupported extension '.e57' (expected .pcd, .ply, .las, .xyz, .txt, .csv or .pts)"),
+            std::string::npos)
+      << l.error;
 }
 
 TEST(CloudIo, CorruptPlyHeadersAreRejected) {

@@ -1,6 +1,9 @@
 #pragma once
 // Loading a cloud for a tool: io::loadPoints (double precision) timed with TicToc, with the
-// pcl-style "Loading ... [done, ...]" line unless quiet, and a one-line error otherwise.
+// pcl-style "Loading ... [done, ...]" line unless quiet, and a one-line error otherwise; the
+// -classes option (LAS classes to keep) every tool that loads a cloud shares.
+#include "options.h"
+
 #include <olsa/io/cloud_io.h>
 
 #include <Eigen/Core>
@@ -12,10 +15,46 @@
 
 namespace olsa::tools {
 
+/// Declares -classes.
+inline void declareClassesOption(Options& options) {
+  options.value("-classes", "C1,C2,...",
+                "keep only the points of these LAS classes, e.g. 2,9 (ground, water); .las input only "
+                "(default: every point)");
+}
+
+/// Reads -classes ("2,9": whole numbers 0-255, each once) into `load`; false with a message naming
+/// the option if malformed or if `input` is not a .las file.
+inline bool readClassesOption(const Options& options, const std::string& input, io::LoadOptions& load, std::string& error) {
+  load.classes.clear();
+  if (!options.has("-classes")) return true;
+  const std::string& text = options.valueOf("-classes");
+  bool seen[256] = {};
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    int c = -1;
+    if (!Options::parseInteger(item, c) || c < 0 || c > 255 || seen[c]) {
+      error = "-classes needs distinct LAS class codes 0-255 separated by commas (e.g. 2,9), got '" + text + "'";
+      return false;
+    }
+    seen[c] = true;
+    load.classes.push_back(c);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (io::extensionOf(input) != ".las") {
+    error = "-classes needs a .las input, got '" + input + "' (other formats carry no classification)";
+    return false;
+  }
+  return true;
+}
+
 /// False (after printing the error) when the file cannot be loaded; `ms` gets the time taken.
 /// With `normals`, also the points' normals if the file has them (see io::loadPointsWithNormals).
+/// With `load`, only the points it chooses (the -classes option).
 inline bool loadPointsVerbosely(const std::string& path, std::vector<Eigen::Vector3d>& points, io::LoadReport& report,
-                                bool quiet, double& ms, std::vector<Eigen::Vector3d>* normals = nullptr) {
+                                bool quiet, double& ms, std::vector<Eigen::Vector3d>* normals = nullptr,
+                                const io::LoadOptions& load = {}) {
   using pcl::console::print_error;
   using pcl::console::print_highlight;
   using pcl::console::print_info;
@@ -23,7 +62,7 @@ inline bool loadPointsVerbosely(const std::string& path, std::vector<Eigen::Vect
   pcl::console::TicToc tt;
   tt.tic();
   std::string error;
-  if (!io::loadPointsWithNormals(path, points, normals, &report, &error)) {
+  if (!io::loadPointsWithNormals(path, points, normals, load, &report, &error)) {
     print_error("Error loading %s\n", error.c_str());
     return false;
   }
@@ -37,7 +76,13 @@ inline bool loadPointsVerbosely(const std::string& path, std::vector<Eigen::Vect
     print_value("%zu", points.size());
     print_info(" points (%s), ", report.format.c_str());
     print_value("%zu", report.nonfinite_skipped);
-    print_info(" non-finite skipped%s]\n", normals && !normals->empty() ? ", with normals" : "");
+    print_info(" non-finite skipped");
+    if (!load.classes.empty()) {
+      print_info(", ");
+      print_value("%zu", report.class_skipped);
+      print_info(" of other classes skipped");
+    }
+    print_info("%s]\n", normals && !normals->empty() ? ", with normals" : "");
   }
   return true;
 }

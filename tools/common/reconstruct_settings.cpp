@@ -1,5 +1,6 @@
 #include "reconstruct_settings.h"
 
+#include "load_points.h"
 #include "paths.h"
 
 #include <olsa/annealing/options.h>
@@ -285,6 +286,7 @@ bool readOutputs(const Options& o, ReconstructSettings& s, std::string& e) {
 
 void declareReconstructOptions(Options& options) {
   options.flag("-h", "print this help and exit");
+  declareClassesOption(options);
   declareAnnealingOptions(options);
   declarePipelineOptions(options);
   declareOutputOptions(options);
@@ -292,7 +294,8 @@ void declareReconstructOptions(Options& options) {
 
 bool readReconstructSettings(const Options& options, ReconstructSettings& s, std::string& error) {
   return readAnnealing(options, s.options.annealing, error) && readVertexMode(options, s.options, error) &&
-         readOutputs(options, s, error) && readSplit(options, s, error);
+         readOutputs(options, s, error) && readSplit(options, s, error) &&
+         readClassesOption(options, s.input, s.load, error);
 }
 
 bool completeSettings(ReconstructSettings& s, std::string& error) {

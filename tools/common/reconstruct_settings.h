@@ -3,6 +3,7 @@
 // into the library's options (surface::ReconstructOptions) plus the tool's own files and flags.
 #include "options.h"
 
+#include <olsa/io/cloud_io.h>
 #include <olsa/surface/scan_pipeline.h>
 
 #include <Eigen/Core>
@@ -19,6 +20,7 @@ struct ReconstructSettings {
   bool evaluate = true;           ///< false (-no_evaluate): no 3D distances of the mesh written
   /// -cuts as given: "" (one field), a split word (auto, halfspaces, patches) or a cut file.
   std::string cuts;
+  io::LoadOptions load;  ///< -classes: the LAS classes to keep
   /// Everything the pipeline needs but the points (and, for -viewpoint, the plane; for a cut
   /// file, the cuts: see completeSettings).
   surface::ReconstructOptions options;

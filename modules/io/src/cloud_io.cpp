@@ -3,6 +3,8 @@
 #include "file_util.h"
 #include "ply_reader.h"
 
+#include <olsa/io/las_reader.h>
+
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 
@@ -10,6 +12,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -21,10 +24,9 @@ namespace {
 
 using detail::fail;
 
-// Drops non-finite points, counting them.
-/// Drops the non-finite points (and their normals, when `normals` has one per point).
+/// Drops the non-finite points (and their normals, when `normals` has one per point), counting them.
 void dropNonFinite(std::vector<Eigen::Vector3d>& points, LoadReport& report, std::vector<Eigen::Vector3d>* normals = nullptr) {
-  report.points_read = points.size();
+  report.points_read = points.size() + report.class_skipped;
   const bool paired = normals && normals->size() == points.size();
   std::size_t kept = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -42,10 +44,76 @@ void dropNonFinite(std::vector<Eigen::Vector3d>& points, LoadReport& report, std
   }
 }
 
-bool loadText(const std::string& path, std::vector<Eigen::Vector3d>& out, std::string* error) {
+bool isSeparator(char c) { return c == ' ' || c == '\t' || c == ',' || c == ';'; }
+
+// The next field of `line` from position i (false at the end of the line).
+bool nextField(std::string_view line, std::size_t& i, std::string_view& field) {
+  while (i < line.size() && isSeparator(line[i])) ++i;
+  const std::size_t start = i;
+  while (i < line.size() && !isSeparator(line[i])) ++i;
+  field = line.substr(start, i - start);
+  return i > start;
+}
+
+// A header line: no field is a number ("//X,Y,Z,R,G,B", "x y z class").
+bool isHeaderLine(std::string_view line) {
+  std::size_t i = 0;
+  std::string_view field;
+  double value = 0;
+  while (nextField(line, i, field))
+    if (detail::parseDouble(field, value)) return false;
+  return true;
+}
+
+// A .pts point-count line: one field, a whole number.
+bool isCountLine(std::string_view line, std::uint64_t& count) {
+  std::size_t i = 0;
+  std::string_view field, more;
+  if (!nextField(line, i, field) || nextField(line, i, more)) return false;
+  const auto result = std::from_chars(field.data(), field.data() + field.size(), count);
+  return result.ec == std::errc() && result.ptr == field.data() + field.size();
+}
+
+// What the text reader saw besides points: the header line, the .pts counts.
+struct TextExtras {
+  std::size_t header_line = 0;  // 0: none
+  std::string header;
+  bool counted = false;
+  std::uint64_t declared = 0;
+};
+
+// One line that is neither blank nor a comment: a point, or (before any point) the header line,
+// or in .pts a count line. False with the line named otherwise.
+bool readTextLine(std::string_view line, std::size_t number, bool pts, std::vector<Eigen::Vector3d>& out,
+                  TextExtras& extras, const std::string& path, std::string* error) {
+  double xyz[3];
+  std::size_t i = 0;
+  std::string_view field;
+  int k = 0;
+  while (k < 3 && nextField(line, i, field) && detail::parseDouble(field, xyz[k])) ++k;
+  if (k == 3) {
+    out.emplace_back(xyz[0], xyz[1], xyz[2]);
+    return true;
+  }
+  std::uint64_t count = 0;
+  if (pts && isCountLine(line, count)) {
+    extras.counted = true;
+    extras.declared += count;
+    return true;
+  }
+  if (out.empty() && extras.header_line == 0 && isHeaderLine(line)) {
+    extras.header_line = number;
+    extras.header = detail::excerpt(line);
+    return true;
+  }
+  return fail(error, path, "line " + std::to_string(number) + ": expected 'x y z', got '" + detail::excerpt(line) + "'");
+}
+
+bool loadText(const std::string& path, bool pts, std::vector<Eigen::Vector3d>& out, std::string* error) {
   std::string data;
   if (!detail::readWholeFile(path, data, error)) return false;
   const std::string_view text(data);
+  TextExtras extras;
   std::size_t pos = 0;
   std::size_t line_number = 0;
   while (pos < text.size()) {
@@ -55,25 +123,18 @@ bool loadText(const std::string& path, std::vector<Eigen::Vector3d>& out, std::s
     pos = end == std::string_view::npos ? text.size() : end + 1;
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    auto separator = [](char c) { return c == ' ' || c == '\t' || c == ',' || c == ';'; };
     std::size_t i = 0;
-    while (i < line.size() && separator(line[i])) ++i;
+    while (i < line.size() && isSeparator(line[i])) ++i;
     if (i == line.size() || line[i] == '#') continue;  // blank or comment
-    double xyz[3];
-    int k = 0;
-    for (; k < 3; ++k) {
-      while (i < line.size() && separator(line[i])) ++i;
-      const std::size_t start = i;
-      while (i < line.size() && !separator(line[i])) ++i;
-      if (start == i || !detail::parseDouble(line.substr(start, i - start), xyz[k])) break;
-    }
-    if (k < 3) {
-      return fail(error, path,
-                  "line " + std::to_string(line_number) + ": expected 'x y z', got '" + detail::excerpt(line) + "'");
-    }
-    out.emplace_back(xyz[0], xyz[1], xyz[2]);
+    if (!readTextLine(line, line_number, pts, out, extras, path, error)) return false;
   }
+  if (out.empty() && extras.header_line != 0)
+    return fail(error, path, "no points (only the header line " + std::to_string(extras.header_line) + " '" +
+                                 extras.header + "' and blank or comment lines)");
   if (out.empty()) return fail(error, path, "no points (only blank or comment lines)");
+  if (extras.counted && extras.declared != out.size())
+    return fail(error, path, "the point count lines declare " + std::to_string(extras.declared) +
+                                 " points, the file holds " + std::to_string(out.size()));
   return true;
 }
 
@@ -414,6 +475,45 @@ bool loadPcd(const std::string& path, std::vector<Eigen::Vector3d>& out, std::st
   return true;
 }
 
+// "1 (1200 points), 5 (300 points)": the classes a file has, for the message when none is kept.
+std::string classCounts(const std::vector<std::uint8_t>& classification) {
+  std::size_t counts[256] = {};
+  for (const std::uint8_t c : classification) ++counts[c];
+  std::string text;
+  for (int c = 0; c < 256; ++c) {
+    if (counts[c] == 0) continue;
+    if (!text.empty()) text += ", ";
+    text += std::to_string(c) + " (" + std::to_string(counts[c]) + (counts[c] == 1 ? " point)" : " points)");
+  }
+  return text;
+}
+
+bool loadLas(const std::string& path, const LoadOptions& options, std::vector<Eigen::Vector3d>& out, LoadReport& report,
+             std::string* error) {
+  LasCloud cloud;
+  if (!readLas(path, cloud, error)) return false;
+  const LasHeader& h = cloud.header;
+  report.format = "las-" + std::to_string(h.version_major) + "." + std::to_string(h.version_minor) + "-format-" +
+                  std::to_string(h.point_format);
+  if (options.classes.empty()) {
+    out = std::move(cloud.points);
+    return true;
+  }
+  bool keep[256] = {};
+  std::string wanted;
+  for (const int c : options.classes) {
+    if (c < 0 || c > 255) return fail(error, path, "LAS classes are 0-255, got " + std::to_string(c));
+    keep[c] = true;
+    wanted += (wanted.empty() ? "" : ",") + std::to_string(c);
+  }
+  for (std::size_t i = 0; i < cloud.points.size(); ++i)
+    if (keep[cloud.classification[i]]) out.push_back(cloud.points[i]);
+  report.class_skipped = cloud.points.size() - out.size();
+  if (out.empty())
+    return fail(error, path, "no point of classes " + wanted + " (the file has " + classCounts(cloud.classification) + ")");
+  return true;
+}
+
 }  // namespace
 
 std::string extensionOf(const std::string& path) {
@@ -431,12 +531,24 @@ bool loadPoints(const std::string& path, std::vector<Eigen::Vector3d>& out, Load
 
 bool loadPointsWithNormals(const std::string& path, std::vector<Eigen::Vector3d>& out, std::vector<Eigen::Vector3d>* normals,
                 LoadReport* report, std::string* error) {
+  return loadPointsWithNormals(path, out, normals, LoadOptions{}, report, error);
+}
+
+bool loadPointsWithNormals(const std::string& path, std::vector<Eigen::Vector3d>& out, std::vector<Eigen::Vector3d>* normals,
+                           const LoadOptions& options, LoadReport* report, std::string* error) {
   out.clear();
   if (normals) normals->clear();
   LoadReport local;
   const std::string ext = extensionOf(path);
   bool ok = false;
-  if (ext == ".pcd") {
+  if (!options.classes.empty() && ext != ".las") {
+    ok = fail(error, path, "point classes can only be chosen in a .las file ('" + ext + "' files carry no classification)");
+  } else if (ext == ".las") {
+    ok = loadLas(path, options, out, local, error);
+  } else if (ext == ".laz") {
+    ok = fail(error, path, "LAZ (compressed LAS) is not read: decompress it first, e.g. 'laszip -i in.laz -o out.las' "
+                           "or 'pdal translate in.laz out.las'");
+  } else if (ext == ".pcd") {
     local.format = "pcd";
     ok = loadPcd(path, out, error, normals);
   } else if (ext == ".ply") {
@@ -446,12 +558,12 @@ bool loadPointsWithNormals(const std::string& path, std::vector<Eigen::Vector3d>
     out = std::move(ply.vertices);
     if (normals) *normals = std::move(ply.normals);
     if (ok && out.empty()) ok = fail(error, path, "PLY file has no vertices");
-  } else if (ext == ".xyz" || ext == ".txt") {
-    local.format = "xyz";
-    ok = loadText(path, out, error);
+  } else if (ext == ".xyz" || ext == ".txt" || ext == ".csv" || ext == ".pts") {
+    local.format = ext == ".xyz" || ext == ".txt" ? "xyz" : ext.substr(1);
+    ok = loadText(path, ext == ".pts", out, error);
   } else {
     ok = fail(error, path,
-              "unsupported extension '" + ext + "' (expected .pcd, .ply, .xyz or .txt)");
+              "unsupported extension '" + ext + "' (expected .pcd, .ply, .las, .xyz, .txt, .csv or .pts)");
   }
   if (ok) {
     dropNonFinite(out, local, normals);

@@ -1,7 +1,11 @@
 #pragma once
 // Loading point clouds: .pcd (PCL), .ply (our own reader: ASCII and binary, any extra elements such
-// as the `range_grid` of Stanford range scans), .xyz / .txt (whitespace- or comma-separated
-// "x y z [more columns]", CRLF accepted, '#' comment lines skipped).
+// as the `range_grid` of Stanford range scans), .las (LAS 1.0-1.4, las_reader.h; .laz is refused
+// with the commands that decompress it), and text: .xyz / .txt / .csv / .pts, one point a line,
+// fields separated by spaces, tabs, commas or semicolons, x y z the first three fields (further
+// fields ignored), CRLF accepted, '#' comment lines skipped. The first line that is not blank or a
+// comment may be a header (every field not a number: "//X,Y,Z,R,G,B", "x y z class"); in .pts a
+// line holding one whole number is a point count (Leica), and the counts must add up to the points.
 //
 // Non-finite points (NaN / Inf in any coordinate) are dropped and counted. Every failure returns
 // false with a one-line message naming the file and the problem; `out` is then left empty.
@@ -18,10 +22,19 @@
 namespace olsa::io {
 
 struct LoadReport {
-  std::string format;                ///< "pcd", "ply-ascii", "ply-binary_little_endian", "xyz", ...
+  std::string format;                ///< "pcd", "ply-ascii", "ply-binary_little_endian", "xyz" (.xyz, .txt), "csv",
+                                     ///< "pts", "las-1.4-format-6", ...
   std::size_t points_read = 0;       ///< point records found in the file
   std::size_t nonfinite_skipped = 0; ///< of those, dropped because a coordinate was NaN or Inf
-  std::size_t points_kept() const { return points_read - nonfinite_skipped; }
+  std::size_t class_skipped = 0;     ///< of the finite ones, dropped by LoadOptions::classes
+  std::size_t points_kept() const { return points_read - nonfinite_skipped - class_skipped; }
+};
+
+struct LoadOptions {
+  /// LAS classification codes to keep (e.g. 2 ground, 9 water); empty keeps every point. Given
+  /// for a file without classes (any format but .las), loading fails; no point of these classes
+  /// fails too (naming the classes the file has).
+  std::vector<int> classes;
 };
 
 /// Loads the x, y, z of every point in double precision: .xyz/.txt and ASCII PLY values keep the
@@ -35,6 +48,10 @@ bool loadPoints(const std::string& path, std::vector<Eigen::Vector3d>& out, Load
 /// one per kept point (a non-finite normal becomes zero), or stays empty without such fields.
 bool loadPointsWithNormals(const std::string& path, std::vector<Eigen::Vector3d>& out, std::vector<Eigen::Vector3d>* normals,
                 LoadReport* report = nullptr, std::string* error = nullptr);
+
+/// Same, with the points chosen by `options` (see LoadOptions).
+bool loadPointsWithNormals(const std::string& path, std::vector<Eigen::Vector3d>& out, std::vector<Eigen::Vector3d>* normals,
+                           const LoadOptions& options, LoadReport* report = nullptr, std::string* error = nullptr);
 
 /// Same as loadPoints, into a PCL cloud (float32: UTM-sized coordinates lose precision).
 bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& out, LoadReport* report = nullptr,
