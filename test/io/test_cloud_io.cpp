@@ -176,6 +176,70 @@ TEST(CloudIo, CommentOnlyTextIsAnError) {
   EXPECT_NE(l.error.find("no points"), std::string::npos) << l.error;
 }
 
+TEST(CloudIo, TextHeaderLineOfCloudCompareAndOthersIsSkipped) {
+  const std::string dir = scratchDir();
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"cc.txt", "//X,Y,Z,R,G,B\r\n1,2,3,255,0,0\r\n4,5,6,0,255,0\r\n"},      // CloudCompare
+      {"class.xyz", "x y z class\n1 2 3 2\n4 5 6 9\n"},
+      {"pdal.csv", "\"X\",\"Y\",\"Z\",\"Intensity\"\n1.0,2.0,3.0,17\n4,5,6,18\n"},  // PDAL's text writer
+      {"semicolon.csv", "# exported\nX;Y;Z\n1;2;3\n4;5;6\n"},
+      {"tabs.txt", "x\ty\tz\n1\t2\t3\n4\t5\t6\n"}};
+  for (const auto& [name, bytes] : files) {
+    const Loaded l = load(writeFile(dir + "/" + name, bytes));
+    ASSERT_TRUE(l.ok) << name << ": " << l.error;
+    ASSERT_EQ(l.points.size(), 2u) << name;
+    EXPECT_EQ(l.points[0], Eigen::Vector3d(1, 2, 3)) << name;
+    EXPECT_EQ(l.points[1], Eigen::Vector3d(4, 5, 6)) << name;
+  }
+  EXPECT_EQ(load(dir + "/pdal.csv").report.format, "csv");
+  EXPECT_EQ(load(dir + "/class.xyz").report.format, "xyz");
+}
+
+TEST(CloudIo, LeicaPtsCountLinesMustAddUpToThePoints) {
+  const std::string dir = scratchDir();
+  // x y z intensity r g b, one count line per scan.
+  const Loaded l = load(writeFile(dir + "/a.pts", "2\r\n1 2 3 -1200 10 20 30\r\n4 5 6 0 1 2 3\r\n1\n7 8 9 5 5 5 5\n"));
+  ASSERT_TRUE(l.ok) << l.error;
+  ASSERT_EQ(l.points.size(), 3u);
+  EXPECT_EQ(l.points[2], Eigen::Vector3d(7, 8, 9));
+  EXPECT_EQ(l.report.format, "pts");
+  const Loaded short_file = load(writeFile(dir + "/b.pts", "3\n1 2 3 0 0 0 0\n4 5 6 0 0 0 0\n"));
+  EXPECT_FALSE(short_file.ok);
+  EXPECT_NE(short_file.error.find("the point count lines declare 3 points, the file holds 2"), std::string::npos)
+      << short_file.error;
+  // A one-number line is a count only in .pts.
+  const Loaded xyz = load(writeFile(dir + "/c.xyz", "2\n1 2 3\n4 5 6\n"));
+  EXPECT_FALSE(xyz.ok);
+  EXPECT_NE(xyz.error.find("line 1: expected 'x y z', got '2'"), std::string::npos) << xyz.error;
+}
+
+TEST(CloudIo, HeaderOnlyTextIsAnErrorNamingTheHeader) {
+  const std::string dir = scratchDir();
+  for (const char* name : {"h.txt", "h.csv", "h.pts", "h.xyz"}) {
+    const Loaded l = load(writeFile(dir + "/" + name, "# exported by hand\n//X,Y,Z,R,G,B\n\n"));
+    EXPECT_FALSE(l.ok) << name;
+    EXPECT_TRUE(l.points.empty());
+    EXPECT_NE(l.error.find("no points (only the header line 2 '//X,Y,Z,R,G,B' and blank or comment lines)"),
+              std::string::npos)
+        << l.error;
+  }
+}
+
+TEST(CloudIo, MalformedLineAfterAHeaderNamesTheLine) {
+  const std::string dir = scratchDir();
+  // A second header-like line, a line of two numbers, a line with a word among the coordinates.
+  for (const std::string& bad : {std::string("x y z\n"), std::string("7 8\n"), std::string("7 eight 9\n")}) {
+    const Loaded l = load(writeFile(dir + "/bad.csv", "X,Y,Z\n1,2,3\n" + bad + "4,5,6\n"));
+    EXPECT_FALSE(l.ok) << bad;
+    EXPECT_TRUE(l.points.empty());
+    EXPECT_NE(l.error.find("bad.csv: line 3: expected 'x y z'"), std::string::npos) << l.error;
+  }
+  // A first line with numbers among words is a malformed point, not a header.
+  const Loaded l = load(writeFile(dir + "/first.txt", "1 2 z\n4 5 6\n"));
+  EXPECT_FALSE(l.ok);
+  EXPECT_NE(l.error.find("line 1: expected 'x y z', got '1 2 z'"), std::string::npos) << l.error;
+}
+
 // --- Missing, empty, corrupt, truncated -------------------------------------------------------------
 
 TEST(CloudIo, MissingFileIsRejectedWithItsName) {

@@ -736,3 +736,5 @@ if(TARGET olsa_reconstruct)
     COMMAND bash -c "bash '${CMAKE_CURRENT_SOURCE_DIR}/mesh_fingerprints.sh' '$<TARGET_FILE_DIR:olsa_reconstruct>' '${CMAKE_CURRENT_BINARY_DIR}/fingerprints' | diff -u '${CMAKE_CURRENT_SOURCE_DIR}/mesh_fingerprints.sha256' -")
   set_tests_properties(tools.meshes_are_byte_identical PROPERTIES LABELS tools TIMEOUT 900)
 endif()
+
+include("${CMAKE_CURRENT_SOURCE_DIR}/las_and_text_cases.cmake")
