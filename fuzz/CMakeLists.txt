@@ -1,7 +1,8 @@
 # libFuzzer targets (clang only): configure with
 #   -DOLSA_BUILD_FUZZERS=ON -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang
 # and run them with scripts/run_fuzzers.sh (bounded time, from a copy of fuzz/corpus/<target>/).
-#   fuzz_cloud_load     the input bytes as a .ply / .pcd / .xyz / .txt file -> io::loadPoints, io::loadCloud
+#   fuzz_cloud_load     the input bytes as a .ply / .pcd / .xyz / .txt / .csv / .pts / .las file -> io::loadPoints,
+#                       io::loadCloud
 #   fuzz_triangulation  the bytes drive a seeded sequence of insert / remove / move / slide / flip /
 #                       rollback on olsa::triangulation::Triangulation; isValid() after every operation
 # A new target: olsa_add_fuzzer(<name> <source>) + target_link_libraries below, and seed inputs in
@@ -9,6 +10,7 @@
 #   fuzz_cut_file       the bytes as a cut file -> segmentation::parseCuts, then applyCuts on 27 points
 #   fuzz_stitching      the bytes choose random sphere caps, Delaunay-triangulated over their
 #                       projections -> stitching::stitchShells; manifold edges, shells kept, counts
+#   fuzz_las_read       the bytes as a .las file -> io::readLas, io::loadPoints, with classes 2,9
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "OLSA_BUILD_FUZZERS needs clang (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
 endif()
@@ -31,6 +33,9 @@ endfunction()
 
 olsa_add_fuzzer(fuzz_cloud_load fuzz_cloud_load.cpp)
 target_link_libraries(fuzz_cloud_load PRIVATE olsa::io)
+
+olsa_add_fuzzer(fuzz_las_read fuzz_las_read.cpp)
+target_link_libraries(fuzz_las_read PRIVATE olsa::io)
 
 olsa_add_fuzzer(fuzz_triangulation fuzz_triangulation.cpp)
 target_link_libraries(fuzz_triangulation PRIVATE olsa::triangulation)

@@ -1,7 +1,7 @@
 // libFuzzer target: the cloud-loading path as olsa_reconstruct uses it. The input bytes are
-// written to a temporary file with each supported extension (.ply, .pcd, .xyz, .txt) and loaded
-// with io::loadPoints and io::loadCloud; both must agree, and either succeed with finite points or
-// fail with a one-line message.
+// written to a temporary file with each supported extension (.ply, .pcd, .xyz, .txt, .csv, .pts,
+// .las; fuzz_las_read goes deeper into LAS) and loaded with io::loadPoints and io::loadCloud;
+// both must agree, and either succeed with finite points or fail with a one-line message.
 #include <olsa/io/cloud_io.h>
 
 #include <pcl/console/print.h>
@@ -37,7 +37,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string prefix = scratchPrefix();
-  for (const char* ext : {".ply", ".pcd", ".xyz", ".txt"}) {
+  for (const char* ext : {".ply", ".pcd", ".xyz", ".txt", ".csv", ".pts", ".las"}) {
     const std::string path = prefix + ext;
     {
       std::FILE* f = std::fopen(path.c_str(), "wb");

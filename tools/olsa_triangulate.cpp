@@ -66,8 +66,14 @@ bool liftToInputPoints(const olsa::triangulation::Triangulation& triangulation, 
   return true;
 }
 
-/// -plane a,b,c,d; false (after printing the error) if malformed.
-bool readPlane(const olsa::tools::Options& options, const char* tool, Eigen::Vector4d& plane) {
+/// -plane a,b,c,d and -classes; false (after printing the error) if malformed.
+bool readPlaneAndClasses(const olsa::tools::Options& options, const char* tool, const std::string& input,
+                         Eigen::Vector4d& plane, olsa::io::LoadOptions& load) {
+  std::string error;
+  if (!olsa::tools::readClassesOption(options, input, load, error)) {
+    print_error("%s: %s\n", tool, error.c_str());
+    return false;
+  }
   if (!options.has("-plane")) return true;
   std::vector<double> abcd;
   if (!olsa::tools::Options::parseDoubleList(options.valueOf("-plane"), 4, abcd) ||
@@ -155,12 +161,8 @@ int main(int argc, char** argv) {
   const bool quiet = options.has("-quiet");
   const bool binary = !options.has("-ascii");
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();
-  if (!readPlane(options, argv[0], plane)) return 1;
   olsa::io::LoadOptions load;
-  if (!olsa::tools::readClassesOption(options, input, load, error)) {
-    print_error("%s: %s\n", argv[0], error.c_str());
-    return 1;
-  }
+  if (!readPlaneAndClasses(options, argv[0], input, plane, load)) return 1;
   const std::string out_ext = olsa::io::extensionOf(output);
   if (out_ext != ".ply" && out_ext != ".obj" && out_ext != ".vtk") {
     print_error("%s: unsupported output extension '%s' (expected .ply, .obj or .vtk)\n", output.c_str(),
