@@ -78,6 +78,10 @@ TEST(Las, FormatsAndVersionsGiveTheRecordsPointsClassesAndReturns) {
     ASSERT_TRUE(loadPoints(path, points, &report, &error)) << error;
     EXPECT_EQ(points, cloud.points);
     EXPECT_EQ(report.format, "las-1." + std::to_string(minor) + "-format-" + std::to_string(format));
+    pcl::PointCloud<pcl::PointXYZ> pcl_cloud;  // the PCL-side loader reads LAS too
+    ASSERT_TRUE(loadCloud(path, pcl_cloud, nullptr, &error)) << error;
+    ASSERT_EQ(pcl_cloud.size(), 3u);
+    EXPECT_EQ(pcl_cloud[0].x, static_cast<float>(1123.45));
   }
 }
 

@@ -225,7 +225,7 @@ bool readLas(const std::string& path, LasCloud& cloud, std::string* error) {
   cloud.points.reserve(count);
   for (auto* v : {&cloud.classification, &cloud.return_number, &cloud.number_of_returns}) v->reserve(count);
   cloud.intensity.reserve(count);
-  const std::size_t block = std::max<std::size_t>(1, (1u << 20) / h.record_length);
+  const std::size_t block = std::min(count, std::max<std::size_t>(1, (1u << 20) / h.record_length));  // about 1 MiB
   buffer.resize(block * h.record_length);
   for (std::size_t done = 0; done < count;) {
     const std::size_t n = std::min(block, count - done);

@@ -37,9 +37,10 @@ struct LoadOptions {
   std::vector<int> classes;
 };
 
-/// Loads the x, y, z of every point in double precision: .xyz/.txt and ASCII PLY values keep the
+/// Loads the x, y, z of every point in double precision: text and ASCII PLY values keep the
 /// digits as written, binary PLY and PCD fields are widened exactly (PCL parses ASCII PCD values
-/// as their declared type). Prefer this over loadCloud for georeferenced data.
+/// as their declared type), LAS coordinates are scaled and offset in double (readLas). Prefer this
+/// over loadCloud for georeferenced data.
 bool loadPoints(const std::string& path, std::vector<Eigen::Vector3d>& out, LoadReport* report = nullptr,
                 std::string* error = nullptr);
 
