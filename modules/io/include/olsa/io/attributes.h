@@ -15,7 +15,8 @@ struct Attributes {
   std::vector<Eigen::Vector3d> normals;
   /// 8-bit colours: PCD rgb / rgba, PLY red, green, blue (or diffuse_red, ...).
   std::vector<std::array<std::uint8_t, 3>> colors;
-  /// PCD intensity, PLY intensity or scalar_intensity.
+  /// PCD intensity, PLY intensity or scalar_intensity, LAS intensity (unless zero for every point:
+  /// not recorded).
   std::vector<float> intensities;
   bool empty() const { return normals.empty() && colors.empty() && intensities.empty(); }
 };
