@@ -17,7 +17,18 @@ struct LasRecord {
   std::int32_t x = 0, y = 0, z = 0;
   std::uint16_t intensity = 0;
   std::uint8_t return_number = 1, number_of_returns = 1, classification = 0;
+  std::uint16_t rgb[3] = {0, 0, 0};  ///< written by the formats that have colour
 };
+
+/// Where red, green, blue sit in a record of `format` (0: none), as the specification lays out.
+inline std::size_t lasWriterColorOffset(int format) {
+  switch (format) {
+    case 2: return 20;
+    case 3: case 5: return 28;
+    case 7: case 8: case 10: return 30;
+    default: return 0;
+  }
+}
 
 struct LasSpec {
   int minor = 2;                     ///< LAS 1.minor
@@ -93,6 +104,8 @@ inline std::string lasBytes(const LasSpec& spec, const std::vector<LasRecord>& r
       record[14] = static_cast<char>((r.return_number & 0x07) | ((r.number_of_returns & 0x07) << 3));
       record[15] = static_cast<char>((r.classification & 0x1F) | 0x20);  // the synthetic flag set: not part of the class
     }
+    if (const std::size_t color = lasWriterColorOffset(spec.format & 0x3F))
+      for (int k = 0; k < 3; ++k) putLittleEndian(record, color + 2 * static_cast<std::size_t>(k), r.rgb[k]);
     b += record;
   }
   return b;

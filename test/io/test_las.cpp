@@ -284,6 +284,45 @@ TEST(Las, IntensitiesAreAttributesUnlessNoneWasRecorded) {
   EXPECT_TRUE(attributes.intensities.empty());
 }
 
+TEST(Las, ColoursOfTheFormatsThatHaveThemAreAttributes) {
+  const std::string dir = scratchDir();
+  std::vector<LasRecord> records = knownRecords();
+  records[0].rgb[0] = 65535;  // 16-bit colours, as the specification has them
+  records[1].rgb[1] = 257;
+  records[2].rgb[2] = 32896;
+  std::vector<Eigen::Vector3d> points;
+  Attributes attributes;
+  std::string error;
+  for (const int format : {2, 3, 5, 7, 8, 10}) {
+    LasSpec spec;
+    spec.format = format;
+    spec.minor = format >= 6 ? 4 : 2;
+    const std::string path = writeFile(dir + "/c" + std::to_string(format) + ".las", lasBytes(spec, records));
+    ASSERT_TRUE(loadPointsWithAttributes(path, points, &attributes, nullptr, &error)) << format << ": " << error;
+    ASSERT_EQ(attributes.colors.size(), 3u) << format;
+    EXPECT_EQ(attributes.colors[0], (std::array<std::uint8_t, 3>{255, 0, 0})) << format;
+    EXPECT_EQ(attributes.colors[1], (std::array<std::uint8_t, 3>{0, 1, 0})) << format;
+    EXPECT_EQ(attributes.colors[2], (std::array<std::uint8_t, 3>{0, 0, 128})) << format;
+  }
+  // 8-bit values stored in the 16-bit fields stay as they are; classes choose their colours too.
+  records[0].rgb[0] = 200;
+  records[1].rgb[1] = 7;
+  records[2].rgb[2] = 99;
+  LasSpec spec;
+  spec.format = 2;
+  const std::string narrow = writeFile(dir + "/narrow.las", lasBytes(spec, records));
+  LoadOptions options;
+  options.classes = {9, 5};
+  ASSERT_TRUE(loadPointsWithAttributes(narrow, points, &attributes, options, nullptr, &error)) << error;
+  ASSERT_EQ(attributes.colors.size(), 2u);
+  EXPECT_EQ(attributes.colors[0], (std::array<std::uint8_t, 3>{0, 7, 0}));
+  EXPECT_EQ(attributes.colors[1], (std::array<std::uint8_t, 3>{0, 0, 99}));
+  // Formats without colour give none.
+  const std::string plain = writeFile(dir + "/plain.las", lasBytes(LasSpec{}, records));
+  ASSERT_TRUE(loadPointsWithAttributes(plain, points, &attributes, nullptr, &error)) << error;
+  EXPECT_TRUE(attributes.colors.empty());
+}
+
 // The shared airborne cloud (cm precision) converted to LAS at scale 0.01 with the offset at its
 // minimum: the LAS reader gives back the very doubles the text reader parses, in 1.2 format 1 and
 // 1.4 format 6; its class column becomes the LAS classes.

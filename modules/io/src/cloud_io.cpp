@@ -522,8 +522,21 @@ std::string classCounts(const std::vector<std::uint8_t>& classification) {
   return text;
 }
 
+// LAS colours as 8-bit channels: 16-bit values scaled down, unless no value exceeds 255 (a
+// writer that stored 8-bit values).
+std::vector<std::array<std::uint8_t, 3>> lasColors(const std::vector<std::array<std::uint16_t, 3>>& rgb) {
+  bool wide = false;
+  for (const auto& c : rgb) wide = wide || c[0] > 255 || c[1] > 255 || c[2] > 255;
+  std::vector<std::array<std::uint8_t, 3>> colors(rgb.size());
+  for (std::size_t i = 0; i < rgb.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      colors[i][k] = static_cast<std::uint8_t>(wide ? (rgb[i][k] + 128u) / 257u : rgb[i][k]);
+  return colors;
+}
+
 bool loadLas(const std::string& path, const LoadOptions& options, std::vector<Eigen::Vector3d>& out,
-             std::vector<float>& intensities, LoadReport& report, std::string* error) {
+             Attributes& attributes, LoadReport& report, std::string* error) {
+  std::vector<float>& intensities = attributes.intensities;
   LasCloud cloud;
   if (!readLas(path, cloud, error)) return false;
   const LasHeader& h = cloud.header;
@@ -534,6 +547,7 @@ bool loadLas(const std::string& path, const LoadOptions& options, std::vector<Ei
   if (options.classes.empty()) {
     out = std::move(cloud.points);
     if (recorded) intensities.assign(cloud.intensity.begin(), cloud.intensity.end());
+    attributes.colors = lasColors(cloud.rgb);
     return true;
   }
   bool keep[256] = {};
@@ -543,12 +557,15 @@ bool loadLas(const std::string& path, const LoadOptions& options, std::vector<Ei
     keep[c] = true;
     wanted += (wanted.empty() ? "" : ",") + std::to_string(c);
   }
+  std::vector<std::array<std::uint16_t, 3>> kept_rgb;
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     if (!keep[cloud.classification[i]]) continue;
     out.push_back(cloud.points[i]);
     if (recorded) intensities.push_back(static_cast<float>(cloud.intensity[i]));
+    if (!cloud.rgb.empty()) kept_rgb.push_back(cloud.rgb[i]);
   }
   report.class_skipped = cloud.points.size() - out.size();
+  attributes.colors = lasColors(kept_rgb);
   if (out.empty())
     return fail(error, path, "no point of classes " + wanted + " (the file has " + classCounts(cloud.classification) + ")");
   return true;
@@ -599,7 +616,7 @@ bool loadPointsWithAttributes(const std::string& path, std::vector<Eigen::Vector
   if (!options.classes.empty() && ext != ".las") {
     ok = fail(error, path, "point classes can only be chosen in a .las file ('" + ext + "' files carry no classification)");
   } else if (ext == ".las") {
-    ok = loadLas(path, options, out, attrs.intensities, local, error);
+    ok = loadLas(path, options, out, attrs, local, error);
   } else if (ext == ".laz") {
     ok = fail(error, path, "LAZ (compressed LAS) is not read: decompress it first, e.g. 'laszip -i in.laz -o out.las' "
                            "or 'pdal translate in.laz out.las'");

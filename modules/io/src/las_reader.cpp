@@ -137,6 +137,7 @@ bool checkPointsInFile(const LasHeader& h, std::uint64_t file_size, std::string&
 void decodeRecords(const unsigned char* records, std::size_t n, const LasHeader& h, const AxisDecoder (&axes)[3],
                    LasCloud& out) {
   const bool extended = h.point_format >= 6;
+  const std::size_t color = lasColorOffset(h.point_format);
   for (std::size_t i = 0; i < n; ++i) {
     const unsigned char* r = records + i * h.record_length;
     out.points.emplace_back(axes[0](i32(r)), axes[1](i32(r + 4)),
@@ -151,10 +152,20 @@ void decodeRecords(const unsigned char* records, std::size_t n, const LasHeader&
       out.number_of_returns.push_back(static_cast<std::uint8_t>((r[14] >> 3) & 0x07));
       out.classification.push_back(r[15] & 0x1F);
     }
+    if (color) out.rgb.push_back({u16(r + color), u16(r + color + 2), u16(r + color + 4)});
   }
 }
 
 }  // namespace
+
+std::size_t lasColorOffset(int format) {
+  switch (format) {
+    case 2: return 20;
+    case 3: case 5: return 28;
+    case 7: case 8: case 10: return 30;
+    default: return 0;
+  }
+}
 
 std::size_t lasMinimumRecordLength(int format) {
   static constexpr std::size_t kLength[] = {20, 28, 26, 34, 57, 63, 30, 36, 38, 59, 67};

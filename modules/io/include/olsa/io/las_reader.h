@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -40,7 +41,13 @@ struct LasCloud {
   std::vector<std::uint8_t> return_number;   ///< 1-5 (formats 0-5) or 1-15 (formats 6-10); 0 if unset
   std::vector<std::uint8_t> number_of_returns;
   std::vector<std::uint16_t> intensity;
+  /// Formats 2, 3, 5, 7, 8 and 10: red, green, blue as stored (16-bit by the specification; some
+  /// writers store 8-bit values); empty for the other formats.
+  std::vector<std::array<std::uint16_t, 3>> rgb;
 };
+
+/// The byte offset of red, green, blue in a record of point format `format`, or 0 if it has none.
+std::size_t lasColorOffset(int format);
 
 /// The smallest record length of point data record format `format` (0-10), 0 for other formats.
 std::size_t lasMinimumRecordLength(int format);
