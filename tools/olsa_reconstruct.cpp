@@ -170,7 +170,7 @@ void printStages(const ReconstructSettings& s, const surface::Reconstruction& r)
 /// the finest's check.
 bool saveMeshes(olsa::tools::OutputTransaction& files, const ReconstructSettings& s, const surface::Reconstruction& r,
                 const std::vector<Eigen::Vector3d>& points, const olsa::io::Attributes& point_attributes,
-                surface::Float32Rounding& rounding, std::string& error) {
+                surface::Float32Rounding& rounding, std::vector<std::string>& written_attributes, std::string& error) {
   const std::vector<std::string> paths = meshPaths(s);
   for (std::size_t k = 0; k < r.levels.size(); ++k) {
     const surface::Model& level = r.levels[k];
@@ -180,6 +180,10 @@ bool saveMeshes(olsa::tools::OutputTransaction& files, const ReconstructSettings
     olsa::io::Attributes attributes;
     if (s.attributes)
       attributes = surface::transferAttributes(points, point_attributes, level.vertices, level.triangles, normals);
+    written_attributes.clear();
+    if (!attributes.colors.empty()) written_attributes.push_back("colors");
+    if (!attributes.intensities.empty()) written_attributes.push_back("intensities");
+    if (!attributes.normals.empty()) written_attributes.push_back("normals");
     const pcl::PolygonMesh mesh = olsa::io::makeMesh(level.vertices, level.triangles, rounding.needsFloat64(), &attributes);
     if (!files.write(paths[k], [&](const std::string& path, std::string& e) { return olsa::io::saveMesh(path, mesh, s.binary, &e); },
                      error))
@@ -358,6 +362,7 @@ int main(int argc, char** argv) {
     if (want_normals) s.options.normals = std::move(point_attributes.normals);
     run.loaded_points = points.size();
     run.load_skipped = load_report.nonfinite_skipped;
+    run.class_skipped = load_report.class_skipped;
 
     // --- Reconstruct ---
     if (!s.quiet) printStart(s);
@@ -378,7 +383,7 @@ int main(int argc, char** argv) {
     tt.tic();
     run.output = meshPaths(s).back();
     surface::Float32Rounding rounding;
-    if (!saveMeshes(files, s, result, points, point_attributes, rounding, error)) {
+    if (!saveMeshes(files, s, result, points, point_attributes, rounding, run.vertex_attributes, error)) {
       print_error("Error saving %s\n", error.c_str());
       return 1;
     }

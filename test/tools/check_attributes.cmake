@@ -45,6 +45,13 @@ if(NOT n EQUAL 40)
   message(FATAL_ERROR "colored.ply: ${n} of 40 vertex rows have green 90 and blue 30")
 endif()
 
+reconstruct(reported.ply -report "${OUT}/reported.json")
+file(READ "${OUT}/reported.json" report)
+string(JSON written GET "${report}" vertex_attributes)
+if(NOT written STREQUAL "[\"colors\",\"intensities\"]" AND NOT written MATCHES "^\\[ *\"colors\", *\"intensities\" *\\]$")
+  message(FATAL_ERROR "report vertex_attributes = ${written}, expected colors and intensities")
+endif()
+
 reconstruct(normals.ply -normals)
 string(FIND "${text}" "property float nx" at)
 if(at EQUAL -1)

@@ -26,6 +26,12 @@ class JsonObject {
     return raw(key, text + "]");
   }
 
+  JsonObject& add(const std::string& key, const std::vector<std::string>& values) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < values.size(); ++i) text += (i ? ", " : "") + quote(values[i]);
+    return raw(key, text + "]");
+  }
+
   /// The object, one key a line, with a trailing newline.
   std::string str() const { return "{\n" + body_ + "\n}\n"; }
 

@@ -95,8 +95,10 @@ void addModel(JsonObject& json, const surface::Reconstruction& r, const ReportRu
   double init_seconds = 0.0;
   for (const auto& sh : m.shells) init_seconds += sh.stats.init_seconds;
   const double anneal = m.annealSeconds();
-  json.add("input_points", count(run.loaded_points + run.load_skipped))
+  json.add("input_points", count(run.loaded_points + run.load_skipped + run.class_skipped))
       .add("skipped_points", count(run.load_skipped + r.skipped_points))
+      .add("class_skipped_points", count(run.class_skipped))
+      .add("vertex_attributes", run.vertex_attributes)
       .add("points", count(m.points()))
       .add("vertices", count(m.vertices.size()))
       .add("triangles", count(m.triangles.size()))
@@ -209,7 +211,8 @@ std::string buildReport(const ReconstructSettings& settings, const surface::Reco
 
 const std::vector<std::string>& reportKeys() {
   static const std::vector<std::string> keys = {
-      "input", "output", "input_points", "skipped_points", "points", "vertices", "triangles", "initial_error",
+      "input", "output", "input_points", "skipped_points", "class_skipped_points", "vertex_attributes", "points",
+      "vertices", "triangles", "initial_error",
       "final_error", "initial_rms", "final_rms", "final_max", "iterations", "requested_iterations",
       "iterations_automatic", "accepted", "seconds", "init_seconds", "anneal_seconds", "iterations_per_second",
       "initial_temperature", "level_errors", "evaluated", "evaluate_ms", "diagonal", "rms_cloud_to_mesh",

@@ -18,6 +18,9 @@ struct ReportRun {
   std::string output;               ///< the finest mesh's path
   std::size_t loaded_points = 0;    ///< finite points the loader kept
   std::size_t load_skipped = 0;     ///< non-finite points the loader dropped
+  std::size_t class_skipped = 0;    ///< LAS points of classes not asked for (-classes)
+  /// What the finest mesh's vertices carry: "colors", "intensities", "normals".
+  std::vector<std::string> vertex_attributes;
   double load_ms = 0.0, save_ms = 0.0;
   bool float64 = false;             ///< the finest mesh was written with float64 coordinates
   /// The finest mesh as written against the loaded points (olsa_evaluate's figures), or null:
