@@ -1,15 +1,17 @@
 // olsa_triangulate: Delaunay triangulation of a laser scan in its projection plane.
 //
-//   olsa_triangulate input output [-ascii] [-plane a,b,c,d] [-quiet] [-h]
+//   olsa_triangulate input output [-ascii] [-plane auto|lsq|a,b,c,d] [-classes ...] [-quiet] [-h]
 //
-// Loads the scan (.pcd, .ply, .xyz/.txt), fits its least-squares plane (or uses -plane), projects
+// Loads the scan (.pcd, .ply, .las, text), chooses its projection plane as olsa_reconstruct does
+// (the least-squares plane or an axis plane that folds clearly less; or -plane), projects
 // the points to 2D sites, builds the Delaunay triangulation with olsa's exact core, lifts every
 // vertex back to the first input point at its site, and writes a mesh whose triangles are
 // counter-clockwise seen from +n (the plane normal). Exit status 0 on success, 1 on any error.
 
+#include <olsa/geometry/projection.h>
 #include <olsa/io/cloud_io.h>
 #include <olsa/io/mesh_io.h>
-#include <olsa/geometry/projection.h>
+#include <olsa/segmentation/plane_choice.h>
 #include <olsa/surface/float32_rounding.h>
 #include <olsa/triangulation/triangulation.h>
 
@@ -66,22 +68,31 @@ bool liftToInputPoints(const olsa::triangulation::Triangulation& triangulation, 
   return true;
 }
 
-/// -plane a,b,c,d and -classes; false (after printing the error) if malformed.
+/// How -plane chose the projection plane.
+enum class PlaneWord { Automatic, LeastSquares, Given };
+
+/// -plane auto|lsq|a,b,c,d and -classes; false (after printing the error) if malformed.
 bool readPlaneAndClasses(const olsa::tools::Options& options, const char* tool, const std::string& input,
-                         Eigen::Vector4d& plane, olsa::io::LoadOptions& load) {
+                         PlaneWord& word, Eigen::Vector4d& plane, olsa::io::LoadOptions& load) {
   std::string error;
   if (!olsa::tools::readClassesOption(options, input, load, error)) {
     print_error("%s: %s\n", tool, error.c_str());
     return false;
   }
-  if (!options.has("-plane")) return true;
+  word = PlaneWord::Automatic;
+  if (!options.has("-plane") || options.valueOf("-plane") == "auto") return true;
+  if (options.valueOf("-plane") == "lsq") {
+    word = PlaneWord::LeastSquares;
+    return true;
+  }
   std::vector<double> abcd;
   if (!olsa::tools::Options::parseDoubleList(options.valueOf("-plane"), 4, abcd) ||
       (abcd[0] == 0.0 && abcd[1] == 0.0 && abcd[2] == 0.0)) {
-    print_error("%s: -plane needs four finite numbers a,b,c,d with (a,b,c) != 0, got '%s'\n", tool,
+    print_error("%s: -plane needs auto, lsq or four finite numbers a,b,c,d with (a,b,c) != 0, got '%s'\n", tool,
                 options.valueOf("-plane").c_str());
     return false;
   }
+  word = PlaneWord::Given;
   plane = Eigen::Vector4d(abcd[0], abcd[1], abcd[2], abcd[3]);
   return true;
 }
@@ -90,19 +101,33 @@ void declareOptions(olsa::tools::Options& options) {
   options.flag("-h", "print this help and exit");
   olsa::tools::declareClassesOption(options);
   options.flag("-ascii", "write ASCII PLY (default: binary little-endian PLY; ignored for .obj/.vtk)");
-  options.value("-plane", "a,b,c,d",
-                "project onto the plane a*x+b*y+c*z+d=0, normal (a,b,c) (default: least-squares plane)");
+  options.value("-plane", "auto|lsq|a,b,c,d",
+                "the projection plane: auto, the least-squares plane unless an axis plane folds clearly less (as "
+                "olsa_reconstruct); lsq, the least-squares plane; or a*x+b*y+c*z+d=0, normal (a,b,c) (default: auto)");
   options.flag("-quiet", "print nothing but errors (default: print every stage and a summary)");
 }
 
-/// The points' 2D sites in the given plane's frame, or the least-squares plane's; false (after
-/// printing the error) if no frame fits.
-bool projectVerbosely(const std::string& input, const std::vector<Eigen::Vector3d>& points, const Eigen::Vector4d* plane,
-                      bool quiet, olsa::geometry::ProjectionFrame& frame, olsa::geometry::SubDomain& projected) {
+/// The points' 2D sites in the frame -plane chose; false (after printing the error) if no frame fits.
+bool projectVerbosely(const std::string& input, const std::vector<Eigen::Vector3d>& points, PlaneWord word,
+                      const Eigen::Vector4d& plane, bool quiet, olsa::geometry::ProjectionFrame& frame,
+                      olsa::geometry::SubDomain& projected) {
   pcl::console::TicToc tt;
   tt.tic();
+  std::string name = word == PlaneWord::Given ? "the given" : "the least-squares";
   try {
-    frame = plane ? olsa::geometry::frameFromPlane(*plane, points) : olsa::geometry::fitLeastSquaresPlane(points);
+    if (word == PlaneWord::Given) {
+      frame = olsa::geometry::frameFromPlane(plane, points);
+    } else if (word == PlaneWord::LeastSquares) {
+      frame = olsa::geometry::fitLeastSquaresPlane(points);
+    } else {
+      const olsa::segmentation::AutomaticPlane chosen = olsa::segmentation::chooseProjectionPlane(points);
+      name = "the automatic: " + chosen.name;
+      frame = chosen.choice.kind == olsa::geometry::PlaneChoice::Kind::Normal
+                  ? olsa::geometry::frameFromPlane(Eigen::Vector4d(chosen.choice.normal.x(), chosen.choice.normal.y(),
+                                                                   chosen.choice.normal.z(), 0.0),
+                                                   points)
+                  : olsa::geometry::fitLeastSquaresPlane(points);
+    }
     projected = olsa::geometry::toSites(points, frame);
   } catch (const std::invalid_argument& e) {
     print_error("%s: cannot fit a projection plane: %s\n", input.c_str(), e.what());
@@ -110,7 +135,7 @@ bool projectVerbosely(const std::string& input, const std::vector<Eigen::Vector3
   }
   if (!quiet) {
     print_highlight("Projecting ");
-    print_info("onto %s plane, n = (", plane ? "the given" : "the least-squares");
+    print_info("onto %s plane, n = (", name.c_str());
     print_value("%.6f, %.6f, %.6f", frame.n.x(), frame.n.y(), frame.n.z());
     print_info(") [done, ");
     print_value("%g", tt.toc());
@@ -161,8 +186,9 @@ int main(int argc, char** argv) {
   const bool quiet = options.has("-quiet");
   const bool binary = !options.has("-ascii");
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();
+  PlaneWord plane_word = PlaneWord::Automatic;
   olsa::io::LoadOptions load;
-  if (!readPlaneAndClasses(options, argv[0], input, plane, load)) return 1;
+  if (!readPlaneAndClasses(options, argv[0], input, plane_word, plane, load)) return 1;
   const std::string out_ext = olsa::io::extensionOf(output);
   if (out_ext != ".ply" && out_ext != ".obj" && out_ext != ".vtk") {
     print_error("%s: unsupported output extension '%s' (expected .ply, .obj or .vtk)\n", output.c_str(),
@@ -185,7 +211,7 @@ int main(int argc, char** argv) {
   if (!olsa::tools::loadPointsVerbosely(input, points, load_report, quiet, load_ms, nullptr, load)) return 1;
   olsa::geometry::ProjectionFrame frame;
   olsa::geometry::SubDomain projected;
-  if (!projectVerbosely(input, points, options.has("-plane") ? &plane : nullptr, quiet, frame, projected)) return 1;
+  if (!projectVerbosely(input, points, plane_word, plane, quiet, frame, projected)) return 1;
   olsa::triangulation::BuildReport build_report;
   olsa::triangulation::Triangulation triangulation;
   if (!triangulateVerbosely(input, projected, quiet, triangulation, build_report)) return 1;

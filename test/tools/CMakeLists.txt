@@ -28,7 +28,9 @@ function(olsa_tool_case name mode output)
 endfunction()
 
 # Success on each shipped scan and each output format.
-olsa_tool_case(bunny_ply ok "${out}/bun045_delaunay.ply" "${share}/bun045.ply" "${out}/bun045_delaunay.ply")
+olsa_tool_case(bunny_ply ok "${out}/bun045_delaunay.ply" "${share}/bun045.ply" "${out}/bun045_delaunay.ply" -plane lsq)
+# The default plane of the bunny (stored in its scanner's frame) is the z axis, as olsa_reconstruct's.
+olsa_tool_case(bunny_ply_auto ok "${out}/bun045_delaunay_auto.ply" "${share}/bun045.ply" "${out}/bun045_delaunay_auto.ply")
 olsa_tool_case(bunny_ascii_plane ok "${out}/bun045_plane.ply"
   "${share}/bun045.ply" "${out}/bun045_plane.ply" -ascii -plane 0,0,1,0 -quiet)
 olsa_tool_case(lidar_vtk ok "${out}/samp54.vtk" "${share}/samp54.txt" "${out}/samp54.vtk" -quiet)
@@ -44,6 +46,11 @@ add_test(NAME tools.olsa_triangulate.bunny_ply_mesh_is_valid
   COMMAND check_mesh "${out}/bun045_delaunay.ply" 40097)
 set_tests_properties(tools.olsa_triangulate.bunny_ply_mesh_is_valid PROPERTIES
   FIXTURES_REQUIRED bunny_mesh LABELS tools)
+set_tests_properties(tools.olsa_triangulate.bunny_ply_auto PROPERTIES FIXTURES_SETUP bunny_mesh_auto)
+add_test(NAME tools.olsa_triangulate.bunny_ply_auto_mesh_is_counter_clockwise_seen_from_z
+  COMMAND check_mesh "${out}/bun045_delaunay_auto.ply" 40097 --normal 0,0,1)
+set_tests_properties(tools.olsa_triangulate.bunny_ply_auto_mesh_is_counter_clockwise_seen_from_z PROPERTIES
+  FIXTURES_REQUIRED bunny_mesh_auto LABELS tools)
 
 # Failures: non-zero exit, a message, no output.
 olsa_tool_case(missing_input fail "${out}/f_missing.ply" "${out}/no_such_file.ply" "${out}/f_missing.ply")

@@ -1,9 +1,10 @@
-// check_mesh mesh.ply expected_vertices [--closed | --stats]
+// check_mesh mesh.ply expected_vertices [--closed | --stats | --normal nx,ny,nz]
 // Checks a mesh written by the tools. Exit status 0 when all holds.
 //   (default)  a mesh written by olsa_triangulate: the vertex count, Euler's formula for a
 //              triangulated disc (every face a triangle, every index valid, no edge used twice in
 //              the same direction), and every triangle counter-clockwise seen from +n of the
-//              least-squares plane of the vertices (the tool's documented orientation).
+//              least-squares plane of the vertices, or of the plane normal to `--normal` (the
+//              tool's documented orientation).
 //   --stats    any triangle mesh (olsa_reconstruct -cuts): the vertex count, every face a
 //              triangle with three distinct valid indices; prints the counts below as key=value.
 //   --closed   as --stats, and the mesh is a closed, consistently oriented, outward surface: no
@@ -144,8 +145,11 @@ int checkSurface(const pcl::PolygonMesh& mesh, const std::vector<Eigen::Vector3d
 int main(int argc, char** argv) {
   const bool closed = argc == 4 && std::strcmp(argv[3], "--closed") == 0;
   const bool stats = argc == 4 && std::strcmp(argv[3], "--stats") == 0;
-  if (argc != 3 && !closed && !stats) {
-    std::fprintf(stderr, "usage: check_mesh mesh.ply expected_vertices [--closed | --stats]\n");
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  const bool given_normal = argc == 5 && std::strcmp(argv[3], "--normal") == 0 &&
+                            std::sscanf(argv[4], "%lf,%lf,%lf", &normal.x(), &normal.y(), &normal.z()) == 3;
+  if (argc != 3 && !closed && !stats && !given_normal) {
+    std::fprintf(stderr, "usage: check_mesh mesh.ply expected_vertices [--closed | --stats | --normal nx,ny,nz]\n");
     return 2;
   }
   pcl::PolygonMesh mesh;
@@ -162,7 +166,9 @@ int main(int argc, char** argv) {
   }
   if (closed || stats) return checkSurface(mesh, vertices, closed);
 
-  const olsa::geometry::ProjectionFrame frame = olsa::geometry::fitLeastSquaresPlane(vertices);
+  const olsa::geometry::ProjectionFrame frame =
+      given_normal ? olsa::geometry::frameFromPlane(Eigen::Vector4d(normal.x(), normal.y(), normal.z(), 0.0), vertices)
+                   : olsa::geometry::fitLeastSquaresPlane(vertices);
   const olsa::geometry::SubDomain projected = olsa::geometry::toSites(vertices, frame);
   std::set<std::pair<std::uint32_t, std::uint32_t>> directed;
   std::size_t clockwise = 0;
