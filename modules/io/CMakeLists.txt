@@ -10,6 +10,7 @@ olsa_add_module(io
     src/kd_tree.cpp
     src/las_reader.cpp
     src/mesh_io.cpp
+    src/mesh_readers.cpp
     src/ply_reader.cpp
     src/svg.cpp
   PUBLIC_DEPS olsa::geometry Eigen3::Eigen pcl_common pcl_io pcl_kdtree)

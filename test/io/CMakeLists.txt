@@ -7,8 +7,8 @@ include(GoogleTest)
 
 # Also the SVG writers (pictures of triangulations and error plots) and regression tests for inputs
 # the fuzzers found (fuzz/).
-add_executable(test_io test_attributes.cpp test_cloud_io.cpp test_mesh_io.cpp test_svg.cpp test_cloud_regressions.cpp
-  test_kd_tree.cpp test_las.cpp)
+add_executable(test_io test_attributes.cpp test_cloud_io.cpp test_mesh_io.cpp test_mesh_formats.cpp test_svg.cpp
+  test_cloud_regressions.cpp test_kd_tree.cpp test_las.cpp)
 target_link_libraries(test_io PRIVATE olsa::io GTest::gtest_main)
 target_compile_definitions(test_io PRIVATE
   OLSA_SHARE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../share"

@@ -152,7 +152,7 @@ TEST(MeshIo, InvalidMeshesAreRejectedBeforeWriting) {
   EXPECT_FALSE(saveMesh(dir + "/m.ply", bad, true, &error));
   EXPECT_NE(error.find("vertex 99"), std::string::npos) << error;
   EXPECT_FALSE(saveMesh(dir + "/m.ply", pcl::PolygonMesh(), true, &error));
-  EXPECT_FALSE(saveMesh(dir + "/m.stl", sampleMesh(false), true, &error));
+  EXPECT_FALSE(saveMesh(dir + "/m.3ds", sampleMesh(false), true, &error));
   EXPECT_NE(error.find("unsupported"), std::string::npos) << error;
   EXPECT_TRUE(listDir(dir).empty());
 }

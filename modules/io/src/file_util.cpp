@@ -54,6 +54,18 @@ bool parseDouble(std::string_view token, double& value) {
   return result.ec == std::errc() && result.ptr == last;
 }
 
+std::vector<std::string_view> splitWords(std::string_view line) {
+  std::vector<std::string_view> words;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+    if (i > start) words.push_back(line.substr(start, i - start));
+  }
+  return words;
+}
+
 std::string excerpt(std::string_view text, std::size_t max) {
   std::string out;
   for (const char c : text.substr(0, max)) {

@@ -3,6 +3,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace olsa::io::detail {
 
@@ -15,6 +16,9 @@ bool checkReadable(const std::string& path, std::string* error);
 /// Parses all of `token` as a double (locale-independent; "nan", "inf" and a leading '+' are
 /// accepted). Returns false if any character is left over.
 bool parseDouble(std::string_view token, double& value);
+
+/// The words of `line`, separated by spaces, tabs and carriage returns.
+std::vector<std::string_view> splitWords(std::string_view line);
 
 /// Sets *error (if given) to "<path>: <message>" and returns false.
 bool fail(std::string* error, const std::string& path, const std::string& message);

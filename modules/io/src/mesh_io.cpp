@@ -3,6 +3,7 @@
 #include <olsa/io/cloud_io.h>
 
 #include "file_util.h"
+#include "mesh_readers.h"
 #include "ply_reader.h"
 
 #include <fcntl.h>
@@ -12,6 +13,7 @@
 #include <cerrno>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <random>
 
@@ -19,6 +21,8 @@ namespace olsa::io {
 namespace {
 
 using detail::fail;
+
+const char* const kMeshExtensions = ".ply, .obj, .vtk, .stl or .off";
 
 std::string randomSuffix() {
   static thread_local std::mt19937_64 engine([] {
@@ -209,14 +213,18 @@ void appendCoordinate(std::string& out, const MeshView& view, double value) {
   }
 }
 
+void appendCoordinates(std::string& out, const MeshView& view, const Eigen::Vector3d& p) {
+  for (int k = 0; k < 3; ++k) {
+    if (k) out += ' ';
+    appendCoordinate(out, view, p[k]);
+  }
+}
+
 std::string objText(const MeshView& view) {
   std::string out = "# written by olsa\n";
   for (const auto& p : view.vertices) {
-    out += 'v';
-    for (int k = 0; k < 3; ++k) {
-      out += ' ';
-      appendCoordinate(out, view, p[k]);
-    }
+    out += "v ";
+    appendCoordinates(out, view, p);
     out += '\n';
   }
   // Vertex normals, one per vertex: face corner i//i refers to vertex i and normal i.
@@ -284,10 +292,7 @@ std::string vtkText(const MeshView& view) {
   appendInt(out, view.vertices.size());
   out += view.float64 ? " double\n" : " float\n";
   for (const auto& p : view.vertices) {
-    for (int k = 0; k < 3; ++k) {
-      if (k) out += ' ';
-      appendCoordinate(out, view, p[k]);
-    }
+    appendCoordinates(out, view, p);
     out += '\n';
   }
   std::size_t total = 0;
@@ -301,6 +306,87 @@ std::string vtkText(const MeshView& view) {
     appendAsciiPolygon(out, polygon);
   }
   appendVtkAttributes(out, view.attributes, view.vertices.size());
+  return out;
+}
+
+/// Fan triangles of every polygon (olsa writes triangles; a polygon is split at its first vertex).
+template <class Triangle>
+void forEachTriangle(const MeshView& view, Triangle&& triangle) {
+  for (const auto& polygon : *view.polygons)
+    for (std::size_t k = 1; k + 1 < polygon.vertices.size(); ++k)
+      triangle(view.vertices[polygon.vertices[0]], view.vertices[polygon.vertices[k]], view.vertices[polygon.vertices[k + 1]]);
+}
+
+/// The unit normal of a triangle as the STL facet gives it (zero for a degenerate one).
+Eigen::Vector3d facetNormal(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const double length = n.norm();
+  return length > 0.0 && std::isfinite(length) ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
+}
+
+void appendLittleEndian32(std::string& out, std::uint32_t value) {
+  for (int k = 0; k < 4; ++k) out.push_back(static_cast<char>((value >> (8 * k)) & 0xffu));
+}
+
+/// Binary STL: an 80-byte header (not starting with "solid"), the triangle count, and per triangle
+/// its normal and corners as little-endian float32 and a zero attribute word.
+std::string binaryStlText(const MeshView& view) {
+  std::string out = "binary STL written by olsa";
+  out.resize(80, ' ');
+  std::size_t count = 0;
+  forEachTriangle(view, [&](const auto&, const auto&, const auto&) { ++count; });
+  appendLittleEndian32(out, static_cast<std::uint32_t>(count));
+  auto appendVector = [&out](const Eigen::Vector3d& v) {
+    for (int k = 0; k < 3; ++k) {
+      const auto value = static_cast<float>(v[k]);
+      std::uint32_t bits;
+      std::memcpy(&bits, &value, 4);
+      appendLittleEndian32(out, bits);
+    }
+  };
+  forEachTriangle(view, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    appendVector(facetNormal(a, b, c));
+    appendVector(a);
+    appendVector(b);
+    appendVector(c);
+    out.append(2, '\0');
+  });
+  return out;
+}
+
+/// ASCII STL, the corners with the mesh's coordinate type's round-trip digits.
+std::string asciiStlText(const MeshView& view) {
+  std::string out = "solid olsa\n";
+  forEachTriangle(view, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    const Eigen::Vector3d n = facetNormal(a, b, c);
+    out += "facet normal";
+    for (int k = 0; k < 3; ++k) {
+      out += ' ';
+      appendNumber(out, static_cast<float>(n[k]));
+    }
+    out += "\n outer loop\n";
+    for (const Eigen::Vector3d* p : {&a, &b, &c}) {
+      out += "  vertex ";
+      appendCoordinates(out, view, *p);
+      out += '\n';
+    }
+    out += " endloop\nendfacet\n";
+  });
+  out += "endsolid olsa\n";
+  return out;
+}
+
+std::string offText(const MeshView& view) {
+  std::string out = "OFF\n";
+  appendInt(out, view.vertices.size());
+  out += ' ';
+  appendInt(out, view.polygons->size());
+  out += " 0\n";
+  for (const auto& p : view.vertices) {
+    appendCoordinates(out, view, p);
+    out += '\n';
+  }
+  for (const auto& polygon : *view.polygons) appendAsciiPolygon(out, polygon);
   return out;
 }
 
@@ -539,29 +625,66 @@ bool saveMesh(const std::string& path, const pcl::PolygonMesh& mesh, bool binary
     text = objText(view);
   } else if (ext == ".vtk") {
     text = vtkText(view);
+  } else if (ext == ".stl") {
+    text = binary && !view.float64 ? binaryStlText(view) : asciiStlText(view);
+  } else if (ext == ".off") {
+    text = offText(view);
   } else {
-    return fail(error, path, "unsupported mesh extension '" + ext + "' (expected .ply, .obj or .vtk)");
+    return fail(error, path, "unsupported mesh extension '" + ext + "' (expected " + kMeshExtensions + ")");
   }
   return writeFileAtomically(path, text, error);
 }
 
 bool loadMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string* error) {
   mesh = pcl::PolygonMesh();
-  if (extensionOf(path) != ".ply") return fail(error, path, "loadMesh reads .ply files only");
-  detail::PlyData ply;
-  if (!detail::readPly(path, true, ply, error)) return false;
+  const std::string ext = extensionOf(path);
+  detail::MeshData data;
   Attributes attributes;
-  attributes.normals = std::move(ply.normals);
-  attributes.colors = std::move(ply.colors);
-  attributes.intensities = std::move(ply.intensities);
-  mesh.cloud = makeCloud(ply.vertices, ply.float64, perVertex(&attributes, ply.vertices.size()));
-  mesh.polygons.reserve(ply.faces.size());
-  for (const auto& face : ply.faces) {
+  if (ext == ".ply") {
+    detail::PlyData ply;
+    if (!detail::readPly(path, true, ply, error)) return false;
+    data.vertices = std::move(ply.vertices);
+    data.float64 = ply.float64;
+    data.faces = std::move(ply.faces);
+    attributes.normals = std::move(ply.normals);
+    attributes.colors = std::move(ply.colors);
+    attributes.intensities = std::move(ply.intensities);
+  } else if (isMeshExtension(ext)) {
+    std::string text;
+    if (!detail::readWholeFile(path, text, error)) return false;
+    const bool read = ext == ".obj"   ? detail::readObjMesh(path, text, data, error)
+                      : ext == ".off" ? detail::readOffMesh(path, text, data, error)
+                      : ext == ".vtk" ? detail::readVtkMesh(path, text, data, error)
+                                      : detail::readStlMesh(path, text, data, error);
+    if (!read) return false;
+  } else {
+    return fail(error, path, "unsupported mesh extension '" + ext + "' (expected " + kMeshExtensions + ")");
+  }
+  mesh.cloud = makeCloud(data.vertices, data.float64, perVertex(&attributes, data.vertices.size()));
+  mesh.polygons.reserve(data.faces.size());
+  for (const auto& face : data.faces) {
     pcl::Vertices polygon;
     for (const auto index : face) polygon.vertices.push_back(static_cast<pcl::index_t>(index));
     mesh.polygons.push_back(std::move(polygon));
   }
   return true;
+}
+
+bool isMeshExtension(const std::string& ext) {
+  return ext == ".ply" || ext == ".obj" || ext == ".vtk" || ext == ".stl" || ext == ".off";
+}
+
+bool checkMeshExtension(const std::string& path, std::string* error) {
+  const std::string ext = extensionOf(path);
+  if (isMeshExtension(ext)) return true;
+  return fail(error, path, "unsupported mesh extension '" + ext + "' (expected " + kMeshExtensions + ")");
+}
+
+std::string meshFormatName(const std::string& path, bool binary, bool float64) {
+  const std::string ext = extensionOf(path);
+  if (ext == ".ply") return binary ? "binary PLY" : "ASCII PLY";
+  if (ext == ".stl") return binary && !float64 ? "binary STL" : "ASCII STL";
+  return ext.empty() ? ext : ext.substr(1);
 }
 
 }  // namespace olsa::io

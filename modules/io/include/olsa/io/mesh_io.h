@@ -1,14 +1,18 @@
 #pragma once
 // Saving and loading triangle meshes (pcl::PolygonMesh).
 //
-// saveMesh writes .ply (binary little-endian by default, or ASCII), .obj and .vtk (legacy ASCII)
-// with our own writers, with the vertex attributes the cloud has (see makeMesh): PLY vertex
-// properties nx ny nz, red green blue (uchar) and intensity; VTK POINT_DATA NORMALS,
-// COLOR_SCALARS and SCALARS intensity; OBJ vertex normals (vn, referenced by the faces). Vertex coordinates are taken from the x, y, z fields of mesh.cloud, which
-// may be float32 (PCL's convention) or float64; the file keeps that type (OBJ and VTK are text
-// with round-trip precision). Writing is atomic: the data goes to `<path>.tmp-XXXXXX` in the same
-// directory, which is renamed over `path` only once it is complete; on any failure the temporary
-// file is removed and `path` is left as it was.
+// saveMesh writes .ply (binary little-endian by default, or ASCII), .obj, .vtk (legacy ASCII),
+// .stl (binary by default, or ASCII) and .off with our own writers, with the vertex attributes the
+// cloud has (see makeMesh): PLY vertex properties nx ny nz, red green blue (uchar) and intensity;
+// VTK POINT_DATA NORMALS, COLOR_SCALARS and SCALARS intensity; OBJ vertex normals (vn, referenced
+// by the faces); STL and OFF positions only. loadMesh reads all of them (and such files from other
+// writers: OBJ face corners "i/t/n" and negative indices, VTK file versions 2-5 with triangle
+// strips, any STL). Vertex coordinates are taken from the x, y, z fields of mesh.cloud, which may
+// be float32 (PCL's convention) or float64; the file keeps that type: PLY and VTK declare it, OBJ
+// and OFF are text with round-trip precision, and STL, whose binary form holds float32 only, is
+// written as ASCII STL with round-trip digits when the mesh is float64. Writing is atomic: the
+// data goes to `<path>.tmp-XXXXXX` in the same directory, which is renamed over `path` only once
+// it is complete; on any failure the temporary file is removed and `path` is left as it was.
 
 #include <pcl/PolygonMesh.h>
 
@@ -23,15 +27,25 @@
 
 namespace olsa::io {
 
-/// Writes `mesh` to `path`; the format follows the extension (.ply, .obj, .vtk). `binary` applies
-/// to .ply only. Returns false with a one-line message on failure.
+/// Writes `mesh` to `path`; the format follows the extension (.ply, .obj, .vtk, .stl, .off).
+/// `binary` applies to .ply and .stl only. Returns false with a one-line message on failure.
 bool saveMesh(const std::string& path, const pcl::PolygonMesh& mesh, bool binary = true,
               std::string* error = nullptr);
 
-/// Reads a .ply mesh (ASCII or binary): the vertex x, y, z (kept as float32 or float64 as stored)
-/// and the faces (`vertex_indices` or `vertex_index` lists), with the vertex normals, colours and
-/// intensities it has (see Attributes). Other properties are ignored.
+/// Reads a mesh in any format saveMesh writes (by the extension): the vertex x, y, z, as float32
+/// or float64 (PLY and VTK: as declared; OBJ, OFF and ASCII STL: float32 if every coordinate is the
+/// shortest text of a float32, else float64; binary STL: float32), and the faces; from PLY also the
+/// vertex normals, colours and intensities it has (see Attributes). Other properties are ignored.
+/// An STL file's equal corner positions become one vertex, in order of first appearance.
 bool loadMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string* error = nullptr);
+
+/// Whether saveMesh and loadMesh handle the lower-case extension `ext` (".ply", ...).
+bool isMeshExtension(const std::string& ext);
+/// True if `path` has such an extension, else false with "<path>: unsupported mesh extension ...".
+bool checkMeshExtension(const std::string& path, std::string* error = nullptr);
+/// What saveMesh writes to `path` for messages: "binary PLY", "ASCII PLY", "binary STL",
+/// "ASCII STL" (a float64 mesh, or not binary), "obj", "vtk", "off".
+std::string meshFormatName(const std::string& path, bool binary, bool float64);
 
 /// Builds a mesh whose cloud has x, y, z fields of type float32, or float64 if `float64`, and
 /// PCL's fields for the vertex attributes given: normal_x/y/z (float32), rgb (float32 holding
