@@ -50,5 +50,42 @@ TEST(PrincipalFrame, ColumnsGoFromLargestToSmallestSpreadForTheSelectedPointsOnl
   for (int k = 0; k < 3; ++k) EXPECT_EQ(withCanonicalSign(frame.col(k)), frame.col(k));
 }
 
+/// Points on the line o + t d, t = 0, 0.037, ..., each coordinate rounded to float32 if asked.
+std::vector<Eigen::Vector3d> linePoints(const Eigen::Vector3d& o, bool float32) {
+  const Eigen::Vector3d d(0.3, 0.5, 0.81);
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector3d p = o + (0.037 * i) * d;
+    points.push_back(float32 ? Eigen::Vector3d(p.cast<float>().cast<double>()) : p);
+  }
+  return points;
+}
+
+TEST(LineWidth, ALineRoundedToFloat32SpansALineOnly) {
+  for (const bool float32 : {false, true}) {
+    // Near the origin and at coordinates 47 times the line's length (7.4).
+    for (const Eigen::Vector3d& o : {Eigen::Vector3d(1.1, 2.3, -0.7), Eigen::Vector3d(120.0, -340.0, 55.0)}) {
+      const std::vector<Eigen::Vector3d> points = linePoints(o, float32);
+      EXPECT_TRUE(spanLineOnly(points)) << lineWidthRatio(points);
+      EXPECT_GT(lineWidthRatio(points), 0.0) << "rounding leaves the points off the line";
+    }
+  }
+  EXPECT_TRUE(spanLineOnly({{1, 2, 3}, {2, 4, 6}, {3, 6, 9}})) << "exactly collinear";
+  EXPECT_EQ(lineWidthRatio({{1, 2, 3}, {1, 2, 3}}), 0.0) << "one place";
+}
+
+TEST(LineWidth, ANarrowStripIsASurface) {
+  std::vector<Eigen::Vector3d> points = linePoints({1.1, 2.3, -0.7}, false);
+  // One point 1e-4 of the length off the line: width ratio 1e-4, a (thin) surface.
+  points[100] += 7.4e-4 * Eigen::Vector3d(0.5, -0.3, 0.0).normalized();
+  EXPECT_NEAR(lineWidthRatio(points), 1e-4, 2e-6);
+  EXPECT_FALSE(spanLineOnly(points));
+  std::vector<Eigen::Vector3d> square;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) square.emplace_back(i, j, 0.0);
+  EXPECT_FALSE(spanLineOnly(square));
+  EXPECT_GT(lineWidthRatio(square), 0.4);
+}
+
 }  // namespace
 }  // namespace olsa::geometry

@@ -207,4 +207,51 @@ TEST(OneField, ErrorsStartWithOlsa) {
   expectThrow(points, PlaneChoice::leastSquares(), o, "move_vertex");
 }
 
+TEST(OneField, BudgetAboveTheDistinctPointsNamesTheLargestPossible) {
+  // 397 points, 3 of them copies: 394 distinct sites.
+  std::vector<Eigen::Vector3d> points = olsa::surface::testing::gridPoints(20, 20);
+  points.resize(397);
+  for (int k = 0; k < 3; ++k) points[static_cast<std::size_t>(390 + k)] = points[static_cast<std::size_t>(k)];
+  auto o = smallOptions();
+  o.vertices = 400;
+  try {
+    oneField(points, PlaneChoice::fromPlane({0, 0, 1, 0}), o);
+    ADD_FAILURE() << "a budget of 400 on 394 distinct points was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("exceeds the 394 distinct points in the projection plane: the largest budget "
+                                         "possible is 394"), std::string::npos) << e.what();
+  }
+  o.vertices = 394;
+  o.domain = olsa::annealing::DomainMode::Hull;
+  EXPECT_EQ(oneField(points, PlaneChoice::fromPlane({0, 0, 1, 0}), o).finest().vertices.size(), 394u) << "the largest is possible";
+  // Split into sub-domains: their distinct sites together.
+  ReconstructOptions split;
+  split.annealing = smallOptions();
+  split.annealing.vertices = 100000;
+  split.split = olsa::surface::Split::HalfSpaces;
+  try {
+    olsa::surface::reconstruct(points, split);
+    ADD_FAILURE() << "a budget of 100000 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the largest budget possible is"), std::string::npos) << e.what();
+  }
+}
+
+TEST(OneField, ALineRoundedToFloat32IsNoSurface) {
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 200; ++i)
+    points.push_back((Eigen::Vector3d(1.1, 2.3, -0.7) + 0.037 * i * Eigen::Vector3d(0.3, 0.5, 0.81)).cast<float>().cast<double>());
+  for (const auto split : {olsa::surface::Split::None, olsa::surface::Split::HalfSpaces, olsa::surface::Split::Patches}) {
+    ReconstructOptions o;
+    o.annealing = smallOptions();
+    o.split = split;
+    try {
+      olsa::surface::reconstruct(points, o);
+      ADD_FAILURE() << "a line was reconstructed (split " << olsa::surface::toString(split) << ")";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("they span a line, not a surface"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace

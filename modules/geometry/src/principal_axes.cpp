@@ -2,7 +2,9 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace olsa::geometry {
 
@@ -35,6 +37,25 @@ Eigen::Matrix3d principalFrame(const std::vector<Eigen::Vector3d>& points, const
   Eigen::Matrix3d frame;
   for (int k = 0; k < 3; ++k) frame.col(k) = pca.axes.col(2 - k);  // largest spread first
   return frame;
+}
+
+double lineWidthRatio(const std::vector<Eigen::Vector3d>& points) {
+  if (points.empty()) return 0.0;
+  std::vector<std::size_t> all(points.size());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  const Eigen::Vector3d axis = principalFrame(points, all).col(0);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  double lo = 0.0, hi = 0.0, width = 0.0;
+  for (const auto& p : points) {
+    const Eigen::Vector3d d = p - mean;
+    const double along = d.dot(axis);
+    lo = std::min(lo, along);
+    hi = std::max(hi, along);
+    width = std::max(width, (d - along * axis).norm());
+  }
+  return hi > lo ? width / (hi - lo) : 0.0;
 }
 
 }  // namespace olsa::geometry

@@ -38,7 +38,7 @@ void requireHeightField(const HeightFieldProblem& problem, const segmentation::H
   char where[256];
   std::snprintf(where, sizeof where, "around (%.6g, %.6g, %.6g), extent %.3g x %.3g in the plane", centre.x(), centre.y(),
                 centre.z(), check.max_s - check.min_s, check.max_t - check.min_t);
-  throw std::invalid_argument("olsa: the points are not a height field over the projection plane: " +
+  throw NotAHeightField("olsa: the points are not a height field over the projection plane: " +
                               std::to_string(check.folded_points) + " points fold over it (" +
                               std::to_string(static_cast<int>(100.0 * check.foldedShare() + 0.5)) +
                               " % of the occupied cells, limit " +

@@ -1,4 +1,5 @@
 #include <olsa/surface/scan_pipeline.h>
+#include <olsa/geometry/principal_axes.h>
 #include <olsa/mesh/disjoint_sets.h>
 
 #include <olsa/io/kd_tree.h>
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -237,6 +239,10 @@ struct LocalCloud {
   std::size_t skipped = 0;
 };
 
+bool hasTwoPlaces(const std::vector<Eigen::Vector3d>& points) {
+  return std::any_of(points.begin(), points.end(), [&](const Eigen::Vector3d& p) { return p != points.front(); });
+}
+
 /// Re-centres, and refuses fewer than 3 points or a line.
 LocalCloud localCloud(const std::vector<Eigen::Vector3d>& points, const ReconstructOptions& options) {
   LocalCloud cloud;
@@ -254,16 +260,18 @@ LocalCloud localCloud(const std::vector<Eigen::Vector3d>& points, const Reconstr
   if (cloud.points.size() < 3)
     throw std::invalid_argument("olsa: need at least 3 usable points, got " + std::to_string(cloud.points.size()) +
                                 (cloud.skipped > 0 ? " (" + std::to_string(cloud.skipped) + " non-finite skipped)" : std::string()));
-  // A line is no surface, whatever the split: the second principal spread vanishes next to the
-  // first (up to rounding; exact predicates would find the rounded projection non-collinear).
-  const Eigen::Vector3d c = geometry::centroid(cloud.points);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : cloud.points) cov.noalias() += (p - c) * (p - c).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  // (One field with all points at one place: the optimizer names that, "fewer than 3 distinct sites".)
-  const bool one_place = options.split == Split::None && !(eig.eigenvalues()[2] > 0.0);
-  if (!one_place && !(eig.eigenvalues()[1] > 1e-20 * eig.eigenvalues()[2]))
-    throw std::invalid_argument("olsa: the points are collinear up to rounding (they span a line, not a surface)");
+  // A line is no surface, whatever the split: every point lies on the principal line up to
+  // rounding (exact predicates would find the rounded projection non-collinear and triangulate
+  // slivers). One field with all points at one place: the optimizer names that, "fewer than 3
+  // distinct sites".
+  const double width = geometry::lineWidthRatio(cloud.points);
+  const bool one_place = options.split == Split::None && !hasTwoPlaces(cloud.points);
+  if (!one_place && width <= geometry::kLineWidthRatio) {
+    char ratio[32];
+    std::snprintf(ratio, sizeof ratio, "%.3g", width);
+    throw std::invalid_argument(std::string("olsa: the points are collinear up to rounding: they span a line, not a surface (every "
+                                            "point lies within ") + ratio + " of their length of one straight line)");
+  }
   return cloud;
 }
 
@@ -521,9 +529,25 @@ annealing::Options subDomainAnnealing(const Prepared& prepared, const Reconstruc
   return a;
 }
 
+/// A budget above the distinct sites of the sub-domains (the distinct points of one field in its
+/// projection plane) cannot be met: refused with the largest budget possible.
+void requireBudgetFits(const Prepared& prepared, std::int32_t total) {
+  std::size_t distinct = 0;
+  for (const annealing::SubDomain& d : prepared.domains) {
+    std::size_t n = 0;
+    if (triangulation::strictConvexHull(d.sites, &n).empty()) return;  // no surface: the optimizer says why
+    distinct += n;
+  }
+  if (total > 0 && static_cast<std::size_t>(total) > distinct)
+    throw std::invalid_argument("olsa: vertex budget " + std::to_string(total) + " exceeds the " + std::to_string(distinct) +
+                                " distinct points " + (prepared.domains.size() == 1 ? "in the projection plane" : "of the sub-domains") +
+                                ": the largest budget possible is " + std::to_string(distinct));
+}
+
 /// Each sub-domain's share of `total` vertices (annealing::splitBudget); one field gets them all,
-/// so that the optimizer itself says why a budget does not fit.
+/// so that the optimizer itself says why a budget below its hull corners does not fit.
 std::vector<std::int32_t> budgets(const Prepared& prepared, std::int32_t total, const ReconstructOptions& options) {
+  requireBudgetFits(prepared, total);
   if (options.split == Split::None) return {total};
   return annealing::splitBudget(prepared.domains, total, options.budget_rule);
 }

@@ -26,4 +26,17 @@ PrincipalAxes principalAxes(const Eigen::Matrix3d& scatter);
 /// spread, each with the canonical sign.
 Eigen::Matrix3d principalFrame(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices);
 
+/// The largest distance of a point from the principal line of `points` (through their mean along
+/// the axis of largest spread) relative to their extent along that line; 0 for points on one
+/// line, and for fewer than 2 distinct points.
+double lineWidthRatio(const std::vector<Eigen::Vector3d>& points);
+
+/// The width ratio at or below which points are taken to span a line, not a surface: float32
+/// coordinates of points on a line lie about 1e-7 of their magnitude off it (half a float32 unit),
+/// so this holds lines stored in float32 with coordinates up to about 40 times their length.
+inline constexpr double kLineWidthRatio = 1e-5;
+
+/// Whether `points` span a line only, up to rounding: lineWidthRatio at most kLineWidthRatio.
+inline bool spanLineOnly(const std::vector<Eigen::Vector3d>& points) { return lineWidthRatio(points) <= kLineWidthRatio; }
+
 }  // namespace olsa::geometry

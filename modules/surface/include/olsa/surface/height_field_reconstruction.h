@@ -25,6 +25,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -49,8 +50,14 @@ struct HeightFieldResult {
 /// Maps an optimizer result on `problem` back to 3D.
 HeightFieldResult toHeightFieldResult(const HeightFieldProblem& problem, annealing::Result result);
 
-/// Throws std::invalid_argument ("olsa: ... is not a height field ...", with the share of folded
-/// cells, the number of points in them and where they are) unless the projected points pass
+/// The refusal of points that fold over their projection plane (a std::invalid_argument, so that a
+/// caller can tell it apart and name its own ways out).
+struct NotAHeightField : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Throws NotAHeightField ("olsa: ... is not a height field ...", with the share of folded cells,
+/// the number of points in them and where they are) unless the projected points pass
 /// segmentation::checkHeightField with at most `max_folded_share` folded cells.
 void requireHeightField(const HeightFieldProblem& problem, double max_folded_share);
 /// The same with the check already made (segmentation::checkHeightField of problem.domain).
