@@ -1,6 +1,6 @@
 // olsa_evaluate: how good is a mesh for a point cloud?
 //
-//   olsa_evaluate cloud.{pcd,ply,xyz,txt} mesh.ply [options]      (-h lists every option and its default)
+//   olsa_evaluate cloud.{pcd,ply,xyz,txt} mesh.{ply,obj,vtk,stl,off} [options]      (-h lists every option and its default)
 //
 // Per point, the exact 3D distance to the mesh (closest point on a triangle, kd-tree candidates):
 // RMS, mean, max (one-sided Hausdorff cloud -> mesh) and 95th percentile; mesh -> cloud by sampling
@@ -107,18 +107,18 @@ void declareOptions(Options& options) {
   options.flag("-quiet", "print nothing but errors (default: print every stage and a summary)");
 }
 
-// The mesh is a PLY file and the report, if any, goes to an existing directory and overwrites no input.
+// The mesh is in a format olsa writes and the report, if any, goes to an existing directory and overwrites no input.
 bool checkPaths(const Settings& s) {
-  if (olsa::io::extensionOf(s.mesh) != ".ply") {
-    print_error("%s: unsupported mesh extension '%s' (expected .ply)\n", s.mesh.c_str(),
-                olsa::io::extensionOf(s.mesh).c_str());
+  std::string error;
+  if (!olsa::io::checkMeshExtension(s.mesh, &error)) {
+    print_error("%s\n", error.c_str());
     return false;
   }
   if (!s.report.empty() && !olsa::tools::isDirectory(olsa::tools::directoryOf(s.report))) {
     print_error("%s: report directory '%s' does not exist\n", s.report.c_str(), olsa::tools::directoryOf(s.report).c_str());
     return false;
   }
-  if (!s.report.empty() && (s.report == s.cloud || s.report == s.mesh)) {
+  if (!s.report.empty() && (olsa::tools::samePath(s.report, s.cloud) || olsa::tools::samePath(s.report, s.mesh))) {
     print_error("%s: -report must not be an input file\n", s.report.c_str());
     return false;
   }
@@ -277,7 +277,7 @@ int main(int argc, char** argv) {
           "Evaluates a triangle mesh against a point cloud: exact point-to-mesh distances, mesh-to-cloud\n"
           "distances, Hausdorff distance, two-sided RMS, the cloud's median spacing (every distance also in % of\n"
           "its bounding-box diagonal), vertical residuals in the projection frame, mesh validity.",
-          "cloud.{pcd,ply,las,xyz,txt,csv,pts} mesh.ply", "a cloud and a mesh file");
+          "cloud.{pcd,ply,las,xyz,txt,csv,pts} mesh.{ply,obj,vtk,stl,off}", "a cloud and a mesh file");
       status >= 0)
     return status;
   std::string error;

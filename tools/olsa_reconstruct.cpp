@@ -7,7 +7,7 @@
 // -viewpoint: the PCD sensor's view direction), or with -cuts a split into height fields that are
 // optimized and stitched; a mesh with exactly -vertices vertices (or one per -levels count, or the
 // fewest within -max_error) minimizing the squared distance to the points, written atomically
-// (.ply binary by default, .obj, .vtk). The finest mesh as written is measured against the points
+// (.ply binary by default, .obj, .vtk, .stl binary by default, .off). The finest mesh as written is measured against the points
 // both ways in 3D, as olsa_evaluate measures it (evaluation::evaluateMesh). -report writes the
 // statistics as JSON; -svg draws the triangulation coloured by each triangle's error and -plot the
 // error per temperature level.
@@ -92,8 +92,10 @@ std::vector<std::string> meshPaths(const ReconstructSettings& s) {
   return paths;
 }
 
-/// Every output file declared up front: directories exist, no two on one path.
+/// Every output file declared up front: directories exist, no two on one path, none is an input.
 bool planOutputs(olsa::tools::OutputTransaction& files, const ReconstructSettings& s, std::string& error) {
+  files.protect("input", s.input);
+  if (!s.cuts.empty() && !surface::parseSplit(s.cuts)) files.protect("cut", s.cuts);
   if (!files.plan("output", s.output, error)) return false;
   for (const std::string& path : meshPaths(s))
     if (path != s.output && !files.plan("level mesh", path, error)) return false;
@@ -290,15 +292,21 @@ void printSummary(const ReconstructSettings& s, const surface::Reconstruction& r
     if (!path->empty()) std::printf("  %s: %s\n", name, path->c_str());
 }
 
+/// After a refusal the options could avoid: what to try.
+void printWaysOut(const ReconstructSettings& s, const std::exception& e) {
+  if (dynamic_cast<const surface::NotAHeightField*>(&e) && s.options.split == surface::Split::None)
+    print_error("  ways out: -cuts auto (split the cloud into height fields and stitch them), -plane a,b,c,d (a plane it "
+               "does not fold over), -force (optimize it anyway, folds and all)\n");
+}
+
 /// The output's extension is one olsa writes, every output file can be planned and the settings
 /// complete; false after printing the error.
 bool prepareOutputs(olsa::tools::OutputTransaction& files, ReconstructSettings& s) {
-  const std::string out_ext = olsa::io::extensionOf(s.output);
-  if (out_ext != ".ply" && out_ext != ".obj" && out_ext != ".vtk") {
-    print_error("%s: unsupported output extension '%s' (expected .ply, .obj or .vtk)\n", s.output.c_str(), out_ext.c_str());
+  std::string error;
+  if (!olsa::io::checkMeshExtension(s.output, &error)) {
+    print_error("%s\n", error.c_str());
     return false;
   }
-  std::string error;
   if (!planOutputs(files, s, error) || !olsa::tools::completeSettings(s, error)) {
     print_error("%s\n", error.c_str());
     return false;
@@ -308,7 +316,6 @@ bool prepareOutputs(olsa::tools::OutputTransaction& files, ReconstructSettings& 
 
 /// The save line: the format and the coordinate type, and why float64 if it is.
 void printSaved(const ReconstructSettings& s, const olsa::tools::ReportRun& run, const surface::Float32Rounding& rounding) {
-  const std::string out_ext = olsa::io::extensionOf(s.output);
   std::string why;
   if (rounding.large_offset) why = ": float32 would quantize the offset coordinates";
   else if (rounding.folded + rounding.flattened > 0)
@@ -316,8 +323,7 @@ void printSaved(const ReconstructSettings& s, const olsa::tools::ReportRun& run,
           " triangles";
   print_highlight("Saving ");
   print_info("%s [done, %g ms : %s, %s coordinates%s]\n", run.output.c_str(), run.save_ms,
-             out_ext == ".ply" ? (s.binary ? "binary PLY" : "ASCII PLY") : out_ext.c_str() + 1,
-             run.float64 ? "float64" : "float32", why.c_str());
+             olsa::io::meshFormatName(run.output, s.binary, run.float64).c_str(), run.float64 ? "float64" : "float32", why.c_str());
 }
 
 }  // namespace
@@ -330,7 +336,7 @@ int main(int argc, char** argv) {
   if (const int status = olsa::tools::startTool(options, argc, argv,
           "Optimal linear spline approximation of a scan: a mesh with exactly -vertices vertices\n"
           "minimizing the squared distance to the points (simulated annealing).",
-          "input.{pcd,ply,las,xyz,txt,csv,pts} output.{ply,obj,vtk}", "an input and an output file");
+          "input.{pcd,ply,las,xyz,txt,csv,pts} output.{ply,obj,vtk,stl,off}", "an input and an output file");
       status >= 0)
     return status;
   ReconstructSettings s;
@@ -369,6 +375,7 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& e) {
       progress.finish();
       print_error("%s: %s\n", s.input.c_str(), e.what());
+      printWaysOut(s, e);
       return 1;
     }
     progress.finish();

@@ -89,7 +89,7 @@ bool readPlaneAndClasses(const olsa::tools::Options& options, const char* tool, 
 void declareOptions(olsa::tools::Options& options) {
   options.flag("-h", "print this help and exit");
   olsa::tools::declareClassesOption(options);
-  options.flag("-ascii", "write ASCII PLY (default: binary little-endian PLY; ignored for .obj/.vtk)");
+  options.flag("-ascii", "write ASCII PLY or STL (default: binary little-endian; .obj, .vtk and .off are text)");
   options.value("-plane", "a,b,c,d",
                 "project onto the plane a*x+b*y+c*z+d=0, normal (a,b,c) (default: least-squares plane)");
   options.flag("-quiet", "print nothing but errors (default: print every stage and a summary)");
@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
   declareOptions(options);
   if (const int status = olsa::tools::startTool(options, argc, argv,
           "Delaunay triangulation of a scan in its projection plane.",
-          "input.{pcd,ply,las,xyz,txt,csv,pts} output.{ply,obj,vtk}", "an input and an output file");
+          "input.{pcd,ply,las,xyz,txt,csv,pts} output.{ply,obj,vtk,stl,off}", "an input and an output file");
       status >= 0)
     return status;
   std::string error;
@@ -163,14 +163,13 @@ int main(int argc, char** argv) {
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();
   olsa::io::LoadOptions load;
   if (!readPlaneAndClasses(options, argv[0], input, plane, load)) return 1;
-  const std::string out_ext = olsa::io::extensionOf(output);
-  if (out_ext != ".ply" && out_ext != ".obj" && out_ext != ".vtk") {
-    print_error("%s: unsupported output extension '%s' (expected .ply, .obj or .vtk)\n", output.c_str(),
-                out_ext.c_str());
+  if (!olsa::io::checkMeshExtension(output, &error)) {
+    print_error("%s\n", error.c_str());
     return 1;
   }
-  // Fail before the work if the output directory does not exist.
+  // Fail before the work if the output directory does not exist or the output is the input.
   olsa::tools::OutputTransaction files;
+  files.protect("input", input);
   if (!files.plan("output", output, error)) {
     print_error("%s\n", error.c_str());
     return 1;
@@ -217,8 +216,7 @@ int main(int argc, char** argv) {
     print_info("[done, ");
     print_value("%g", tt.toc());
     print_info(" ms (mesh %g ms) : %s, %s coordinates]\n", mesh_ms,
-               out_ext == ".ply" ? (binary ? "binary PLY" : "ASCII PLY") : out_ext.c_str() + 1,
-               float64 ? "float64" : "float32");
+               olsa::io::meshFormatName(output, binary, float64).c_str(), float64 ? "float64" : "float32");
     std::printf("olsa_triangulate: %zu points, %zu duplicates merged, %zu vertices, %zu triangles -> %s (%.2f s)\n",
                 points.size(), build_report.duplicate_sites, vertices.size(), triangles.size(), output.c_str(),
                 total.toc() / 1000.0);

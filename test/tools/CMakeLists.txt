@@ -33,6 +33,8 @@ olsa_tool_case(bunny_ascii_plane ok "${out}/bun045_plane.ply"
   "${share}/bun045.ply" "${out}/bun045_plane.ply" -ascii -plane 0,0,1,0 -quiet)
 olsa_tool_case(lidar_vtk ok "${out}/samp54.vtk" "${share}/samp54.txt" "${out}/samp54.vtk" -quiet)
 olsa_tool_case(pcd_obj ok "${out}/bun0.obj" "${share}/bun0.pcd" "${out}/bun0.obj")
+olsa_tool_case(pcd_stl ok "${out}/bun0.stl" "${share}/bun0.pcd" "${out}/bun0.stl" -quiet)
+olsa_tool_case(pcd_off ok "${out}/bun0.off" "${share}/bun0.pcd" "${out}/bun0.off" -quiet)
 olsa_tool_case(help help - -h)
 
 # The written meshes: counts, a consistently oriented disc, counter-clockwise seen from +n.
@@ -54,7 +56,7 @@ olsa_tool_case(plane_missing_value fail "${out}/f_planem.ply" "${share}/bun0.pcd
 olsa_tool_case(unknown_option fail "${out}/f_unknown.ply" "${share}/bun0.pcd" "${out}/f_unknown.ply" -bogus)
 olsa_tool_case(repeated_option fail "${out}/f_twice.ply" "${share}/bun0.pcd" "${out}/f_twice.ply" -ascii -ascii)
 olsa_tool_case(missing_output_dir fail "${out}/no/such/dir/f.ply" "${share}/bun0.pcd" "${out}/no/such/dir/f.ply")
-olsa_tool_case(bad_output_extension fail "${out}/f.stl" "${share}/bun0.pcd" "${out}/f.stl")
+olsa_tool_case(bad_output_extension fail "${out}/f.3ds" "${share}/bun0.pcd" "${out}/f.3ds")
 olsa_tool_case(too_few_arguments fail "${out}/f_args.ply" "${share}/bun0.pcd")
 olsa_tool_case(too_many_arguments fail "${out}/f_many.ply" "${share}/bun0.pcd" "${out}/f_many.ply" extra)
 olsa_tool_case(corrupt_input fail "${out}/f_corrupt.ply" "${out}/corrupt.txt" "${out}/f_corrupt.ply")
@@ -178,7 +180,7 @@ if(TARGET olsa_reconstruct)
             -P "${CMAKE_CURRENT_SOURCE_DIR}/check_attributes.cmake")
   set_tests_properties(tools.olsa_reconstruct.cloud_attributes_reach_the_vertices PROPERTIES LABELS tools)
   # Both tools give the same distances of the mesh written to the last digit: float32 coordinates
-  # (the bunny) and float64 ones (UTM LiDAR).
+  # (the bunny) and float64 ones (UTM LiDAR); and so for every mesh format.
   if(TARGET olsa_evaluate)
     foreach(spec "bunny_float32|${share}/bun045.ply|-vertices|200|-iterations|20000"
                  "lidar_float64|${share}/samp54.txt|-vertices|150|-iterations|10000")
@@ -192,6 +194,14 @@ if(TARGET olsa_reconstruct)
                 "-DSCAN=${scan}" "-DOUT=${r}/agree_${name}" "-DARGS=${args}"
                 -P "${CMAKE_CURRENT_SOURCE_DIR}/check_tools_agree.cmake")
       set_tests_properties(tools.olsa_reconstruct.report_distances_equal_olsa_evaluate_${name} PROPERTIES LABELS tools TIMEOUT 300)
+      # Every mesh format both ways: each written by olsa_reconstruct, read back by olsa_evaluate as
+      # the same mesh (float64 for UTM LiDAR, where STL is written as ASCII).
+      string(REGEX MATCH "float64$" float64 "${name}")
+      add_test(NAME tools.mesh_formats_read_back_as_written_${name}
+        COMMAND "${CMAKE_COMMAND}" -DRECONSTRUCT=$<TARGET_FILE:olsa_reconstruct> -DEVALUATE=$<TARGET_FILE:olsa_evaluate>
+                "-DSCAN=${scan}" "-DOUT=${r}/formats_${name}" "-DARGS=${args}" "-DFLOAT64=${float64}"
+                -P "${CMAKE_CURRENT_SOURCE_DIR}/check_formats_round_trip.cmake")
+      set_tests_properties(tools.mesh_formats_read_back_as_written_${name} PROPERTIES LABELS tools TIMEOUT 300)
     endforeach()
   endif()
   olsa_reconstruct_case(cooling_out_of_range fail "${r}/f_cool.ply" "${r}/f_cool.json"
@@ -214,8 +224,8 @@ if(TARGET olsa_reconstruct)
     ARGS "${pcd}" "${r}/f_rdir.ply")
   olsa_reconstruct_case(unknown_option fail "${r}/f_unknown.ply" "${r}/f_unknown.json"
     ARGS "${pcd}" "${r}/f_unknown.ply" -bogus)
-  olsa_reconstruct_case(bad_output_extension fail "${r}/f.stl" "${r}/f_ext.json"
-    ARGS "${pcd}" "${r}/f.stl")
+  olsa_reconstruct_case(bad_output_extension fail "${r}/f.3ds" "${r}/f_ext.json"
+    MESSAGE "expected .ply, .obj, .vtk, .stl or .off" ARGS "${pcd}" "${r}/f.3ds")
   olsa_reconstruct_case(collinear_input fail "${r}/f_collinear.ply" "${r}/f_collinear.json"
     ARGS "${out}/collinear.xyz" "${r}/f_collinear.ply")
   olsa_reconstruct_case(line_in_3d_is_refused fail "${r}/f_line.ply" "${r}/f_line.json"
@@ -226,6 +236,23 @@ if(TARGET olsa_reconstruct)
   endforeach()
   olsa_reconstruct_case(too_few_points fail "${r}/f_two.ply" "${r}/f_two.json"
     ARGS "${out}/two_points.xyz" "${r}/f_two.ply")
+  # 200 points on a 3D line, each coordinate rounded to float32 (printed with 9 digits): 3.5e-8 of
+  # the line's length off it, no surface either.
+  olsa_reconstruct_case(line_in_float32_is_refused fail "${r}/f_line32.ply" "${r}/f_line32.json"
+    MESSAGE "they span a line, not a surface" ARGS "${CMAKE_CURRENT_SOURCE_DIR}/line3d_float32.xyz" "${r}/f_line32.ply" -vertices 20)
+  # The default budget on bun0's 397 points: the message gives the largest budget possible.
+  olsa_reconstruct_case(budget_above_the_points fail "${r}/f_budget.ply" "${r}/f_budget.json"
+    MESSAGE "the largest budget possible is 397" ARGS "${pcd}" "${r}/f_budget.ply")
+  # A cloud that folds over its plane: refused, naming the ways out.
+  olsa_reconstruct_case(fold_names_the_ways_out fail "${r}/f_fold.ply" "${r}/f_fold.json"
+    MESSAGE "ways out: -cuts auto (split the cloud into height fields and stitch them), -plane a,b,c,d"
+    ARGS "${PROJECT_SOURCE_DIR}/test/data/chef.pcd" "${r}/f_fold.ply" -vertices 100 -iterations 1000)
+  # The output (or another output file) is the input, also by another spelling or a link: refused
+  # before anything is written, the input unchanged.
+  add_test(NAME tools.olsa_reconstruct.output_is_the_input
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/check_output_is_input.sh" $<TARGET_FILE:olsa_reconstruct> "${share}/bun045.ply"
+            "${r}/same")
+  set_tests_properties(tools.olsa_reconstruct.output_is_the_input PROPERTIES LABELS tools TIMEOUT 300)
 endif()
 
 # --- olsa_evaluate ---------------------------------------------------------------------------------
@@ -297,7 +324,7 @@ if(TARGET olsa_evaluate AND TARGET olsa_reconstruct)
   olsa_evaluate_case(corrupt_mesh fail "${e}/f_corrupt.json" ARGS "${sqc}" "${e}/corrupt.ply")
   olsa_evaluate_case(mesh_without_faces fail "${e}/f_nofaces.json" ARGS "${sqc}" "${e}/no_faces.ply")
   olsa_evaluate_case(corrupt_cloud fail "${e}/f_ccloud.json" ARGS "${out}/corrupt.txt" "${sq}")
-  olsa_evaluate_case(mesh_not_ply fail "${e}/f_obj.json" ARGS "${sqc}" "${e}/square.obj")
+  olsa_evaluate_case(mesh_unknown_extension fail "${e}/f_3ds.json" ARGS "${sqc}" "${e}/square.3ds")
   olsa_evaluate_case(samples_malformed fail "${e}/f_samples.json" ARGS "${sqc}" "${sq}" -samples x)
   olsa_evaluate_case(samples_negative fail "${e}/f_samplesn.json" ARGS "${sqc}" "${sq}" -samples -5)
   olsa_evaluate_case(seed_malformed fail "${e}/f_seed.json" ARGS "${sqc}" "${sq}" -seed 1.5)

@@ -21,6 +21,12 @@ bool OutputTransaction::plan(const std::string& role, const std::string& path, s
     error = path + ": " + role + " directory '" + dir + "' " + problem;
     return false;
   }
+  for (const Planned& p : inputs_)
+    if (samePath(p.path, path)) {
+      error = path + ": the " + role + " file is the " + p.role + " file" + (p.path == path ? "" : " (" + p.path + ")") +
+              "; writing it would destroy the " + p.role + ": choose another path";
+      return false;
+    }
   for (const Planned& p : planned_)
     if (p.path == path) {
       error = path + ": " + role + " must differ from the other output files (it is the " + p.role + ")";

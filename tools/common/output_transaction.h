@@ -1,8 +1,9 @@
 #pragma once
 // "Write everything or leave nothing" for a tool's output files. Every path is declared first
-// (plan), so that a missing directory or two outputs on one path fail before any work; each file
-// is then written atomically through write(); if a later write fails, or the transaction is
-// destroyed without commit() (an exception, an early return), every file it wrote is removed.
+// (plan), so that a missing directory, two outputs on one path or an output that is an input
+// (protect) fail before any work; each file is then written atomically through write(); if a
+// later write fails, or the transaction is destroyed without commit() (an exception, an early
+// return), every file it wrote is removed.
 #include <functional>
 #include <string>
 #include <vector>
@@ -17,9 +18,11 @@ class OutputTransaction {
   /// Removes every file written unless commit() was called.
   ~OutputTransaction();
 
+  /// Declares an input file, which no output may overwrite (`role` names it, e.g. "input").
+  void protect(const std::string& role, const std::string& path) { inputs_.push_back({role, path}); }
   /// Declares an output file (`role` names it in messages, e.g. "output", "report", "-svg").
-  /// False with a message when its directory does not exist (or is not a directory) or another
-  /// declared output has the same path.
+  /// False with a message when its directory does not exist (or is not a directory), another
+  /// declared output has the same path or it is a protected input (samePath).
   bool plan(const std::string& role, const std::string& path, std::string& error);
   /// Writes a declared file with `writer(path, error)` (an atomic writer: all or nothing). On
   /// failure every file written so far is removed, the message is in `error` and false returned.
@@ -36,7 +39,7 @@ class OutputTransaction {
   struct Planned {
     std::string role, path;
   };
-  std::vector<Planned> planned_;
+  std::vector<Planned> planned_, inputs_;
   std::vector<std::string> written_;
   bool committed_ = false;
 };

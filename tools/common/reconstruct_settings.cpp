@@ -104,7 +104,7 @@ void declarePipelineOptions(Options& options) {
 
 /// The files written and what is printed.
 void declareOutputOptions(Options& options) {
-  options.flag("-ascii", "write ASCII PLY (default: binary little-endian PLY; ignored for .obj/.vtk)");
+  options.flag("-ascii", "write ASCII PLY or STL (default: binary little-endian; .obj, .vtk and .off are text)");
   options.value("-report", "file.json", "write the statistics as JSON, atomically (default: no report)");
   options.value("-svg", "file.svg",
                 "draw the triangulation in the projection plane over the points, each triangle coloured by its RMS "
