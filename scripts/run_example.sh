@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Sets up the dependencies, builds olsa (Release) into build/, and runs the main job on a real
-# scan shipped in share/. Usage: ./scripts/run_example.sh
+# Sets up the dependencies, builds olsa and all its tools (Release) into build/, and runs the main
+# job on a real scan shipped in share/. Usage: ./scripts/run_example.sh
 # Environment: OLSA_BUILD_DIR (default build), OLSA_JOBS (default 2).
 set -euo pipefail
 
@@ -17,7 +17,8 @@ build() {
   cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
     -DOLSA_BUILD_TESTS=OFF -DOLSA_BUILD_BENCHMARKS=OFF -DOLSA_BUILD_TOOLS=ON >"$build_dir/configure.log" 2>&1 ||
     { cat "$build_dir/configure.log" >&2; exit 1; }
-  cmake --build "$build_dir" -j "$jobs" --target olsa_triangulate olsa_reconstruct
+  # Every tool (olsa_reconstruct, olsa_evaluate, olsa_triangulate): the README's next lines use them.
+  cmake --build "$build_dir" -j "$jobs"
 }
 
 # The main job: the optimal linear spline approximation (400 vertices) of the Stanford bunny range
