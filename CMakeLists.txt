@@ -21,6 +21,13 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(olsaModule)
 
+# BUILD_SHARED_LIBS=ON builds every module as a shared library (VERSION and SOVERSION: olsaModule);
+# the installed tools then find them in ../lib next to bin/.
+option(BUILD_SHARED_LIBS "Build the olsa modules as shared libraries" OFF)
+if(BUILD_SHARED_LIBS AND NOT DEFINED CMAKE_INSTALL_RPATH)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
+
 if(OLSA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -55,3 +62,15 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/olsaConfigVersion.
   COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/olsaConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/olsaConfigVersion.cmake"
   DESTINATION "${OLSA_INSTALL_CMAKEDIR}")
+
+# --- pkg-config: olsa.pc (every module; Requires the PCL modules by their Debian pkg-config names) ---
+get_property(olsa_pc_modules GLOBAL PROPERTY OLSA_MODULES)
+list(REVERSE olsa_pc_modules)  # top-down: the link order of static libraries
+list(TRANSFORM olsa_pc_modules PREPEND "-l" OUTPUT_VARIABLE olsa_pc_libs)
+string(JOIN " " OLSA_PC_LIBS ${olsa_pc_libs})
+set(OLSA_PC_REQUIRES "pcl_common pcl_io pcl_kdtree pcl_search pcl_surface")
+file(RELATIVE_PATH OLSA_PC_PREFIX_FROM_PCFILEDIR "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
+string(REGEX REPLACE "/$" "" OLSA_PC_PREFIX_FROM_PCFILEDIR "${OLSA_PC_PREFIX_FROM_PCFILEDIR}")
+configure_file(cmake/olsa.pc.in "${CMAKE_CURRENT_BINARY_DIR}/olsa.pc" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/olsa.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/olsa")
