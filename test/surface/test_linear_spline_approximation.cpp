@@ -267,7 +267,7 @@ TEST(LinearSplineApproximation, ErrorsGiveAnEmptyMeshAndAPclError) {
       {"only two finite points", nan_mostly, 60, 0.95, "at least 3 usable points"},
       {"collinear", collinear, 10, 0.95, "collinear"},
       {"one distinct site", same, 10, 0.95, "fewer than 3 distinct sites"},
-      {"budget above the distinct sites", five, 10, 0.95, "exceeds the 5 distinct sites"},
+      {"budget above the distinct sites", five, 10, 0.95, "exceeds the 5 distinct points in the projection plane: the largest budget possible is 5"},
       {"budget below the hull", good, 3, 0.95, "below the"},
       {"bad cooling", good, 60, 2.0, "cooling"},
   };

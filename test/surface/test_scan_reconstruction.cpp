@@ -576,7 +576,7 @@ TEST(ScanReconstruction, ErrorsGiveAnEmptyMeshAndAPclError) {
       {"two points", two, Split::Given, 200, 0.95, "at least 3 usable points"},
       {"only two finite points", nan_mostly, Split::HalfSpaces, 200, 0.95, "at least 3 usable points"},
       {"budget below the hull corners", sphere, Split::Given, 6, 0.95, "below"},
-      {"budget above the distinct sites", sphere, Split::Given, 3001, 0.95, "distinct sites"},
+      {"budget above the distinct sites", sphere, Split::Given, 3001, 0.95, "the largest budget possible is 3000"},
       {"the sphere without cuts is not a height field", sphere, Split::None, 200, 0.95, "not a height field"},
       {"bad cooling", sphere, Split::Given, 200, 2.0, "cooling"},
   };
