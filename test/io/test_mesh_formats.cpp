@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 
 namespace olsa::io {
 namespace {
@@ -45,6 +46,8 @@ struct Format {
   bool binary;
   bool numbered;  ///< keeps the vertex numbering (every format but STL)
 };
+
+void PrintTo(const Format& format, std::ostream* out) { *out << format.extension << (format.binary ? " binary" : " ascii"); }
 
 class MeshFormatRoundTrip : public ::testing::TestWithParam<Format> {};
 
