@@ -269,8 +269,10 @@ LocalCloud localCloud(const std::vector<Eigen::Vector3d>& points, const Reconstr
   if (!one_place && width <= geometry::kLineWidthRatio) {
     char ratio[32];
     std::snprintf(ratio, sizeof ratio, "%.3g", width);
-    throw std::invalid_argument(std::string("olsa: the points are collinear up to rounding: they span a line, not a surface (every "
-                                            "point lies within ") + ratio + " of their length of one straight line)");
+    throw std::invalid_argument(width > 0.0 ? std::string("olsa: the points are collinear up to rounding: they span a line, not a "
+                                                          "surface (every point lies within ") + ratio +
+                                                  " of their length of one straight line)"
+                                            : std::string("olsa: the points are collinear: they span a line, not a surface"));
   }
   return cloud;
 }
