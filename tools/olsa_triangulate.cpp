@@ -100,7 +100,7 @@ bool readPlaneAndClasses(const olsa::tools::Options& options, const char* tool, 
 void declareOptions(olsa::tools::Options& options) {
   options.flag("-h", "print this help and exit");
   olsa::tools::declareClassesOption(options);
-  options.flag("-ascii", "write ASCII PLY (default: binary little-endian PLY; ignored for .obj/.vtk)");
+  options.flag("-ascii", "write ASCII PLY or STL (default: binary little-endian; .obj, .vtk and .off are text)");
   options.value("-plane", "auto|lsq|a,b,c,d",
                 "the projection plane: auto, the least-squares plane unless an axis plane folds clearly less (as "
                 "olsa_reconstruct); lsq, the least-squares plane; or a*x+b*y+c*z+d=0, normal (a,b,c) (default: auto)");
@@ -177,7 +177,7 @@ int main(int argc, char** argv) {
   declareOptions(options);
   if (const int status = olsa::tools::startTool(options, argc, argv,
           "Delaunay triangulation of a scan in its projection plane.",
-          "input.{pcd,ply,las,xyz,txt,csv,pts} output.{ply,obj,vtk}", "an input and an output file");
+          "input.{pcd,ply,las,xyz,txt,csv,pts} output.{ply,obj,vtk,stl,off}", "an input and an output file");
       status >= 0)
     return status;
   std::string error;
@@ -189,14 +189,13 @@ int main(int argc, char** argv) {
   PlaneWord plane_word = PlaneWord::Automatic;
   olsa::io::LoadOptions load;
   if (!readPlaneAndClasses(options, argv[0], input, plane_word, plane, load)) return 1;
-  const std::string out_ext = olsa::io::extensionOf(output);
-  if (out_ext != ".ply" && out_ext != ".obj" && out_ext != ".vtk") {
-    print_error("%s: unsupported output extension '%s' (expected .ply, .obj or .vtk)\n", output.c_str(),
-                out_ext.c_str());
+  if (!olsa::io::checkMeshExtension(output, &error)) {
+    print_error("%s\n", error.c_str());
     return 1;
   }
-  // Fail before the work if the output directory does not exist.
+  // Fail before the work if the output directory does not exist or the output is the input.
   olsa::tools::OutputTransaction files;
+  files.protect("input", input);
   if (!files.plan("output", output, error)) {
     print_error("%s\n", error.c_str());
     return 1;
@@ -243,8 +242,7 @@ int main(int argc, char** argv) {
     print_info("[done, ");
     print_value("%g", tt.toc());
     print_info(" ms (mesh %g ms) : %s, %s coordinates]\n", mesh_ms,
-               out_ext == ".ply" ? (binary ? "binary PLY" : "ASCII PLY") : out_ext.c_str() + 1,
-               float64 ? "float64" : "float32");
+               olsa::io::meshFormatName(output, binary, float64).c_str(), float64 ? "float64" : "float32");
     std::printf("olsa_triangulate: %zu points, %zu duplicates merged, %zu vertices, %zu triangles -> %s (%.2f s)\n",
                 points.size(), build_report.duplicate_sites, vertices.size(), triangles.size(), output.c_str(),
                 total.toc() / 1000.0);
