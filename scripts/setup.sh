@@ -8,6 +8,7 @@ packages=(
   libpcl-dev libflann-dev libeigen3-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libxml2-utils
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 # `setup.sh --bench`: also what the benchmark scripts need (GNU time for peak memory, jq, CGAL for
 # the grid + edge-collapse peer of scripts/benchmark_peer.sh) and VTK with Xvfb for

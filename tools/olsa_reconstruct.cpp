@@ -192,11 +192,8 @@ void evaluateWritten(const std::vector<Eigen::Vector3d>& points, const Reconstru
                      olsa::evaluation::Evaluation& ev, olsa::tools::ReportRun& run) {
   pcl::console::TicToc tt;
   tt.tic();
-  const surface::Model& m = r.finest();
-  olsa::evaluation::Options options;
-  options.vertical = false;
   try {
-    ev = olsa::evaluation::evaluateMesh(points, olsa::io::makeMesh(m.vertices, m.triangles, run.float64), options);
+    ev = olsa::tools::evaluateWritten(points, r.finest(), run.float64);
   } catch (const std::invalid_argument& e) {
     pcl::console::print_warn("%s: not evaluated: %s\n", run.output.c_str(), e.what());
     return;

@@ -60,6 +60,9 @@ class Options {
     return true;
   }
 
+  bool declared(const std::string& name) const { return specs_.count(name) != 0; }
+  /// A declared option that takes a value (else a flag).
+  bool takesValue(const std::string& name) const { return specs_.at(name).takes_value; }
   bool has(const std::string& name) const { return given_.count(name) != 0; }
   const std::string& valueOf(const std::string& name) const { return given_.at(name); }
   const std::vector<std::string>& positional() const { return positional_; }

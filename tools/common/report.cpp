@@ -5,6 +5,7 @@
 
 #include <olsa/annealing/approximate.h>
 #include <olsa/annealing/parallel.h>
+#include <olsa/io/mesh_io.h>
 
 #include <cmath>
 #include <cstdio>
@@ -189,6 +190,12 @@ void addSplit(JsonObject& json, const ReconstructSettings& s, const surface::Rec
 }
 
 }  // namespace
+
+evaluation::Evaluation evaluateWritten(const std::vector<Eigen::Vector3d>& points, const surface::Model& model, bool float64) {
+  evaluation::Options options;
+  options.vertical = false;
+  return evaluation::evaluateMesh(points, io::makeMesh(model.vertices, model.triangles, float64), options);
+}
 
 std::string reportSplitName(surface::Split split) {
   if (split == surface::Split::None) return "one field";

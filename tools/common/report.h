@@ -26,6 +26,11 @@ struct ReportRun {
   double evaluate_ms = 0.0;
 };
 
+/// A model as olsa_reconstruct writes it (float32 coordinates unless `float64`) against `points`,
+/// with olsa_evaluate's defaults but no vertical residuals (the optimizer's statistics give those):
+/// the report's distances. Throws std::invalid_argument when the evaluation refuses the mesh.
+evaluation::Evaluation evaluateWritten(const std::vector<Eigen::Vector3d>& points, const surface::Model& model, bool float64);
+
 /// The report text (ends with a newline).
 std::string buildReport(const ReconstructSettings& settings, const surface::Reconstruction& result, const ReportRun& run);
 
