@@ -8,6 +8,7 @@ pybind11_add_module(olsa_python MODULE
   src/module.cpp
   src/reconstruct.cpp)
 set_target_properties(olsa_python PROPERTIES OUTPUT_NAME olsa LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+target_compile_definitions(olsa_python PRIVATE OLSA_VERSION="${PROJECT_VERSION}")
 target_link_libraries(olsa_python PRIVATE olsa_tools_common olsa::surface olsa::evaluation olsa::io)
 olsa_target_warnings(olsa_python)
 

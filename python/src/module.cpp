@@ -9,6 +9,7 @@ namespace py = pybind11;
 PYBIND11_MODULE(olsa, m) {
   m.doc() = "Optimal linear spline approximation: a point cloud to a triangle mesh with exactly the requested number "
             "of vertices (simulated annealing), and the distances of a mesh to a cloud.";
+  m.attr("__version__") = OLSA_VERSION;
   m.def("reconstruct", &olsa::python::reconstruct, py::arg("points"), py::arg("vertices") = py::none(),
         R"(reconstruct(points, vertices=None, **options) -> (vertices, triangles, report)
 

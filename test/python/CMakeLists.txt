@@ -11,7 +11,7 @@ if(OLSA_SANITIZE)
   # allocations are not olsa's leaks.
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _olsa_libasan
     OUTPUT_STRIP_TRAILING_WHITESPACE)
-  list(APPEND _olsa_python_env "LD_PRELOAD=${_olsa_libasan}" "ASAN_OPTIONS=detect_leaks=0")
+  list(APPEND _olsa_python_env "LD_PRELOAD=${_olsa_libasan}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 foreach(name reconstruct evaluate)
   add_test(NAME python.${name}

@@ -1,5 +1,6 @@
 """olsa.reconstruct against olsa_reconstruct: the same mesh and report, bit for bit."""
 import os
+import subprocess
 import threading
 
 import numpy as np
@@ -72,6 +73,10 @@ def test_hierarchy_equals_the_tool_and_returns_every_level(tmp_path):
     assert len(vertices) == 60
 
 
+def test_the_module_names_its_version():
+    assert olsa.__version__.count(".") == 2
+
+
 def test_two_calls_give_the_same_mesh_and_report():
     points = samp54()
     first, second = olsa.reconstruct(points, **FAST), olsa.reconstruct(points, **FAST)
@@ -120,7 +125,6 @@ def tool_error(tmp_path, points, options):
     """olsa_reconstruct's message for `points` written as a .xyz file."""
     cloud = tmp_path / "cloud.xyz"
     np.savetxt(cloud, points, fmt="%.17g")
-    import subprocess
     done = subprocess.run([RECONSTRUCT, str(cloud), str(tmp_path / "out.ply"), *tool_args(options), "-quiet"],
                           capture_output=True, text=True, check=False)
     assert done.returncode != 0
