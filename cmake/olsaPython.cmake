@@ -1,13 +1,11 @@
 # Resolves OLSA_BUILD_PYTHON (AUTO, ON, OFF) and adds python/ when it is on. The extension links the
-# tools' settings and report (olsa_tools_common), so it needs the tools; under OLSA_SANITIZE, AUTO
-# leaves it off: an ASan-instrumented extension loads only into a python with libasan preloaded.
+# tools' settings and report (olsa_tools_common), so it needs the tools. Under OLSA_SANITIZE its
+# tests preload the ASan runtime into python (test/python/CMakeLists.txt).
 set(_olsa_python_why "")
 if(OLSA_BUILD_PYTHON STREQUAL "OFF")
   set(_olsa_python_why "OLSA_BUILD_PYTHON=OFF")
 elseif(NOT OLSA_BUILD_TOOLS)
   set(_olsa_python_why "it needs the tools (OLSA_BUILD_TOOLS=OFF)")
-elseif(OLSA_SANITIZE AND OLSA_BUILD_PYTHON STREQUAL "AUTO")
-  set(_olsa_python_why "OLSA_SANITIZE is on (give -DOLSA_BUILD_PYTHON=ON to build it anyway)")
 else()
   # Debian's pybind11-dev, python3-numpy and python3-pytest belong to the system interpreter; a python
   # earlier on PATH (pyenv, a virtualenv) may lack them. -DPython3_EXECUTABLE=... chooses another.

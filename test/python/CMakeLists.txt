@@ -7,11 +7,16 @@ set(_olsa_python_env
   "OLSA_RECONSTRUCT=$<TARGET_FILE:olsa_reconstruct>"
   "OLSA_EVALUATE=$<TARGET_FILE:olsa_evaluate>")
 if(OLSA_SANITIZE)
-  # An instrumented extension needs the ASan runtime loaded first; the interpreter's own
-  # allocations are not olsa's leaks.
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _olsa_libasan
-    OUTPUT_STRIP_TRAILING_WHITESPACE)
-  list(APPEND _olsa_python_env "LD_PRELOAD=${_olsa_libasan}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  # An instrumented extension in an uninstrumented python: the ASan runtime must come first, and
+  # libstdc++ must be loaded at start-up for ASan's __cxa_throw interceptor (else the first C++
+  # exception aborts). The interpreter's own allocations are not olsa's leaks.
+  foreach(lib libasan.so libstdc++.so)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${lib} OUTPUT_VARIABLE _olsa_lib
+      OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND _olsa_preload "${_olsa_lib}")
+  endforeach()
+  string(JOIN " " _olsa_preload ${_olsa_preload})
+  list(APPEND _olsa_python_env "LD_PRELOAD=${_olsa_preload}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 foreach(name reconstruct evaluate)
   add_test(NAME python.${name}
