@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
           "Evaluates a triangle mesh against a point cloud: exact point-to-mesh distances, mesh-to-cloud\n"
           "distances, Hausdorff distance, two-sided RMS, the cloud's median spacing (every distance also in % of\n"
           "its bounding-box diagonal), vertical residuals in the projection frame, mesh validity.",
-          "cloud.{pcd,ply,xyz,txt} mesh.ply", "a cloud and a mesh file");
+          "cloud.{pcd,ply,las,xyz,txt,csv,pts} mesh.ply", "a cloud and a mesh file");
       status >= 0)
     return status;
   std::string error;
@@ -166,11 +166,14 @@ int main(int argc, char** argv) {
     pcl::console::TicToc total;
     total.tic();
     // --- Load ---
-    std::vector<Eigen::Vector3d> points, normals;
+    std::vector<Eigen::Vector3d> points;
+    olsa::io::Attributes attributes;
     EvaluateRun run;
     olsa::io::LoadReport load_report;
-    if (!olsa::tools::loadPointsVerbosely(s.cloud, points, load_report, s.quiet, run.load_cloud_ms, &normals)) return 1;
+    if (!olsa::tools::loadPointsVerbosely(s.cloud, points, load_report, s.quiet, run.load_cloud_ms, &attributes, s.load))
+      return 1;
     run.skipped_points = load_report.nonfinite_skipped;
+    const std::vector<Eigen::Vector3d>& normals = attributes.normals;
     if (!normals.empty()) s.evaluation.point_normals = &normals;
     run.cloud_has_normals = !normals.empty();
     pcl::PolygonMesh mesh;

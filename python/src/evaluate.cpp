@@ -17,7 +17,7 @@ py::dict evaluate(const DoubleArray& points, const py::array& vertices, const py
   requireRowsOfThree(vertices, "vertices");
   tools::Options table;
   tools::declareEvaluateOptions(table);
-  parseKeywords(table, options, "evaluate", {"h", "report", "quiet"});
+  parseKeywords(table, options, "evaluate", {"h", "report", "quiet", "classes"});
   tools::EvaluateSettings s;
   std::string error;
   if (!tools::readEvaluateSettings(table, s, error)) throw py::value_error(error);

@@ -16,12 +16,14 @@ namespace olsa::python {
 
 namespace {
 
-/// olsa_reconstruct's options from the keywords; the files and the printing are the tool's own.
+/// olsa_reconstruct's options from the keywords; the files, what they hold (LAS classes, vertex
+/// attributes) and the printing are the tool's own.
 tools::ReconstructSettings readSettings(const py::object& vertices, py::kwargs kwargs) {
   if (!vertices.is_none()) kwargs["vertices"] = vertices;
   tools::Options options;
   tools::declareReconstructOptions(options);
-  parseKeywords(options, kwargs, "reconstruct", {"h", "ascii", "report", "svg", "plot", "quiet", "viewpoint"});
+  parseKeywords(options, kwargs, "reconstruct",
+                {"h", "ascii", "report", "svg", "plot", "quiet", "viewpoint", "classes", "normals", "no_attributes"});
   tools::ReconstructSettings s;
   std::string error;
   if (!tools::readReconstructSettings(options, s, error) || !tools::completeSettings(s, error)) throw py::value_error(error);

@@ -2,6 +2,7 @@
 
 #include "distance_report.h"
 #include "json.h"
+#include "load_points.h"
 
 #include <cmath>
 #include <cstdint>
@@ -12,6 +13,7 @@ namespace olsa::tools {
 void declareEvaluateOptions(Options& options) {
   const olsa::evaluation::Options defaults;
   options.flag("-h", "print this help and exit");
+  declareClassesOption(options);
   options.value("-plane", "auto|lsq|a,b,c,d",
                 "projection plane for the vertical residuals and folds: auto, chosen from the cloud as "
                 "olsa_reconstruct chooses it; lsq, the cloud's least-squares plane; or a*x+b*y+c*z+d=0 (default: auto)");
@@ -54,7 +56,7 @@ bool readEvaluateSettings(const Options& options, EvaluateSettings& s, std::stri
       return false;
     }
   }
-  return true;
+  return readClassesOption(options, s.cloud, s.load, error);
 }
 
 std::string evaluatePlaneSource(const olsa::evaluation::Evaluation& ev) {

@@ -5,6 +5,7 @@
 #include "options.h"
 
 #include <olsa/evaluation/mesh_evaluation.h>
+#include <olsa/io/cloud_io.h>
 
 #include <cstddef>
 #include <string>
@@ -15,6 +16,7 @@ struct EvaluateSettings {
   std::string cloud, mesh, report;  ///< the input files; empty report: not written
   bool quiet = false;
   olsa::evaluation::Options evaluation;
+  io::LoadOptions load;  ///< -classes
 };
 
 /// What one run loaded and how long each stage took.
@@ -24,7 +26,7 @@ struct EvaluateRun {
   double load_cloud_ms = 0.0, load_mesh_ms = 0.0, evaluate_ms = 0.0;
 };
 
-/// Declares olsa_evaluate's options (-h, -plane, -samples, -seed, -report, -quiet) with their defaults.
+/// Declares olsa_evaluate's options (-h, -classes, -plane, -samples, -seed, -report, -quiet) with their defaults.
 void declareEvaluateOptions(Options& options);
 
 /// Parses and range-checks the given values; false with a message naming the option.

@@ -3,6 +3,8 @@
 #include "file_util.h"
 #include "ply_reader.h"
 
+#include <olsa/io/las_reader.h>
+
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 
@@ -10,6 +12,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -21,31 +24,103 @@ namespace {
 
 using detail::fail;
 
-// Drops non-finite points, counting them.
-/// Drops the non-finite points (and their normals, when `normals` has one per point).
-void dropNonFinite(std::vector<Eigen::Vector3d>& points, LoadReport& report, std::vector<Eigen::Vector3d>* normals = nullptr) {
-  report.points_read = points.size();
-  const bool paired = normals && normals->size() == points.size();
+/// Drops the non-finite points (and their attributes), counting them.
+void dropNonFinite(std::vector<Eigen::Vector3d>& points, LoadReport& report, Attributes& attributes) {
+  report.points_read = points.size() + report.class_skipped;
+  const std::size_t n = points.size();
+  if (attributes.normals.size() != n) attributes.normals.clear();
+  if (attributes.colors.size() != n) attributes.colors.clear();
+  if (attributes.intensities.size() != n) attributes.intensities.clear();
   std::size_t kept = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     if (!points[i].allFinite()) continue;
     points[kept] = points[i];
-    if (paired) (*normals)[kept] = (*normals)[i];
+    if (!attributes.normals.empty()) attributes.normals[kept] = attributes.normals[i];
+    if (!attributes.colors.empty()) attributes.colors[kept] = attributes.colors[i];
+    if (!attributes.intensities.empty()) attributes.intensities[kept] = attributes.intensities[i];
     ++kept;
   }
-  report.nonfinite_skipped = points.size() - kept;
+  report.nonfinite_skipped = n - kept;
   points.resize(kept);
-  if (paired) {
-    normals->resize(kept);
-    for (auto& n : *normals)
-      if (!n.allFinite()) n.setZero();  // a point without a usable normal
-  }
+  if (!attributes.normals.empty()) attributes.normals.resize(kept);
+  if (!attributes.colors.empty()) attributes.colors.resize(kept);
+  if (!attributes.intensities.empty()) attributes.intensities.resize(kept);
+  for (auto& normal : attributes.normals)
+    if (!normal.allFinite()) normal.setZero();  // a point without a usable normal
+  for (auto& intensity : attributes.intensities)
+    if (!std::isfinite(intensity)) intensity = 0.0f;
 }
 
-bool loadText(const std::string& path, std::vector<Eigen::Vector3d>& out, std::string* error) {
+bool isSeparator(char c) { return c == ' ' || c == '\t' || c == ',' || c == ';'; }
+
+// The next field of `line` from position i (false at the end of the line).
+bool nextField(std::string_view line, std::size_t& i, std::string_view& field) {
+  while (i < line.size() && isSeparator(line[i])) ++i;
+  const std::size_t start = i;
+  while (i < line.size() && !isSeparator(line[i])) ++i;
+  field = line.substr(start, i - start);
+  return i > start;
+}
+
+// A header line: no field is a number ("//X,Y,Z,R,G,B", "x y z class").
+bool isHeaderLine(std::string_view line) {
+  std::size_t i = 0;
+  std::string_view field;
+  double value = 0;
+  while (nextField(line, i, field))
+    if (detail::parseDouble(field, value)) return false;
+  return true;
+}
+
+// A .pts point-count line: one field, a whole number.
+bool isCountLine(std::string_view line, std::uint64_t& count) {
+  std::size_t i = 0;
+  std::string_view field, more;
+  if (!nextField(line, i, field) || nextField(line, i, more)) return false;
+  const auto result = std::from_chars(field.data(), field.data() + field.size(), count);
+  return result.ec == std::errc() && result.ptr == field.data() + field.size();
+}
+
+// What the text reader saw besides points: the header line, the .pts counts.
+struct TextExtras {
+  std::size_t header_line = 0;  // 0: none
+  std::string header;
+  bool counted = false;
+  std::uint64_t declared = 0;
+};
+
+// One line that is neither blank nor a comment: a point, or (before any point) the header line,
+// or in .pts a count line. False with the line named otherwise.
+bool readTextLine(std::string_view line, std::size_t number, bool pts, std::vector<Eigen::Vector3d>& out,
+                  TextExtras& extras, const std::string& path, std::string* error) {
+  double xyz[3];
+  std::size_t i = 0;
+  std::string_view field;
+  int k = 0;
+  while (k < 3 && nextField(line, i, field) && detail::parseDouble(field, xyz[k])) ++k;
+  if (k == 3) {
+    out.emplace_back(xyz[0], xyz[1], xyz[2]);
+    return true;
+  }
+  std::uint64_t count = 0;
+  if (pts && isCountLine(line, count)) {
+    extras.counted = true;
+    extras.declared += count;
+    return true;
+  }
+  if (out.empty() && extras.header_line == 0 && isHeaderLine(line)) {
+    extras.header_line = number;
+    extras.header = detail::excerpt(line);
+    return true;
+  }
+  return fail(error, path, "line " + std::to_string(number) + ": expected 'x y z', got '" + detail::excerpt(line) + "'");
+}
+
+bool loadText(const std::string& path, bool pts, std::vector<Eigen::Vector3d>& out, std::string* error) {
   std::string data;
   if (!detail::readWholeFile(path, data, error)) return false;
   const std::string_view text(data);
+  TextExtras extras;
   std::size_t pos = 0;
   std::size_t line_number = 0;
   while (pos < text.size()) {
@@ -55,25 +130,18 @@ bool loadText(const std::string& path, std::vector<Eigen::Vector3d>& out, std::s
     pos = end == std::string_view::npos ? text.size() : end + 1;
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    auto separator = [](char c) { return c == ' ' || c == '\t' || c == ',' || c == ';'; };
     std::size_t i = 0;
-    while (i < line.size() && separator(line[i])) ++i;
+    while (i < line.size() && isSeparator(line[i])) ++i;
     if (i == line.size() || line[i] == '#') continue;  // blank or comment
-    double xyz[3];
-    int k = 0;
-    for (; k < 3; ++k) {
-      while (i < line.size() && separator(line[i])) ++i;
-      const std::size_t start = i;
-      while (i < line.size() && !separator(line[i])) ++i;
-      if (start == i || !detail::parseDouble(line.substr(start, i - start), xyz[k])) break;
-    }
-    if (k < 3) {
-      return fail(error, path,
-                  "line " + std::to_string(line_number) + ": expected 'x y z', got '" + detail::excerpt(line) + "'");
-    }
-    out.emplace_back(xyz[0], xyz[1], xyz[2]);
+    if (!readTextLine(line, line_number, pts, out, extras, path, error)) return false;
   }
+  if (out.empty() && extras.header_line != 0)
+    return fail(error, path, "no points (only the header line " + std::to_string(extras.header_line) + " '" +
+                                 extras.header + "' and blank or comment lines)");
   if (out.empty()) return fail(error, path, "no points (only blank or comment lines)");
+  if (extras.counted && extras.declared != out.size())
+    return fail(error, path, "the point count lines declare " + std::to_string(extras.declared) +
+                                 " points, the file holds " + std::to_string(out.size()));
   return true;
 }
 
@@ -369,8 +437,38 @@ bool validatePcdHeader(const std::string& path, std::string* error) {
   return h.format == "ascii" ? checkPcdAsciiBody(data, h, path, error) : checkPcdBinaryBody(data, h, path, error);
 }
 
+// The field named `name` if it is numeric and lies inside the point, else null.
+const pcl::PCLPointField* pcdField(const pcl::PCLPointCloud2& cloud, const std::string& name) {
+  for (const auto& f : cloud.fields)
+    if (f.name == name && fieldSize(f.datatype) != 0 && f.offset + fieldSize(f.datatype) <= cloud.point_step) return &f;
+  return nullptr;
+}
+
+// The colours and intensities of a PCD cloud, when it has rgb / rgba and intensity fields.
+void readPcdColorsAndIntensities(const pcl::PCLPointCloud2& cloud, std::size_t count, Attributes& attributes) {
+  const pcl::PCLPointField* rgb = pcdField(cloud, "rgb");
+  if (!rgb) rgb = pcdField(cloud, "rgba");
+  if (rgb && fieldSize(rgb->datatype) != 4) rgb = nullptr;
+  const pcl::PCLPointField* intensity = pcdField(cloud, "intensity");
+  if (rgb) attributes.colors.reserve(count);
+  if (intensity) attributes.intensities.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint8_t* point = cloud.data.data() + i * cloud.point_step;
+    if (rgb) {
+      // PCL packs 0x00RRGGBB into the field's four bytes, whatever its declared type.
+      std::uint32_t packed = 0;
+      std::memcpy(&packed, point + rgb->offset, 4);
+      attributes.colors.push_back({static_cast<std::uint8_t>((packed >> 16) & 0xff),
+                                   static_cast<std::uint8_t>((packed >> 8) & 0xff),
+                                   static_cast<std::uint8_t>(packed & 0xff)});
+    }
+    if (intensity) attributes.intensities.push_back(static_cast<float>(readField(point + intensity->offset, intensity->datatype)));
+  }
+}
+
 bool loadPcd(const std::string& path, std::vector<Eigen::Vector3d>& out, std::string* error,
-             std::vector<Eigen::Vector3d>* normals = nullptr) {
+             Attributes* attributes = nullptr) {
+  std::vector<Eigen::Vector3d>* normals = attributes ? &attributes->normals : nullptr;
   if (!validatePcdHeader(path, error)) return false;
   pcl::PCLPointCloud2 cloud;
   pcl::PCDReader reader;
@@ -392,12 +490,8 @@ bool loadPcd(const std::string& path, std::vector<Eigen::Vector3d>& out, std::st
   const std::size_t count = static_cast<std::size_t>(cloud.width) * cloud.height;
   if (count == 0) return fail(error, path, "PCD file has no points");
   if (cloud.data.size() < count * cloud.point_step) return fail(error, path, "PCD data is shorter than its header says");
-  const pcl::PCLPointField* normal_fields[3] = {nullptr, nullptr, nullptr};
-  for (const auto& f : cloud.fields)
-    for (int k = 0; k < 3; ++k)
-      if (f.name == "normal_" + std::string(1, static_cast<char>('x' + k)) && fieldSize(f.datatype) != 0 &&
-          f.offset + fieldSize(f.datatype) <= cloud.point_step)
-        normal_fields[k] = &f;
+  const pcl::PCLPointField* normal_fields[3] = {pcdField(cloud, "normal_x"), pcdField(cloud, "normal_y"),
+                                                pcdField(cloud, "normal_z")};
   const bool with_normals = normals && normal_fields[0] && normal_fields[1] && normal_fields[2];
   out.reserve(count);
   if (with_normals) normals->reserve(count);
@@ -411,6 +505,69 @@ bool loadPcd(const std::string& path, std::vector<Eigen::Vector3d>& out, std::st
                             readField(point + normal_fields[1]->offset, normal_fields[1]->datatype),
                             readField(point + normal_fields[2]->offset, normal_fields[2]->datatype));
   }
+  if (attributes) readPcdColorsAndIntensities(cloud, count, *attributes);
+  return true;
+}
+
+// "1 (1200 points), 5 (300 points)": the classes a file has, for the message when none is kept.
+std::string classCounts(const std::vector<std::uint8_t>& classification) {
+  std::size_t counts[256] = {};
+  for (const std::uint8_t c : classification) ++counts[c];
+  std::string text;
+  for (int c = 0; c < 256; ++c) {
+    if (counts[c] == 0) continue;
+    if (!text.empty()) text += ", ";
+    text += std::to_string(c) + " (" + std::to_string(counts[c]) + (counts[c] == 1 ? " point)" : " points)");
+  }
+  return text;
+}
+
+// LAS colours as 8-bit channels: 16-bit values scaled down, unless no value exceeds 255 (a
+// writer that stored 8-bit values).
+std::vector<std::array<std::uint8_t, 3>> lasColors(const std::vector<std::array<std::uint16_t, 3>>& rgb) {
+  bool wide = false;
+  for (const auto& c : rgb) wide = wide || c[0] > 255 || c[1] > 255 || c[2] > 255;
+  std::vector<std::array<std::uint8_t, 3>> colors(rgb.size());
+  for (std::size_t i = 0; i < rgb.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      colors[i][k] = static_cast<std::uint8_t>(wide ? (rgb[i][k] + 128u) / 257u : rgb[i][k]);
+  return colors;
+}
+
+bool loadLas(const std::string& path, const LoadOptions& options, std::vector<Eigen::Vector3d>& out,
+             Attributes& attributes, LoadReport& report, std::string* error) {
+  std::vector<float>& intensities = attributes.intensities;
+  LasCloud cloud;
+  if (!readLas(path, cloud, error)) return false;
+  const LasHeader& h = cloud.header;
+  report.format = "las-" + std::to_string(h.version_major) + "." + std::to_string(h.version_minor) + "-format-" +
+                  std::to_string(h.point_format);
+  // LAS records always hold an intensity; zero everywhere means none was recorded.
+  const bool recorded = std::any_of(cloud.intensity.begin(), cloud.intensity.end(), [](std::uint16_t v) { return v != 0; });
+  if (options.classes.empty()) {
+    out = std::move(cloud.points);
+    if (recorded) intensities.assign(cloud.intensity.begin(), cloud.intensity.end());
+    attributes.colors = lasColors(cloud.rgb);
+    return true;
+  }
+  bool keep[256] = {};
+  std::string wanted;
+  for (const int c : options.classes) {
+    if (c < 0 || c > 255) return fail(error, path, "LAS classes are 0-255, got " + std::to_string(c));
+    keep[c] = true;
+    wanted += (wanted.empty() ? "" : ",") + std::to_string(c);
+  }
+  std::vector<std::array<std::uint16_t, 3>> kept_rgb;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (!keep[cloud.classification[i]]) continue;
+    out.push_back(cloud.points[i]);
+    if (recorded) intensities.push_back(static_cast<float>(cloud.intensity[i]));
+    if (!cloud.rgb.empty()) kept_rgb.push_back(cloud.rgb[i]);
+  }
+  report.class_skipped = cloud.points.size() - out.size();
+  attributes.colors = lasColors(kept_rgb);
+  if (out.empty())
+    return fail(error, path, "no point of classes " + wanted + " (the file has " + classCounts(cloud.classification) + ")");
   return true;
 }
 
@@ -431,36 +588,67 @@ bool loadPoints(const std::string& path, std::vector<Eigen::Vector3d>& out, Load
 
 bool loadPointsWithNormals(const std::string& path, std::vector<Eigen::Vector3d>& out, std::vector<Eigen::Vector3d>* normals,
                 LoadReport* report, std::string* error) {
+  return loadPointsWithNormals(path, out, normals, LoadOptions{}, report, error);
+}
+
+bool loadPointsWithNormals(const std::string& path, std::vector<Eigen::Vector3d>& out, std::vector<Eigen::Vector3d>* normals,
+                           const LoadOptions& options, LoadReport* report, std::string* error) {
+  Attributes attributes;
+  const bool ok = loadPointsWithAttributes(path, out, normals ? &attributes : nullptr, options, report, error);
+  if (normals) *normals = std::move(attributes.normals);
+  return ok;
+}
+
+bool loadPointsWithAttributes(const std::string& path, std::vector<Eigen::Vector3d>& out, Attributes* attributes,
+                              LoadReport* report, std::string* error) {
+  return loadPointsWithAttributes(path, out, attributes, LoadOptions{}, report, error);
+}
+
+bool loadPointsWithAttributes(const std::string& path, std::vector<Eigen::Vector3d>& out, Attributes* attributes,
+                              const LoadOptions& options, LoadReport* report, std::string* error) {
   out.clear();
-  if (normals) normals->clear();
+  Attributes local_attributes;
+  Attributes& attrs = attributes ? *attributes : local_attributes;
+  attrs = Attributes{};
   LoadReport local;
   const std::string ext = extensionOf(path);
   bool ok = false;
-  if (ext == ".pcd") {
+  if (!options.classes.empty() && ext != ".las") {
+    ok = fail(error, path, "point classes can only be chosen in a .las file ('" + ext + "' files carry no classification)");
+  } else if (ext == ".las") {
+    ok = loadLas(path, options, out, attrs, local, error);
+  } else if (ext == ".laz") {
+    ok = fail(error, path, "LAZ (compressed LAS) is not read: decompress it first, e.g. 'laszip -i in.laz -o out.las' "
+                           "or 'pdal translate in.laz out.las'");
+  } else if (ext == ".pcd") {
     local.format = "pcd";
-    ok = loadPcd(path, out, error, normals);
+    ok = loadPcd(path, out, error, &attrs);
   } else if (ext == ".ply") {
     detail::PlyData ply;
     ok = detail::readPly(path, false, ply, error);
     local.format = "ply-" + ply.format;
     out = std::move(ply.vertices);
-    if (normals) *normals = std::move(ply.normals);
+    attrs.normals = std::move(ply.normals);
+    attrs.colors = std::move(ply.colors);
+    attrs.intensities = std::move(ply.intensities);
     if (ok && out.empty()) ok = fail(error, path, "PLY file has no vertices");
-  } else if (ext == ".xyz" || ext == ".txt") {
-    local.format = "xyz";
-    ok = loadText(path, out, error);
+  } else if (ext == ".xyz" || ext == ".txt" || ext == ".csv" || ext == ".pts") {
+    local.format = ext == ".xyz" || ext == ".txt" ? "xyz" : ext.substr(1);
+    ok = loadText(path, ext == ".pts", out, error);
   } else {
     ok = fail(error, path,
-              "unsupported extension '" + ext + "' (expected .pcd, .ply, .xyz or .txt)");
+              "unsupported extension '" + ext + "' (expected .pcd, .ply, .las, .xyz, .txt, .csv or .pts)");
   }
   if (ok) {
-    dropNonFinite(out, local, normals);
+    dropNonFinite(out, local, attrs);
     if (out.empty()) {
       ok = fail(error, path, "no finite point (" + std::to_string(local.nonfinite_skipped) + " NaN/Inf points)");
     }
   }
-  if (!ok) out.clear();
-  if (normals && (!ok || normals->size() != out.size())) normals->clear();
+  if (!ok) {
+    out.clear();
+    attrs = Attributes{};
+  }
   if (report) *report = local;
   return ok;
 }
