@@ -94,6 +94,58 @@ TEST(Attributes, PcdRgbAndIntensityAreRead) {
   EXPECT_TRUE(attributes.colors.empty());
 }
 
+TEST(Attributes, TextColumnsNamedInTheHeaderAreColoursAndIntensities) {
+  const std::string dir = scratchDir();
+  std::vector<Eigen::Vector3d> points;
+  Attributes attributes;
+  std::string error;
+  const std::string cc = writeFile(dir + "/cc.txt", "//X,Y,Z,R,G,B\n0,0,0,10,20,30\n1,0,0,255,0,300\n");
+  ASSERT_TRUE(loadPointsWithAttributes(cc, points, &attributes, nullptr, &error)) << error;
+  ASSERT_EQ(attributes.colors.size(), 2u);
+  EXPECT_EQ(attributes.colors[0], (Color{10, 20, 30}));
+  EXPECT_EQ(attributes.colors[1], (Color{255, 0, 255}));  // clamped to 8 bits
+  EXPECT_TRUE(attributes.intensities.empty());
+  const std::string named = writeFile(dir + "/i.csv", "x;y;z;class;Intensity\n0;0;0;2;0.25\n1;0;0;9;7\n");
+  ASSERT_TRUE(loadPointsWithAttributes(named, points, &attributes, nullptr, &error)) << error;
+  EXPECT_EQ(attributes.intensities, (std::vector<float>{0.25f, 7.0f}));
+  EXPECT_TRUE(attributes.colors.empty());
+  // Red and green without blue are no colour.
+  const std::string partial = writeFile(dir + "/p.txt", "x y z r g\n0 0 0 1 2\n");
+  ASSERT_TRUE(loadPointsWithAttributes(partial, points, &attributes, nullptr, &error)) << error;
+  EXPECT_TRUE(attributes.colors.empty());
+  // Without a header, further columns are ignored.
+  const std::string plain = writeFile(dir + "/n.xyz", "0 0 0 1 2 3\n1 0 0 4 5 6\n");
+  ASSERT_TRUE(loadPointsWithAttributes(plain, points, &attributes, nullptr, &error)) << error;
+  EXPECT_TRUE(attributes.empty());
+}
+
+TEST(Attributes, LeicaPtsColumnsAreIntensityThenColour) {
+  const std::string dir = scratchDir();
+  std::vector<Eigen::Vector3d> points;
+  Attributes attributes;
+  std::string error;
+  const std::string pts = writeFile(dir + "/a.pts", "2\n0 0 0 -120 10 20 30\n1 0 0 45 40 50 60\n");
+  ASSERT_TRUE(loadPointsWithAttributes(pts, points, &attributes, nullptr, &error)) << error;
+  EXPECT_EQ(attributes.intensities, (std::vector<float>{-120.0f, 45.0f}));
+  ASSERT_EQ(attributes.colors.size(), 2u);
+  EXPECT_EQ(attributes.colors[1], (Color{40, 50, 60}));
+}
+
+TEST(Attributes, ATextLineWithoutTheNamedColumnsIsAnErrorNamingIt) {
+  const std::string dir = scratchDir();
+  std::vector<Eigen::Vector3d> points;
+  Attributes attributes;
+  std::string error;
+  const std::string short_line = writeFile(dir + "/s.txt", "x y z r g b\n0 0 0 1 2 3\n1 0 0 4 5\n");
+  EXPECT_FALSE(loadPointsWithAttributes(short_line, points, &attributes, nullptr, &error));
+  EXPECT_NE(error.find("line 3: the header names 6 columns, the line has 5"), std::string::npos) << error;
+  EXPECT_TRUE(points.empty());
+  EXPECT_TRUE(attributes.empty());
+  const std::string word = writeFile(dir + "/w.txt", "x y z intensity\n0 0 0 high\n");
+  EXPECT_FALSE(loadPointsWithAttributes(word, points, &attributes, nullptr, &error));
+  EXPECT_NE(error.find("line 2: column 4 (named in the header) is not a number: 'high'"), std::string::npos) << error;
+}
+
 Attributes sampleAttributes() {
   Attributes a;
   a.normals = {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}, {0.6, 0.8, 0}};

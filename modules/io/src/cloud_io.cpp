@@ -81,26 +81,95 @@ bool isCountLine(std::string_view line, std::uint64_t& count) {
   return result.ec == std::errc() && result.ptr == field.data() + field.size();
 }
 
-// What the text reader saw besides points: the header line, the .pts counts.
+// What the text reader saw besides points: the header line (and the attribute columns it names),
+// the .pts counts.
 struct TextExtras {
   std::size_t header_line = 0;  // 0: none
   std::string header;
   bool counted = false;
   std::uint64_t declared = 0;
+  int rgb[3] = {-1, -1, -1};  // the columns the header names red, green, blue (-1: none)
+  int intensity = -1;         // and intensity
+  int last_column = -1;       // the largest of them
 };
+
+// A header field's name: lower case, without the leading "//" of CloudCompare and quotes.
+std::string columnName(std::string_view field) {
+  std::string name;
+  for (const char c : field)
+    if (c != '/' && c != '"' && c != '\'') name += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return name;
+}
+
+// The attribute columns a header line names: r/red, g/green, b/blue (all three), intensity
+// (i, intensity, scalar_intensity).
+void readHeaderColumns(std::string_view line, TextExtras& extras) {
+  std::size_t i = 0;
+  std::string_view field;
+  int rgb[3] = {-1, -1, -1};
+  for (int column = 0; column < 256 && nextField(line, i, field); ++column) {
+    const std::string name = columnName(field);
+    if (name == "r" || name == "red") rgb[0] = column;
+    if (name == "g" || name == "green") rgb[1] = column;
+    if (name == "b" || name == "blue") rgb[2] = column;
+    if (name == "i" || name == "intensity" || name == "scalar_intensity") extras.intensity = column;
+  }
+  if (rgb[0] >= 3 && rgb[1] >= 3 && rgb[2] >= 3) std::copy(rgb, rgb + 3, extras.rgb);
+  if (extras.intensity < 3) extras.intensity = -1;
+  extras.last_column = std::max({extras.rgb[0], extras.rgb[1], extras.rgb[2], extras.intensity});
+}
+
+// Leica .pts without a header: "x y z intensity r g b", "x y z intensity" or "x y z r g b", by
+// the first point line's field count.
+void ptsColumns(std::string_view line, TextExtras& extras) {
+  std::size_t i = 0;
+  std::string_view field;
+  int fields = 0;
+  while (nextField(line, i, field)) ++fields;
+  if (fields == 7 || fields == 4) extras.intensity = 3;
+  const int first_color = fields == 7 ? 4 : (fields == 6 ? 3 : -1);
+  if (first_color >= 0)
+    for (int k = 0; k < 3; ++k) extras.rgb[k] = first_color + k;
+  extras.last_column = std::max({extras.rgb[0], extras.rgb[1], extras.rgb[2], extras.intensity});
+}
+
+// The attribute columns of a point line (after its x y z): false with the line named if one is
+// missing or not a number.
+bool readTextAttributes(std::string_view line, std::size_t number, const TextExtras& extras, Attributes& attributes,
+                        const std::string& path, std::string* error) {
+  double values[256];
+  std::size_t i = 0;
+  std::string_view field;
+  int column = 0;
+  for (; column <= extras.last_column && column < 256 && nextField(line, i, field); ++column)
+    if (column >= 3 && !detail::parseDouble(field, values[column]))
+      return fail(error, path, "line " + std::to_string(number) + ": column " + std::to_string(column + 1) +
+                                   " (named in the header) is not a number: '" + detail::excerpt(field) + "'");
+  if (column <= extras.last_column)
+    return fail(error, path, "line " + std::to_string(number) + ": the header names " +
+                                 std::to_string(extras.last_column + 1) + " columns, the line has " + std::to_string(column));
+  if (extras.rgb[0] >= 0) {
+    std::array<std::uint8_t, 3> color{};
+    for (int k = 0; k < 3; ++k) color[k] = static_cast<std::uint8_t>(std::clamp(std::round(values[extras.rgb[k]]), 0.0, 255.0));
+    attributes.colors.push_back(color);
+  }
+  if (extras.intensity >= 0) attributes.intensities.push_back(static_cast<float>(values[extras.intensity]));
+  return true;
+}
 
 // One line that is neither blank nor a comment: a point, or (before any point) the header line,
 // or in .pts a count line. False with the line named otherwise.
 bool readTextLine(std::string_view line, std::size_t number, bool pts, std::vector<Eigen::Vector3d>& out,
-                  TextExtras& extras, const std::string& path, std::string* error) {
+                  Attributes& attributes, TextExtras& extras, const std::string& path, std::string* error) {
   double xyz[3];
   std::size_t i = 0;
   std::string_view field;
   int k = 0;
   while (k < 3 && nextField(line, i, field) && detail::parseDouble(field, xyz[k])) ++k;
   if (k == 3) {
+    if (pts && out.empty() && extras.header_line == 0) ptsColumns(line, extras);
     out.emplace_back(xyz[0], xyz[1], xyz[2]);
-    return true;
+    return extras.last_column < 0 || readTextAttributes(line, number, extras, attributes, path, error);
   }
   std::uint64_t count = 0;
   if (pts && isCountLine(line, count)) {
@@ -111,12 +180,14 @@ bool readTextLine(std::string_view line, std::size_t number, bool pts, std::vect
   if (out.empty() && extras.header_line == 0 && isHeaderLine(line)) {
     extras.header_line = number;
     extras.header = detail::excerpt(line);
+    readHeaderColumns(line, extras);
     return true;
   }
   return fail(error, path, "line " + std::to_string(number) + ": expected 'x y z', got '" + detail::excerpt(line) + "'");
 }
 
-bool loadText(const std::string& path, bool pts, std::vector<Eigen::Vector3d>& out, std::string* error) {
+bool loadText(const std::string& path, bool pts, std::vector<Eigen::Vector3d>& out, Attributes& attributes,
+              std::string* error) {
   std::string data;
   if (!detail::readWholeFile(path, data, error)) return false;
   const std::string_view text(data);
@@ -133,7 +204,7 @@ bool loadText(const std::string& path, bool pts, std::vector<Eigen::Vector3d>& o
     std::size_t i = 0;
     while (i < line.size() && isSeparator(line[i])) ++i;
     if (i == line.size() || line[i] == '#') continue;  // blank or comment
-    if (!readTextLine(line, line_number, pts, out, extras, path, error)) return false;
+    if (!readTextLine(line, line_number, pts, out, attributes, extras, path, error)) return false;
   }
   if (out.empty() && extras.header_line != 0)
     return fail(error, path, "no points (only the header line " + std::to_string(extras.header_line) + " '" +
@@ -634,7 +705,7 @@ bool loadPointsWithAttributes(const std::string& path, std::vector<Eigen::Vector
     if (ok && out.empty()) ok = fail(error, path, "PLY file has no vertices");
   } else if (ext == ".xyz" || ext == ".txt" || ext == ".csv" || ext == ".pts") {
     local.format = ext == ".xyz" || ext == ".txt" ? "xyz" : ext.substr(1);
-    ok = loadText(path, ext == ".pts", out, error);
+    ok = loadText(path, ext == ".pts", out, attrs, error);
   } else {
     ok = fail(error, path,
               "unsupported extension '" + ext + "' (expected .pcd, .ply, .las, .xyz, .txt, .csv or .pts)");

@@ -13,11 +13,12 @@ namespace olsa::io {
 struct Attributes {
   /// Normals: PCD normal_x/y/z, PLY nx, ny, nz (or normal_x, ...); zero where not finite.
   std::vector<Eigen::Vector3d> normals;
-  /// 8-bit colours: PCD rgb / rgba, PLY red, green, blue (or diffuse_red, ...), LAS formats 2, 3,
+  /// 8-bit colours: PCD rgb / rgba, PLY red, green, blue (or diffuse_red, ...), text columns a
+  /// header names r g b (or red green blue; Leica .pts: x y z i r g b), LAS formats 2, 3,
   /// 5, 7, 8 and 10 (16-bit values scaled down unless none exceeds 255).
   std::vector<std::array<std::uint8_t, 3>> colors;
-  /// PCD intensity, PLY intensity or scalar_intensity, LAS intensity (unless zero for every point:
-  /// not recorded).
+  /// PCD intensity, PLY intensity or scalar_intensity, a text column named intensity (or i,
+  /// scalar_intensity), LAS intensity (unless zero for every point: not recorded).
   std::vector<float> intensities;
   bool empty() const { return normals.empty() && colors.empty() && intensities.empty(); }
 };

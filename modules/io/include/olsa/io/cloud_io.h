@@ -3,7 +3,7 @@
 // as the `range_grid` of Stanford range scans), .las (LAS 1.0-1.4, las_reader.h; .laz is refused
 // with the commands that decompress it), and text: .xyz / .txt / .csv / .pts, one point a line,
 // fields separated by spaces, tabs, commas or semicolons, x y z the first three fields (further
-// fields ignored), CRLF accepted, '#' comment lines skipped. The first line that is not blank or a
+// fields only as the header names them: see Attributes), CRLF accepted, '#' comment lines skipped. The first line that is not blank or a
 // comment may be a header (every field not a number: "//X,Y,Z,R,G,B", "x y z class"); in .pts a
 // line holding one whole number is a point count (Leica), and the counts must add up to the points.
 //
