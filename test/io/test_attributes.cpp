@@ -129,6 +129,12 @@ TEST(Attributes, LeicaPtsColumnsAreIntensityThenColour) {
   EXPECT_EQ(attributes.intensities, (std::vector<float>{-120.0f, 45.0f}));
   ASSERT_EQ(attributes.colors.size(), 2u);
   EXPECT_EQ(attributes.colors[1], (Color{40, 50, 60}));
+  // x y z r g b: a colour that is not a finite number in range becomes 0 or 255.
+  const std::string odd = writeFile(dir + "/b.pts", "0 0 0 nan -7 1e9\n1 0 0 1 2 3\n");
+  ASSERT_TRUE(loadPointsWithAttributes(odd, points, &attributes, nullptr, &error)) << error;
+  ASSERT_EQ(attributes.colors.size(), 2u);
+  EXPECT_EQ(attributes.colors[0], (Color{0, 0, 255}));
+  EXPECT_TRUE(attributes.intensities.empty());
 }
 
 TEST(Attributes, ATextLineWithoutTheNamedColumnsIsAnErrorNamingIt) {

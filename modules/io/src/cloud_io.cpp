@@ -150,7 +150,10 @@ bool readTextAttributes(std::string_view line, std::size_t number, const TextExt
                                  std::to_string(extras.last_column + 1) + " columns, the line has " + std::to_string(column));
   if (extras.rgb[0] >= 0) {
     std::array<std::uint8_t, 3> color{};
-    for (int k = 0; k < 3; ++k) color[k] = static_cast<std::uint8_t>(std::clamp(std::round(values[extras.rgb[k]]), 0.0, 255.0));
+    for (int k = 0; k < 3; ++k) {
+      const double v = std::round(values[extras.rgb[k]]);
+      color[k] = v >= 0.0 ? static_cast<std::uint8_t>(std::min(v, 255.0)) : 0;  // NaN and negatives: 0
+    }
     attributes.colors.push_back(color);
   }
   if (extras.intensity >= 0) attributes.intensities.push_back(static_cast<float>(values[extras.intensity]));
