@@ -532,9 +532,7 @@ void readPcdColorsAndIntensities(const pcl::PCLPointCloud2& cloud, std::size_t c
       // PCL packs 0x00RRGGBB into the field's four bytes, whatever its declared type.
       std::uint32_t packed = 0;
       std::memcpy(&packed, point + rgb->offset, 4);
-      attributes.colors.push_back({static_cast<std::uint8_t>((packed >> 16) & 0xff),
-                                   static_cast<std::uint8_t>((packed >> 8) & 0xff),
-                                   static_cast<std::uint8_t>(packed & 0xff)});
+      attributes.colors.push_back(unpackRgb(packed));
     }
     if (intensity) attributes.intensities.push_back(static_cast<float>(readField(point + intensity->offset, intensity->datatype)));
   }

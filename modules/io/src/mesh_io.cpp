@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <type_traits>
 
 namespace olsa::io {
 namespace {
@@ -126,33 +127,22 @@ void appendPlyAttributeProperties(std::string& out, const Attributes& attributes
 }
 
 void appendPlyAttributes(std::string& out, const Attributes& attributes, std::size_t i, bool binary) {
-  if (!attributes.normals.empty())
-    for (int k = 0; k < 3; ++k) {
-      const auto value = static_cast<float>(attributes.normals[i][k]);
-      if (binary) {
-        appendBinary(out, value);
-      } else {
-        out += ' ';
-        appendNumber(out, value);
-      }
-    }
-  if (!attributes.colors.empty())
-    for (const std::uint8_t channel : attributes.colors[i]) {
-      if (binary) {
-        appendBinary(out, channel);
-      } else {
-        out += ' ';
-        appendInt(out, channel);
-      }
-    }
-  if (!attributes.intensities.empty()) {
+  auto put = [&](auto value) {
     if (binary) {
-      appendBinary(out, attributes.intensities[i]);
+      appendBinary(out, value);
+    } else if constexpr (std::is_same_v<decltype(value), std::uint8_t>) {
+      out += ' ';
+      appendInt(out, value);
     } else {
       out += ' ';
-      appendNumber(out, attributes.intensities[i]);
+      appendNumber(out, value);
     }
-  }
+  };
+  if (!attributes.normals.empty())
+    for (int k = 0; k < 3; ++k) put(static_cast<float>(attributes.normals[i][k]));
+  if (!attributes.colors.empty())
+    for (const std::uint8_t channel : attributes.colors[i]) put(channel);
+  if (!attributes.intensities.empty()) put(attributes.intensities[i]);
 }
 
 std::string plyText(const MeshView& view, bool binary) {
@@ -419,7 +409,7 @@ void writeAttributes(std::uint8_t* record, const Attributes& a, std::size_t i) {
       record += 4;
     }
   if (!a.colors.empty()) {
-    const std::uint32_t packed = (std::uint32_t{a.colors[i][0]} << 16) | (std::uint32_t{a.colors[i][1]} << 8) | a.colors[i][2];
+    const std::uint32_t packed = packRgb(a.colors[i]);
     std::memcpy(record, &packed, 4);
     record += 4;
   }
@@ -544,8 +534,7 @@ Attributes meshAttributes(const pcl::PolygonMesh& mesh) {
     if (rgb) {
       std::uint32_t packed = 0;
       std::memcpy(&packed, point + rgb->offset, 4);
-      a.colors.push_back({static_cast<std::uint8_t>((packed >> 16) & 0xff), static_cast<std::uint8_t>((packed >> 8) & 0xff),
-                          static_cast<std::uint8_t>(packed & 0xff)});
+      a.colors.push_back(unpackRgb(packed));
     }
     if (intensity) a.intensities.push_back(static_cast<float>(floatAt(point, *intensity)));
   }

@@ -23,4 +23,13 @@ struct Attributes {
   bool empty() const { return normals.empty() && colors.empty() && intensities.empty(); }
 };
 
+/// PCL's packed colour (the rgb / rgba field): 0x00RRGGBB in four bytes, alpha (if any) above.
+inline std::uint32_t packRgb(const std::array<std::uint8_t, 3>& c) {
+  return (std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2];
+}
+inline std::array<std::uint8_t, 3> unpackRgb(std::uint32_t packed) {
+  return {static_cast<std::uint8_t>((packed >> 16) & 0xff), static_cast<std::uint8_t>((packed >> 8) & 0xff),
+          static_cast<std::uint8_t>(packed & 0xff)};
+}
+
 }  // namespace olsa::io
