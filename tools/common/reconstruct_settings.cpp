@@ -35,7 +35,8 @@ void declareAnnealingOptions(Options& options) {
                     std::to_string(annealing::defaultIterations(100)) + " for 100, " +
                     std::to_string(annealing::defaultIterations(400)) + " for 400, " +
                     std::to_string(annealing::defaultIterations(2000)) +
-                    " for 2000; with -cuts and several sub-domains: per sub-domain, 5000 per vertex of its share, at least " +
+                    " for 2000; with -cuts and several sub-domains: per sub-domain, " +
+                    std::to_string(annealing::kDefaultStepsPerVertex) + " per vertex of its share, at least " +
                     std::to_string(surface::ReconstructOptions{}.sub_domain_min_iterations) + ")");
   options.value("-seed", "S", "random seed, the same seed gives the same mesh (default " + std::to_string(defaults.seed) + ")");
   options.value("-move_vertex", "P",
@@ -44,8 +45,10 @@ void declareAnnealingOptions(Options& options) {
                 "move a vertex anywhere when its platelet error < F * E, else locally (default: automatic, from the vertex count)");
   options.value("-cooling", "C", "temperature factor between levels, in (0, 1) (default " + number(defaults.cooling) + ")");
   options.value("-steps_per_temperature", "M", "steps per temperature level (default: automatic = iterations / 100)");
-  options.value("-start_temperature_factor", "F",
-                "multiplies the estimated start temperature (default: automatic, larger for -init random than greedy)");
+  options.value("-start_acceptance", "P",
+                "start temperature: the one at which the sampled bad steps are accepted with mean probability P, in (0, 1) "
+                "(default: automatic, 0.5 for -init random as in the paper, lower for greedy)");
+  options.value("-start_temperature_factor", "F", "multiplies the start temperature (default 1)");
   options.value("-refit_every", "K",
                 "global least-squares height refit every K steps (default " + std::to_string(defaults.refit_every) +
                     (defaults.refit_every == 0 ? ": at the end only)" : ")"));
@@ -174,6 +177,8 @@ bool readAnnealing(const Options& o, annealing::Options& a, std::string& e) {
          readValue(o, "-cooling", a.cooling, parseReal, [](double v) { return v > 0.0 && v < 1.0; }, "needs a number in (0, 1)", e) &&
          readOptional(o, "-steps_per_temperature", a.steps_per_temperature, parseInt<std::int64_t>,
                    [](std::int64_t v) { return v >= 1; }, "needs an integer >= 1", e) &&
+         readOptional(o, "-start_acceptance", a.start_acceptance, parseReal, [](double v) { return v > 0.0 && v < 1.0; },
+                   "needs a number in (0, 1)", e) &&
          readOptional(o, "-start_temperature_factor", a.start_temperature_factor, parseReal, [](double v) { return v > 0.0; },
                    "needs a number > 0", e) &&
          readValue(o, "-refit_every", a.refit_every, parseInt<std::int64_t>, [](std::int64_t v) { return v >= 0; },

@@ -142,6 +142,7 @@ void addParameters(JsonObject& json, const ReconstructSettings& s) {
       .add("local_factor", a.local_factor.value_or(-1.0))  // -1: automatic
       .add("cooling", a.cooling)
       .add("steps_per_temperature", a.steps_per_temperature.value_or(std::int64_t{-1}))  // -1: automatic
+      .add("start_acceptance", a.start_acceptance.value_or(-1.0))  // -1: automatic
       .add("start_temperature_factor", a.start_temperature_factor.value_or(-1.0))  // -1: automatic
       .add("refit_every", a.refit_every)
       .add("budget", annealing::toString(s.options.budget_rule));
@@ -227,7 +228,7 @@ const std::vector<std::string>& reportKeys() {
       "p95_mesh_to_cloud", "max_mesh_to_cloud", "hausdorff", "two_sided_rms", "median_spacing",
       "mesh_to_cloud_rms_in_spacings", "percent_of_diagonal", "seed", "init", "heights", "domain", "height_prior",
       "forced", "max_error", "max_error_norm", "move_vertex", "local_factor", "cooling", "steps_per_temperature",
-      "start_temperature_factor", "refit_every", "budget", "domain_used", "plane_source", "plane", "plane_origin", "float64", "load_ms",
+      "start_acceptance", "start_temperature_factor", "refit_every", "budget", "domain_used", "plane_source", "plane", "plane_origin", "float64", "load_ms",
       "project_ms", "optimize_ms", "save_ms", "cutting_seconds", "optimizing_seconds", "stitching_seconds",
       "hierarchy_vertices", "hierarchy_final_errors", "hierarchy_boundary_edges", "cuts_source", "split",
       "split_trials", "strip_triangles", "gap_triangles", "skipped_fill_triangles", "open_sheet", "boundary_edges",

@@ -8,6 +8,8 @@
 #include "random.h"
 #include "surface_budget.h"
 #include "surface_support.h"
+#include "point_sample.h"
+#include "temperature.h"
 
 #include <algorithm>
 #include <chrono>
@@ -18,16 +20,19 @@
 
 namespace olsa::annealing {
 
-// Measured on the seven shared height-field scans (docs/benchmarks.md, "Steps against quality"):
-// doubling 1M -> 2M steps at 400 vertices lowers E by 2-8 %, 2M -> 4M at 1,000 vertices by
-// 4-15 %, at twice the time. 5,000 per vertex, at least 2M and at most 4M: the shared scans
-// take 5-20 s at 400 vertices and 9-24 s at 1,000 (docs table), 1M points / 10,000 vertices 29 s.
+// The knee of E against steps on the shared scans (docs/benchmarks.md, "Time to quality").
 std::int64_t defaultIterations(std::int32_t vertices, std::int64_t min_iterations) {
   const std::int64_t floor = std::max<std::int64_t>(min_iterations, 0);
-  return std::clamp<std::int64_t>(5000 * static_cast<std::int64_t>(vertices), floor, std::max<std::int64_t>(floor, 4000000));
+  return std::clamp<std::int64_t>(kDefaultStepsPerVertex * static_cast<std::int64_t>(vertices), floor,
+                                  std::max<std::int64_t>(floor, kMaxDefaultIterations));
 }
 
 namespace {
+
+// The start temperature's mean acceptance of bad steps: the paper's 1/2 from a random start; a
+// greedy start is already good, and a hot start would first undo it (docs/benchmarks.md).
+constexpr double kRandomStartAcceptance = 0.5;
+constexpr double kGreedyStartAcceptance = 0.3;
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -48,7 +53,11 @@ void validate(const SubDomain& d, const Options& o) {
   if (o.steps_per_temperature && *o.steps_per_temperature <= 0) bad("steps_per_temperature must be > 0");
   if (o.local_factor && !(*o.local_factor >= 0.0)) bad("local_factor must be >= 0");
   if (o.start_temperature_factor && !(*o.start_temperature_factor > 0.0)) bad("start_temperature_factor must be > 0");
+  if (o.start_acceptance && !(*o.start_acceptance > 0.0 && *o.start_acceptance < 1.0))
+    bad("start_acceptance must lie in (0, 1)");
   if (o.trial_steps < 1) bad("trial_steps must be >= 1");
+  if (o.sample_per_vertex < 0) bad("sample_per_vertex must be >= 0");
+  if (!(o.tail_share >= 0.0 && o.tail_share <= 1.0)) bad("tail_share must lie in [0, 1]");
   if (!(o.height_prior >= 0.0) || !std::isfinite(o.height_prior)) bad("height_prior must be a finite value >= 0");
   if (o.refit_every < 0 && o.refit_every != kRefitEveryLevel) bad("refit_every must be >= 0, or kRefitEveryLevel");
   if (o.fixed_sites.size() != o.fixed_heights.size()) bad("fixed_sites and fixed_heights differ in size");
@@ -254,41 +263,44 @@ StartVertices startVertices(const SubDomain& domain, const Options& options) {
 /// The schedule with every automatic value resolved.
 struct Schedule {
   std::int64_t iterations = 0, per_level = 1;
-  double local_factor = 0.0, start_temperature_factor = 1.0;
+  double local_factor = 0.0, start_temperature_factor = 1.0, start_acceptance = 0.5;
+  std::int64_t tail_from = 0;  ///< the first step of the cold tail
+  std::size_t sample = 0;      ///< points of the sample before the tail; 0: all points
 };
 
-Schedule resolveSchedule(const Options& options) {
+Schedule resolveSchedule(const Options& options, std::size_t points) {
   Schedule s;
   const std::int32_t V = options.vertices;
   s.iterations = options.iterations ? *options.iterations : defaultIterations(V, options.min_iterations);
   s.per_level = options.steps_per_temperature ? *options.steps_per_temperature : std::max<std::int64_t>(1, s.iterations / 100);
   s.local_factor = options.local_factor ? *options.local_factor : 1.0 / V;
-  s.start_temperature_factor = options.start_temperature_factor ? *options.start_temperature_factor
-                               : options.init == InitMode::Random    ? 1.0
-                                                                      : 0.3;
+  s.tail_from = s.iterations - std::llround(options.tail_share * static_cast<double>(s.iterations));
+  // A sample only where it thins the points by a third or more.
+  const auto sample = static_cast<std::size_t>(options.sample_per_vertex) * static_cast<std::size_t>(V);
+  if (s.tail_from > 0 && options.sample_per_vertex > 0 && 3 * sample < 2 * points) s.sample = sample;
+  s.start_temperature_factor = options.start_temperature_factor.value_or(1.0);
+  s.start_acceptance = options.start_acceptance ? *options.start_acceptance
+                       : options.init == InitMode::Random ? kRandomStartAcceptance
+                                                          : kGreedyStartAcceptance;
   return s;
 }
 
-/// Initial temperature: an expected bad step is accepted with probability 1/2 (estimated over
-/// trial_steps rejected steps).
+/// Initial temperature: the trial steps' bad steps (rejected after sampling) are accepted with
+/// mean probability Options::start_acceptance, times the factor.
 double initialTemperature(SplineModel& model, Stepper& stepper, const Options& options, const Schedule& schedule) {
   if (schedule.iterations <= 0) return 0.0;
-  double bad_sum = 0.0;
-  std::int64_t bad = 0;
+  std::vector<double> bad;
   for (std::int64_t i = 0; i < options.trial_steps; ++i) {
     model.beginStep();
     std::int32_t moved;
     if (stepper.change(moved)) {
       const double delta = model.settle(moved, options.heights);
-      if (delta > 0.0) {
-        bad_sum += delta;
-        ++bad;
-      }
+      if (delta > 0.0) bad.push_back(delta);
     }
     model.reject();
   }
-  const double mean_bad = bad > 0 ? bad_sum / static_cast<double>(bad) : 1e-12 * std::max(model.error(), 1e-300);
-  return schedule.start_temperature_factor * mean_bad / std::log(2.0);
+  if (bad.empty()) return schedule.start_temperature_factor * 1e-12 * std::max(model.error(), 1e-300);
+  return schedule.start_temperature_factor * temperatureForAcceptance(bad, schedule.start_acceptance);
 }
 
 /// The internal checks of Options::debug_checks at the end of a level.
@@ -301,12 +313,15 @@ void checkModel(const SplineModel& model, const Options& options) {
     throw std::logic_error("olsa: internal error: invalid triangulation: " + why);
 }
 
-/// The data domain: a refit moves the surface, which may bring an unused vertex (a hull corner)
-/// into use; it is kept only if the used vertices stay within the budget.
+/// The data domain: a refit minimizes the points' residuals alone, and moves the surface, which
+/// may bring an unused vertex (a hull corner) into use, strand one, or move part of the surface
+/// off the data; it is kept only if the surface still uses exactly `vertices` and E (with the data
+/// domain's terms) does not rise.
 void refitWithinBudget(SplineModel& model, std::int32_t vertices) {
   const std::vector<double> before = model.heights();
+  const double error_before = model.error();
   model.refitHeights();
-  if (model.usedVertices() > vertices) model.restoreHeights(before);
+  if (model.usedVertices() != vertices || model.error() > error_before) model.restoreHeights(before);
 }
 
 /// The global least-squares refit of the heights (within the budget for the data domain).
@@ -315,15 +330,30 @@ void refit(SplineModel& model, const Options& options) {
   else model.refitHeights();
 }
 
+/// The data domain cannot place the budget on the data (approximate falls back to the hull).
+struct NoPlaceOnData : std::invalid_argument {
+  explicit NoPlaceOnData(std::int32_t vertices)
+      : std::invalid_argument("olsa: the data domain found no place on the scanned surface for " + std::to_string(vertices) +
+                              " vertices") {}
+};
+
 /// The annealing loop (Algorithm 1): levels of per_level steps at one temperature, cooled after
 /// each, until the steps run out or a level accepts nothing. Fills iterations, accepted,
 /// anneal_seconds and level_errors of `stats`.
 void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options& options, const Schedule& schedule,
-            double temperature, Statistics& stats, Clock::time_point t_start) {
+            double temperature, std::int32_t fixed, Statistics& stats, Clock::time_point t_start) {
   const HeightMode mode = options.heights;
   const auto t_anneal = Clock::now();
   std::int64_t step = 0, accepted = 0;
+  bool sampled = schedule.sample > 0, tail = false;
+  const bool data = options.domain == DomainMode::Data;
   while (step < schedule.iterations) {
+    if (!tail && step >= schedule.tail_from) {
+      if (sampled) model.usePoints({});
+      sampled = false;
+      if (data && !spendBudgetOnSurface(model, options.vertices, fixed, mode)) throw NoPlaceOnData(options.vertices);
+      tail = true;
+    }
     std::int64_t accepted_in_level = 0;
     const std::int64_t level_end = std::min(schedule.iterations, step + schedule.per_level);
     for (; step < level_end; ++step) {
@@ -333,13 +363,23 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
         model.reject();
         continue;
       }
-      const double delta = model.settle(moved, mode);
-      // The data domain: a step may bring an unused vertex (a hull corner) into use; the count stays V.
-      if (options.domain == DomainMode::Data && model.usedVertices() > options.vertices) {
+      // One acceptance draw per step. The points' part of the change comes first: when even it is
+      // worse than the draw allows, the step is rejected without the data domain's terms.
+      const double draw = random.uniform();
+      const double bound = model.settleFit(moved, mode);
+      if (bound > 0.0 && !(draw < std::exp(-bound / temperature))) {
         model.reject();
         continue;
       }
-      if (delta <= 0.0 || random.uniform() < std::exp(-delta / temperature)) {
+      const double delta = model.settleEnergy();
+      // The data domain: the surface uses at most V vertices, exactly V in the tail; a step that
+      // brings an unused vertex (a hull corner) into use beyond that, or strands one in the tail
+      // (its triangles no longer surface), is void.
+      if (data && (tail ? model.usedVertices() != options.vertices : model.usedVertices() > options.vertices)) {
+        model.reject();
+        continue;
+      }
+      if (delta <= 0.0 || draw < std::exp(-delta / temperature)) {
         model.accept();
         ++accepted_in_level;
       } else {
@@ -361,17 +401,11 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
     if (accepted_in_level == 0) break;  // frozen
     temperature *= options.cooling;
   }
+  if (sampled) model.usePoints({});
   stats.anneal_seconds = secondsSince(t_anneal);  // the loop alone: steps per second
   stats.iterations = step;
   stats.accepted = accepted;
 }
-
-/// The data domain cannot place the budget on the data (approximate falls back to the hull).
-struct NoPlaceOnData : std::invalid_argument {
-  explicit NoPlaceOnData(std::int32_t vertices)
-      : std::invalid_argument("olsa: the data domain found no place on the scanned surface for " + std::to_string(vertices) +
-                              " vertices") {}
-};
 
 /// The data domain's exact vertex count (spendBudgetOnSurface), refitting the heights once (a
 /// refit moves the surface, and so what is near the data) and spending the budget again.
@@ -437,13 +471,14 @@ Result approximateIn(const SubDomain& domain, const Options& options) {
   stats.initial_rms = std::sqrt(stats.initial_error / n);
   Result initial = extract(*model, support != nullptr);
 
-  const Schedule schedule = resolveSchedule(options);
+  const Schedule schedule = resolveSchedule(options, domain.sites.size());
+  if (schedule.sample > 0) model->usePoints(hilbertSample(domain, schedule.sample));
   Stepper stepper(*model, domain, options, schedule.local_factor, random, fixed);
   const double temperature = initialTemperature(*model, stepper, options, schedule);
   stats.initial_temperature = temperature;
   stats.requested_iterations = schedule.iterations;
   stats.level_errors.push_back(model->error());
-  anneal(*model, stepper, random, options, schedule, temperature, stats, t_start);
+  anneal(*model, stepper, random, options, schedule, temperature, fixed, stats, t_start);
   if (mode == HeightMode::LeastSquares) refit(*model, options);
   if (support) spendBudget(*model, V, fixed, mode);
 

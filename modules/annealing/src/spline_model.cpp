@@ -18,9 +18,20 @@ SplineModel::SplineModel(const SubDomain& domain, Triangulation tri, std::vector
       heights_(std::move(heights)),
       data_heights_(std::move(data_heights)),
       height_prior_(height_prior) {
-  std::vector<triangulation::BucketPoint> points(domain.sites.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-    points[i] = {domain.sites[i].x, domain.sites[i].y, domain.heights[i]};
+  usePoints({});
+}
+
+void SplineModel::usePoints(const std::vector<std::uint32_t>& subset) {
+  const SubDomain& d = *domain_;
+  std::vector<triangulation::BucketPoint> points;
+  if (subset.empty()) {
+    points.resize(d.sites.size());
+    for (std::size_t i = 0; i < points.size(); ++i) points[i] = {d.sites[i].x, d.sites[i].y, d.heights[i]};
+  } else {
+    points.reserve(subset.size());
+    for (const std::uint32_t i : subset) points.push_back({d.sites[i].x, d.sites[i].y, d.heights[i]});
+  }
+  weight_ = static_cast<double>(d.sites.size()) / static_cast<double>(points.size());
   buckets_.assign(tri_, points);
   recomputeAll();
 }
@@ -81,8 +92,7 @@ double SplineModel::triangleEnergy(std::int32_t t) const {
   return evaluate(t, surface);
 }
 
-double SplineModel::evaluate(std::int32_t t, bool& surface) const {
-  const double sse = fitTriangle(t).sse;
+double SplineModel::evaluate(std::int32_t t, double sse, bool& surface) const {
   surface = true;
   if (!support_) return sse;
   const double share = supportShare(*support_, tri_, heights_, t, near_, chord_);
@@ -94,7 +104,7 @@ double SplineModel::evaluate(std::int32_t t, bool& surface) const {
   }
   // Points under a triangle that is not surface are left out: their residual still counts (leaving
   // a misfit out is never cheaper than fitting it), plus a reach each.
-  return sse + static_cast<double>(buckets_.points(t).size()) * outside2_;
+  return sse + weight_ * static_cast<double>(buckets_.points(t).size()) * outside2_;
 }
 
 void SplineModel::recomputeAll() {
@@ -188,7 +198,7 @@ double SplineModel::recomputeError(double* max_abs) const {
     if (!tri_.triangleAlive(t)) continue;
     if (!support_) {
       const TriangleFit fit = fitTriangle(t);
-      e += fit.sse;
+      e += weight_ * fit.sse;
       m = std::max(m, fit.max_abs);
       continue;
     }
@@ -231,6 +241,8 @@ double SplineModel::optimalHeight(std::int32_t v) const {
     }
     e = tri_.twin(Triangulation::prev(e));
   } while (e != kNone && e != start);
+  num *= weight_;
+  den *= weight_;
   num += height_prior_ * data_heights_[v];
   den += height_prior_;
   return den > 0.0 ? num / den : data_heights_[v];
@@ -257,10 +269,10 @@ void SplineModel::refitHeights() {
       }
     }
     for (int i = 0; i < 3; ++i) {
-      rhs[corner[i]] += r[i];
-      trace += m[i][i];
+      rhs[corner[i]] += weight_ * r[i];
+      trace += weight_ * m[i][i];
       for (int j = 0; j < 3; ++j)
-        if (m[i][j] != 0.0) triplets.emplace_back(corner[i], corner[j], m[i][j]);
+        if (m[i][j] != 0.0) triplets.emplace_back(corner[i], corner[j], weight_ * m[i][j]);
     }
   }
   // A tiny pull toward the data heights keeps unconstrained vertices (no point in the platelet)
@@ -304,7 +316,7 @@ void SplineModel::setHeight(std::int32_t v, double h, double data_h) {
   data_heights_[v] = data_h;
 }
 
-double SplineModel::settle(std::int32_t moved, HeightMode mode) {
+double SplineModel::settleFit(std::int32_t moved, HeightMode mode) {
   // The triangles to re-evaluate: those the operations touched (buckets clear the list).
   const auto& touched = tri_.touchedTriangles();
   step_triangles_.assign(touched.begin(), touched.end());
@@ -315,12 +327,24 @@ double SplineModel::settle(std::int32_t moved, HeightMode mode) {
   }
   if (moved != kNone && mode == HeightMode::LeastSquares)
     setHeight(moved, optimalHeight(moved), data_heights_[moved]);
+  step_sse_.clear();
+  double bound = 0.0;
+  for (const std::int32_t t : step_triangles_) {
+    const double sse = tri_.triangleAlive(t) ? weight_ * fitTriangle(t).sse : 0.0;
+    step_sse_.push_back(sse);
+    bound += sse - tri_error_[t];
+  }
+  return bound;
+}
+
+double SplineModel::settleEnergy() {
   double delta = 0.0;
   if (support_ && tri_surface_.size() < tri_error_.size()) tri_surface_.resize(tri_error_.size(), 1);
-  for (const std::int32_t t : step_triangles_) {
+  for (std::size_t k = 0; k < step_triangles_.size(); ++k) {
+    const std::int32_t t = step_triangles_[k];
     const double old = tri_error_[t];
     bool surface = true;
-    const double now = tri_.triangleAlive(t) ? evaluate(t, surface) : 0.0;
+    const double now = tri_.triangleAlive(t) ? evaluate(t, step_sse_[k], surface) : 0.0;
     old_errors_.push_back({t, old});
     setTriangleError(t, now);
     if (support_) {

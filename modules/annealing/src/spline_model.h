@@ -34,6 +34,13 @@ class SplineModel {
   SplineModel(const SubDomain& domain, Triangulation tri, std::vector<double> heights, std::vector<double> data_heights,
               double height_prior = 0.0);
 
+  /// Buckets only the domain's points `subset` (indices; empty: all of them), each counting for
+  /// points() / subset size points in every sum (E, the heights' least squares), so that E keeps
+  /// the scale of all points; recomputes E. The annealer's hot phase runs on a sample.
+  void usePoints(const std::vector<std::uint32_t>& subset);
+  /// How many points each bucketed point counts for (1 with all points).
+  double pointWeight() const { return weight_; }
+
   const Triangulation& triangulation() const { return tri_; }
   Triangulation& triangulation() { return tri_; }
   const PointBuckets& buckets() const { return buckets_; }
@@ -58,7 +65,8 @@ class SplineModel {
   /// Sum of squared residuals over all points, as maintained incrementally.
   double error() const { return error_; }
   double triangleError(std::int32_t t) const { return tri_error_[t]; }
-  /// The fit of triangle t's points against the current heights, computed from its bucket.
+  /// The fit of triangle t's points against the current heights, computed from its bucket
+  /// (unweighted: sse is the bucketed points' own sum).
   TriangleFit fitTriangle(std::int32_t t) const;
   /// E recomputed from scratch (for checks), and the largest |residual| (of surface triangles).
   double recomputeError(double* max_abs = nullptr) const;
@@ -96,8 +104,17 @@ class SplineModel {
   void setHeight(std::int32_t v, double h, double data_h);
   /// Re-buckets the touched triangles, optionally re-optimizes `moved` vertex's height (least
   /// squares) or sets it to its data height, and updates the touched triangles' errors. Returns the
-  /// change of E.
-  double settle(std::int32_t moved, HeightMode mode);
+  /// change of E. The same as settleFit() then settleEnergy().
+  double settle(std::int32_t moved, HeightMode mode) {
+    settleFit(moved, mode);
+    return settleEnergy();
+  }
+  /// settle()'s first half: re-buckets, sets the height and fits the touched triangles' points.
+  /// Returns a lower bound of the change of E (the data domain's terms of the new triangles, which
+  /// are >= 0, left out; exact with the hull domain). E and the triangle errors are not changed yet.
+  double settleFit(std::int32_t moved, HeightMode mode);
+  /// settle()'s second half: the touched triangles' energies; returns the change of E.
+  double settleEnergy();
   void accept();
   void reject();
 
@@ -110,6 +127,7 @@ class SplineModel {
   std::vector<char> tri_surface_;  // the data domain: triangle t is surface (with tri_error_[t])
   double error_ = 0.0;
   double height_prior_ = 0.0;
+  double weight_ = 1.0;  // points each bucketed point counts for (usePoints)
   const SurfaceSupport* support_ = nullptr;
   double support_share_ = 0.5, near_ = 2.0, chord_ = 0.1, reach2_ = 0.0, outside2_ = 0.0;
   std::vector<double> fenwick_;  // prefix sums of tri_error_ (1-based)
@@ -125,11 +143,14 @@ class SplineModel {
 
   void setTriangleError(std::int32_t t, double e);
   /// Triangle t's energy and whether it is surface, from its current heights and bucket.
-  double evaluate(std::int32_t t, bool& surface) const;
+  double evaluate(std::int32_t t, bool& surface) const { return evaluate(t, weight_ * fitTriangle(t).sse, surface); }
+  /// The same, given the weighted sum of squared residuals of its points.
+  double evaluate(std::int32_t t, double sse, bool& surface) const;
   void rebuildFenwick();
 
   // Step journal.
   std::vector<std::int32_t> step_triangles_;
+  std::vector<double> step_sse_;  // per step triangle, its points' weighted squared residuals (settleFit)
   std::vector<std::pair<std::int32_t, double>> old_errors_;
   std::vector<std::pair<std::int32_t, char>> old_surface_;  // the data domain's surface flags
   std::vector<std::pair<std::int32_t, std::array<std::int32_t, 3>>> old_counted_;  // and counted corners

@@ -6,6 +6,9 @@
 namespace olsa::annealing {
 namespace {
 
+/// Changes tried for each vertex spent (the least harmful is kept).
+constexpr std::size_t kSpendCandidates = 96;
+
 /// The vertices a surface triangle uses (usedBySurface) and the removable ones none uses.
 struct SurfaceUse {
   std::int32_t used = 0;
@@ -47,52 +50,80 @@ std::vector<char> usedBySurface(const SplineModel& model) {
   return used;
 }
 
+namespace {
+
+/// The candidates for the next vertex: up to `count` untried triangles holding points, surface
+/// ones first, each group by falling energy (ties by slot).
+std::vector<std::int32_t> spendCandidates(const SplineModel& model, const std::vector<char>& tried, std::size_t count) {
+  const Triangulation& tri = model.triangulation();
+  std::vector<std::int32_t> all;
+  for (std::int32_t t = 0; t < tri.triangleSlots(); ++t)
+    if (tri.triangleAlive(t) && !tried[t] && !model.buckets().points(t).empty()) all.push_back(t);
+  auto before = [&](std::int32_t x, std::int32_t y) {
+    if (model.isSurface(x) != model.isSurface(y)) return model.isSurface(x);
+    if (model.triangleError(x) != model.triangleError(y)) return model.triangleError(x) > model.triangleError(y);
+    return x < y;
+  };
+  const std::size_t k = std::min(count, all.size());
+  std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k), all.end(), before);
+  all.resize(k);
+  return all;
+}
+
+}  // namespace
+
 bool spendBudgetOnSurface(SplineModel& model, std::int32_t vertices, std::int32_t fixed_vertices, HeightMode mode) {
   Triangulation& tri = model.triangulation();
   std::vector<char> tried;  // per triangle slot, reset after every kept change
   for (SurfaceUse use = surfaceUse(model, fixed_vertices); use.used < vertices;) {
     tried.resize(tri.triangleSlots(), 0);
-    // The costliest untried surface triangle, or else the costliest one holding points (a vertex
-    // among them may turn its pieces into surface).
-    std::int32_t best = kNone;
-    bool best_surface = false;
-    for (std::int32_t t = 0; t < tri.triangleSlots(); ++t) {
-      if (!tri.triangleAlive(t) || tried[t] || model.buckets().points(t).empty()) continue;
-      const bool surface = model.isSurface(t);
-      if (best == kNone || (surface && !best_surface) ||
-          (surface == best_surface && model.triangleError(t) > model.triangleError(best))) {
-        best = t;
-        best_surface = surface;
-      }
-    }
-    if (best == kNone) return false;
-    tried[best] = 1;
-    const std::int32_t pick = worstFreePoint(model, best);
-    if (pick < 0) continue;
-    const triangulation::BucketPoint p = model.buckets().points(best)[pick];
-    // An unused vertex moves there if it can (the model stays as small as it is), else a new one.
-    for (const bool move : {true, false}) {
-      if (move && use.idle.empty()) continue;
-      model.beginStep();
-      const std::int32_t v = move ? (tri.moveVertex(use.idle.front(), p.site(), best) ? use.idle.front() : kNone)
-                                  : tri.insertVertex(p.site(), best, true);
-      SurfaceUse now;
-      bool kept = false;
-      if (v != kNone) {
-        model.setHeight(v, p.value, p.value);
-        model.settle(v, mode);
-        now = surfaceUse(model, fixed_vertices);
-        kept = now.used == use.used + 1 && now.idle.size() + (move ? 1 : 0) <= use.idle.size();
-      }
-      if (!kept) {
+    const std::vector<std::int32_t> candidates = spendCandidates(model, tried, kSpendCandidates);
+    if (candidates.empty()) return false;
+    // Each candidate's worst point takes an unused vertex if one can move there (the model stays
+    // as small as it is), else a new one; of the changes that add exactly one used vertex and no
+    // unused one, the one that raises E least is kept.
+    struct Change {
+      Point2 site;
+      double height = 0.0, error = 0.0;
+      bool move = false;
+      std::int32_t triangle = kNone;
+    };
+    Change best;
+    auto apply = [&](const Change& c) {
+      const std::int32_t idle = use.idle.empty() ? kNone : use.idle.front();
+      const std::int32_t v = c.move ? (tri.moveVertex(idle, c.site, c.triangle) ? idle : kNone) : tri.insertVertex(c.site, c.triangle, true);
+      if (v == kNone) return false;
+      model.setHeight(v, c.height, c.height);
+      model.settle(v, mode);
+      return true;
+    };
+    for (const std::int32_t t : candidates) {
+      tried[t] = 1;
+      const std::int32_t pick = worstFreePoint(model, t);
+      if (pick < 0) continue;
+      const triangulation::BucketPoint p = model.buckets().points(t)[pick];
+      for (const bool move : {true, false}) {
+        if (move && use.idle.empty()) continue;
+        const Change c{p.site(), p.value, 0.0, move, t};
+        model.beginStep();
+        bool kept = false;
+        if (apply(c)) {
+          const SurfaceUse now = surfaceUse(model, fixed_vertices);
+          kept = now.used == use.used + 1 && now.idle.size() + (move ? 1 : 0) <= use.idle.size();
+        }
+        const double error = model.error();
         model.reject();
-        continue;
+        if (!kept) continue;
+        if (best.triangle == kNone || error < best.error) best = {c.site, c.height, error, move, t};
+        break;
       }
-      model.accept();
-      use = std::move(now);
-      std::fill(tried.begin(), tried.end(), 0);
-      break;
     }
+    if (best.triangle == kNone) continue;  // none of these: the next candidates
+    model.beginStep();
+    apply(best);
+    model.accept();
+    use = surfaceUse(model, fixed_vertices);
+    std::fill(tried.begin(), tried.end(), 0);
   }
   return true;
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <utility>
 
 namespace olsa::annealing {
@@ -34,9 +33,9 @@ SurfaceSupport::SurfaceSupport(const SubDomain& domain, double cell_spacings) {
   for (int round = 0; round < 2; ++round)
     spacing_ = std::sqrt(occupiedArea(domain, lo_s, lo_t, 1.5 * spacing_) / static_cast<double>(n));
   cell_ = cell_spacings * spacing_;
-  // At most 2^26 cells: coarser cells for very sparse domains.
+  // At most 2^24 cells: coarser cells for very sparse domains.
   auto cells = [&](double c) { return (std::floor((hi_s - lo_s) / c) + 5) * (std::floor((hi_t - lo_t) / c) + 5); };
-  while (cells(cell_) > 67108864.0) cell_ *= 1.25;
+  while (cells(cell_) > 16777216.0) cell_ *= 1.25;
   // A margin of two cells on every side: a point's cell and its neighbours always lie inside.
   s0_ = lo_s - 2.0 * cell_;
   t0_ = lo_t - 2.0 * cell_;
@@ -56,46 +55,52 @@ SurfaceSupport::SurfaceSupport(const SubDomain& domain, double cell_spacings) {
       for (std::int64_t y = b - 1; y <= b + 1; ++y) entries.push_back({static_cast<std::uint32_t>(x * nt_ + y), h});
   }
   std::sort(entries.begin(), entries.end());
-  // 2. Per cell, its heights merged into ranges wherever two are less than two cells apart.
+  // 2. Per cell, its heights merged into ranges wherever two are less than two cells apart; the
+  //    first inline, the others in ranges_.
   const auto gap = static_cast<float>(2.0 * cell_);
-  offsets_.assign(total + 1, 0);
+  cells_.assign(total, Cell{});
   for (std::size_t k = 0; k < entries.size();) {
     const std::uint32_t cell = entries[k].first;
+    Cell& c = cells_[cell];
+    c.more = c.end = static_cast<std::uint32_t>(ranges_.size());
+    bool first = true;
+    auto close = [&](float lo, float hi) {
+      if (first) c.first = {lo, hi};
+      else ranges_.push_back({lo, hi});
+      first = false;
+    };
     float lo = entries[k].second, hi = lo;
     for (++k; k < entries.size() && entries[k].first == cell; ++k) {
       if (entries[k].second - hi > gap) {
-        lo_.push_back(lo);
-        hi_.push_back(hi);
-        ++offsets_[cell + 1];
+        close(lo, hi);
         lo = entries[k].second;
       }
       hi = entries[k].second;
     }
-    lo_.push_back(lo);
-    hi_.push_back(hi);
-    ++offsets_[cell + 1];
+    close(lo, hi);
+    c.end = static_cast<std::uint32_t>(ranges_.size());
   }
-  for (std::size_t c = 0; c < total; ++c) offsets_[c + 1] += offsets_[c];
 }
 
-double SurfaceSupport::distance(double s, double t, double h) const {
-  const double fa = (s - s0_) / cell_, fb = (t - t0_) / cell_;
-  if (!(fa >= 0.0 && fb >= 0.0)) return std::numeric_limits<double>::infinity();
+bool SurfaceSupport::near(double fa, double fb, double q, double reach) const {
+  if (!(fa >= 0.0 && fb >= 0.0)) return false;
   const auto a = static_cast<std::int64_t>(fa), b = static_cast<std::int64_t>(fb);
-  if (a >= ns_ || b >= nt_) return std::numeric_limits<double>::infinity();
-  const auto cell = static_cast<std::size_t>(a * nt_ + b);
-  const double q = h - h0_;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::uint32_t k = offsets_[cell]; k < offsets_[cell + 1]; ++k) {
-    const double d = q < lo_[k] ? lo_[k] - q : (q > hi_[k] ? q - hi_[k] : 0.0);
-    best = std::min(best, d);
-  }
-  return best;
+  if (a >= ns_ || b >= nt_) return false;
+  const Cell& cell = cells_[static_cast<std::size_t>(a * nt_ + b)];
+  auto within = [&](const Range& r) {
+    const double lo = r.lo, hi = r.hi;
+    return (q < lo ? lo - q : (q > hi ? q - hi : 0.0)) <= reach;
+  };
+  // Most cells hold one range; an empty cell's (lo > hi) is never within reach of a finite q.
+  if (cell.first.lo <= cell.first.hi && within(cell.first)) return true;
+  for (std::uint32_t k = cell.more; k < cell.end; ++k)
+    if (within(ranges_[k])) return true;
+  return false;
 }
 
 double SurfaceSupport::share(const geometry::Point2& a, double ha, const geometry::Point2& b, double hb,
                              const geometry::Point2& c, double hc, double reach_spacings, double chord_share) const {
-  if (offsets_.empty()) return 1.0;
+  if (cells_.empty()) return 1.0;
   auto len = [](double ds, double dt, double dh) { return std::sqrt(ds * ds + dt * dt + dh * dh); };
   const double longest = std::max({len(b.x - a.x, b.y - a.y, hb - ha), len(c.x - b.x, c.y - b.y, hc - hb),
                                    len(a.x - c.x, a.y - c.y, ha - hc)});
@@ -105,16 +110,20 @@ double SurfaceSupport::share(const geometry::Point2& a, double ha, const geometr
   const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
   const double size = std::sqrt(std::sqrt(cx * cx + cy * cy + cz * cz));  // sqrt(2 * area)
   const double reach = reach_spacings * spacing_ + chord_share * size;
-  // n x n sub-triangles, each sampled at its centroid: n^2 samples spread evenly over the surface.
+  // n x n sub-triangles, each sampled at its centroid: n^2 samples spread evenly over the surface,
+  // interpolated in grid coordinates.
   const int n = std::clamp(static_cast<int>(std::ceil(longest / (2.0 * cell_))), 1, 12);
-  int near = 0;
+  const double as = (a.x - s0_) / cell_, at = (a.y - t0_) / cell_, aq = ha - h0_;
+  const double bs = (b.x - s0_) / cell_ - as, bt = (b.y - t0_) / cell_ - at, bq = hb - h0_ - aq;
+  const double cs = (c.x - s0_) / cell_ - as, ct = (c.y - t0_) / cell_ - at, cq = hc - h0_ - aq;
+  int inside = 0;
   for (int i = 0; i < n; ++i)
     for (int j = 0; i + j < n; ++j)
       for (int down = 0; down < (i + j + 1 < n ? 2 : 1); ++down) {
-        const double u = (i + (down ? 2.0 : 1.0) / 3.0) / n, v = (j + (down ? 2.0 : 1.0) / 3.0) / n, w = 1.0 - u - v;
-        if (distance(w * a.x + u * b.x + v * c.x, w * a.y + u * b.y + v * c.y, w * ha + u * hb + v * hc) <= reach) ++near;
+        const double u = (i + (down ? 2.0 : 1.0) / 3.0) / n, v = (j + (down ? 2.0 : 1.0) / 3.0) / n;
+        if (near(as + u * bs + v * cs, at + u * bt + v * ct, aq + u * bq + v * cq, reach)) ++inside;
       }
-  return static_cast<double>(near) / static_cast<double>(n * n);
+  return static_cast<double>(inside) / static_cast<double>(n * n);
 }
 
 }  // namespace olsa::annealing

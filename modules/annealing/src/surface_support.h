@@ -34,14 +34,23 @@ class SurfaceSupport {
   double areaPerPoint() const { return spacing_ * spacing_; }
 
  private:
-  /// Distance from h to the nearest height range of the cell at (s, t); infinity if it has none.
-  double distance(double s, double t, double h) const;
+  /// Whether height q (relative to h0_) lies within `reach` of a height range of the cell at grid
+  /// coordinates (fa, fb) (none outside the grid).
+  bool near(double fa, double fb, double q, double reach) const;
 
   double spacing_ = 0.0, cell_ = 0.0;
   double s0_ = 0.0, t0_ = 0.0;
   std::int64_t ns_ = 0, nt_ = 0;
-  std::vector<std::uint32_t> offsets_;  ///< per cell, its first range (CSR)
-  std::vector<float> lo_, hi_;          ///< height ranges, relative to h0_
+  struct Range {
+    float lo, hi;  ///< relative to h0_
+  };
+  /// A cell: its first height range inline (empty: lo > hi), the others in ranges_[more, end).
+  struct Cell {
+    Range first{1.0f, 0.0f};
+    std::uint32_t more = 0, end = 0;
+  };
+  std::vector<Cell> cells_;
+  std::vector<Range> ranges_;
   double h0_ = 0.0;
 };
 

@@ -64,13 +64,17 @@ struct Options {
   std::optional<std::int64_t> iterations;  ///< annealing steps; empty: automatic (defaultIterations)
   /// The least automatic step count. A sub-domain of a stitched model is a part of one job, and
   /// the pipeline lowers this for it (surface::ReconstructOptions::sub_domain_min_iterations).
-  std::int64_t min_iterations = 2000000;
+  std::int64_t min_iterations = 200000;
   std::uint64_t seed = 1;
   double move_vertex = 0.7;               ///< probability that a step moves a vertex (else: edge swap)
   std::optional<double> local_factor;     ///< global move if platelet error < local_factor * E; empty: 1 / vertices
   double cooling = 0.95;                  ///< temperature factor between levels
   std::optional<std::int64_t> steps_per_temperature;  ///< empty: iterations / 100
-  std::optional<double> start_temperature_factor;     ///< multiplies T0; empty: 1 for a random start, 0.3 for greedy
+  /// The start temperature T0 is the one at which the bad steps among `trial_steps` sampled steps
+  /// are accepted with this mean probability; empty: 1/2 for a random start (the paper's rule),
+  /// less for a greedy start.
+  std::optional<double> start_acceptance;
+  std::optional<double> start_temperature_factor;     ///< multiplies T0; empty: 1
   std::int64_t trial_steps = 300;         ///< steps sampled to estimate T0
   InitMode init = InitMode::Greedy;
   HeightMode heights = HeightMode::LeastSquares;
@@ -96,6 +100,14 @@ struct Options {
   /// `outside_reach` squared on top of its residual.
   double support_reach = 2.0;
   double outside_reach = 3.0;
+  /// The cold tail, the last `tail_share` of the steps, runs on all points and (the data domain)
+  /// with exactly `vertices` used by the surface throughout; before it the surface may use fewer,
+  /// and the budget is spent on the surface as the tail begins.
+  double tail_share = 0.1;
+  /// Before the tail, the steps run on an even sample of at most `sample_per_vertex` points per
+  /// vertex (each counting for the points it stands for): a step's cost stops growing with the
+  /// points per triangle while precision does not matter yet. 0: all points throughout.
+  std::int32_t sample_per_vertex = 256;
   bool debug_checks = false;              ///< recompute E from scratch every level and compare
   /// Sites that must be vertices of the result and are never moved or removed: the coarser level
   /// of a hierarchy (see approximateLevels). They must lie in the closed convex hull of the data.
@@ -105,9 +117,13 @@ struct Options {
   std::function<void(const Progress&)> progress;  ///< called once per temperature level
 };
 
-/// Steps used when Options::iterations is empty: 5,000 per vertex, at least `min_iterations` and at
-/// most 4M (or `min_iterations`, if larger).
-std::int64_t defaultIterations(std::int32_t vertices, std::int64_t min_iterations = 2000000);
+/// The automatic step count per vertex, and its largest total (defaultIterations).
+inline constexpr std::int64_t kDefaultStepsPerVertex = 500;
+inline constexpr std::int64_t kMaxDefaultIterations = 1500000;
+
+/// Steps used when Options::iterations is empty: kDefaultStepsPerVertex per vertex, at least
+/// `min_iterations` and at most kMaxDefaultIterations (or `min_iterations`, if larger).
+std::int64_t defaultIterations(std::int32_t vertices, std::int64_t min_iterations = 200000);
 
 /// The words of olsa_reconstruct's options for InitMode (-init: "random", "greedy", "greedy_max"),
 /// HeightMode (-heights: "lsq", "data"), ErrorNorm (-max_error_norm: "rms", "max") and DomainMode

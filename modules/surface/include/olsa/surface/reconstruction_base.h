@@ -76,7 +76,11 @@ class ReconstructionBase : public pcl::SurfaceReconstruction<PointInT> {
   /// Steps per temperature level; empty: automatic (iterations / 100).
   void setStepsPerTemperature(std::optional<std::int64_t> steps) { options_.annealing.steps_per_temperature = steps; }
   std::optional<std::int64_t> getStepsPerTemperature() const { return options_.annealing.steps_per_temperature; }
-  /// Multiplies the estimated start temperature; empty: automatic.
+  /// The start temperature accepts the sampled bad steps with this mean probability, in (0, 1);
+  /// empty: automatic (annealing::Options::start_acceptance).
+  void setStartAcceptance(std::optional<double> acceptance) { options_.annealing.start_acceptance = acceptance; }
+  std::optional<double> getStartAcceptance() const { return options_.annealing.start_acceptance; }
+  /// Multiplies the start temperature; empty: 1.
   void setStartTemperatureFactor(std::optional<double> factor) { options_.annealing.start_temperature_factor = factor; }
   std::optional<double> getStartTemperatureFactor() const { return options_.annealing.start_temperature_factor; }
   /// Steps sampled to estimate the start temperature.
