@@ -58,7 +58,9 @@ std::string formatSeconds(double s) {
   return buffer;
 }
 
-/// The annealing's progress line (a single sub-domain only: the library calls it for one).
+/// The annealing's progress (sub-domains optimized at once: summed over those started so far): on
+/// a terminal the live line with the temperature, in a log a line every few seconds with the
+/// time so far.
 void attachProgress(olsa::tools::ProgressLine& progress, olsa::annealing::Options& options) {
   if (!progress.enabled()) return;
   std::int64_t first_step = -1;
@@ -73,13 +75,30 @@ void attachProgress(olsa::tools::ProgressLine& progress, olsa::annealing::Option
     } else if (p.step > first_step) {
       eta = (p.seconds - first_seconds) / static_cast<double>(p.step - first_step) * left;
     }
-    char line[160];
-    std::snprintf(line, sizeof line, "annealing: step %lld/%lld (%3.0f%%)  T %.3e  E/E0 %.4f  ETA %s",
+    char line[200], detail[48];
+    if (progress.terminal()) std::snprintf(detail, sizeof detail, "T %.3e", p.temperature);
+    else std::snprintf(detail, sizeof detail, "elapsed %s", formatSeconds(p.seconds).c_str());
+    std::snprintf(line, sizeof line, "annealing: step %lld/%lld (%3.0f%%)  %s  E/E0 %.4f  ETA %s",
                   static_cast<long long>(p.step), static_cast<long long>(p.total_steps),
                   p.total_steps > 0 ? 100.0 * static_cast<double>(p.step) / static_cast<double>(p.total_steps) : 100.0,
-                  p.temperature, p.initial_error > 0.0 ? p.error / p.initial_error : 0.0, formatSeconds(eta).c_str());
-    progress.update(line, p.step >= p.total_steps);
+                  detail, p.initial_error > 0.0 ? p.error / p.initial_error : 0.0, formatSeconds(eta).c_str());
+    progress.update(line, progress.terminal() && p.step >= p.total_steps);  // a log's final line: finish()
   };
+}
+
+/// Where the step count came from: "given", "automatic", "-quality fast", "planned for -seconds 2",
+/// the last with ", stopped by the clock" when the budget ended the annealing.
+std::string stepsSource(const ReconstructSettings& s, const surface::Reconstruction& r) {
+  const olsa::annealing::Options& a = s.options.annealing;
+  std::string source = !r.iterations_automatic ? "given" : a.quality ? std::string("-quality ") + olsa::annealing::toString(*a.quality) : "automatic";
+  if (a.seconds && r.iterations_automatic) {
+    char text[64];
+    std::snprintf(text, sizeof text, "planned for -seconds %g", *a.seconds);
+    source = text;
+  }
+  for (const auto& sh : r.finest().shells)
+    if (sh.stats.stopped_by_time) return source + ", stopped by the clock";
+  return source;
 }
 
 /// The mesh files: with -levels one per level, <stem>_<V><ext> (the finest too), else the output.
@@ -152,8 +171,7 @@ void printStages(const ReconstructSettings& s, const surface::Reconstruction& r)
   }
   print_highlight("Optimizing ");
   print_info("[done, %g ms : E %.6g -> %.6g, %lld steps (%s), %lld accepted]\n", 1000.0 * r.seconds_optimizing, m.initialError(),
-             m.finalError(), static_cast<long long>(m.iterations()), r.iterations_automatic ? "automatic" : "given",
-             static_cast<long long>(m.accepted()));
+             m.finalError(), static_cast<long long>(m.iterations()), stepsSource(s, r).c_str(), static_cast<long long>(m.accepted()));
   std::size_t fallbacks = 0;
   for (const auto& sh : m.shells) fallbacks += sh.stats.hull_fallback ? 1 : 0;
   if (fallbacks > 0)
@@ -282,7 +300,7 @@ void printSummary(const ReconstructSettings& s, const surface::Reconstruction& r
   std::printf("  vertical error E %.6g -> %.6g, RMS %.6g, max |residual| %.6g; %lld steps (%s), %.0f steps/s; "
               "%zu boundary edges, %zu non-manifold edges\n", m.initialError(), m.finalError(),
               std::sqrt(m.finalError() / static_cast<double>(std::max<std::size_t>(m.points(), 1))), m.finalMax(),
-              static_cast<long long>(m.iterations()), r.iterations_automatic ? "automatic" : "given",
+              static_cast<long long>(m.iterations()), stepsSource(s, r).c_str(),
               anneal > 0.0 ? static_cast<double>(m.iterations()) / anneal : 0.0, m.stitch.boundary_edges,
               m.stitch.non_manifold_edges);
   if (run.evaluation) olsa::tools::printDistanceLine(*run.evaluation);
@@ -369,7 +387,7 @@ int main(int argc, char** argv) {
 
     // --- Reconstruct ---
     if (!s.quiet) printStart(s);
-    olsa::tools::ProgressLine progress;
+    olsa::tools::ProgressLine progress(!s.quiet);
     attachProgress(progress, s.options.annealing);
     surface::Reconstruction result;
     try {

@@ -26,6 +26,14 @@ std::string number(double v) {
   return buffer;
 }
 
+/// "fast 0.25, default 1, best 4": each preset's factor on the automatic step count.
+std::string qualityFactors() {
+  std::string text;
+  for (const auto q : {annealing::Quality::Fast, annealing::Quality::Default, annealing::Quality::Best})
+    text += std::string(text.empty() ? "" : ", ") + annealing::toString(q) + " " + number(annealing::qualityFactor(q));
+  return text;
+}
+
 /// The optimizer's options (one table row each).
 void declareAnnealingOptions(Options& options) {
   const annealing::Options defaults;
@@ -37,6 +45,16 @@ void declareAnnealingOptions(Options& options) {
                     std::to_string(annealing::defaultIterations(2000)) +
                     " for 2000; with -cuts and several sub-domains: per sub-domain, 5000 per vertex of its share, at least " +
                     std::to_string(surface::ReconstructOptions{}.sub_domain_min_iterations) + ")");
+  options.value("-quality", "fast|default|best",
+                "preset of the automatic step count: " + qualityFactors() +
+                    " times it; -iterations overrides it; with -seconds its count caps the plan (default default)");
+  options.value("-seconds", "S",
+                "time budget of the optimization in seconds, anytime: the steps are planned from the measured step "
+                "rate (at most the -quality count, without -quality the best one's) and the annealing stops at S "
+                "whatever the plan, then ends as usual; the report's iterations and steps_per_level reproduce the "
+                "mesh without -seconds (-iterations N -steps_per_temperature M; when stopped_by_time is false, "
+                "-iterations <requested_iterations> alone); with -cuts the sub-domains share it by vertices and "
+                "threads; not with -levels or -max_error (default: none)");
   options.value("-seed", "S", "random seed, the same seed gives the same mesh (default " + std::to_string(defaults.seed) + ")");
   options.value("-move_vertex", "P",
                 "probability that a step moves a vertex, else it swaps an edge (default " + number(defaults.move_vertex) + ")");
@@ -160,6 +178,13 @@ template <class Int>
 bool parseInt(const std::string& text, Int& out) { return Options::parseInteger(text, out); }
 bool parseReal(const std::string& text, double& out) { return Options::parseDouble(text, out); }
 
+/// A -quality word as the optional preset it sets.
+std::optional<std::optional<annealing::Quality>> parseQualityWord(std::string_view word) {
+  const std::optional<annealing::Quality> quality = annealing::parseQuality(word);
+  if (!quality) return std::nullopt;
+  return std::optional<annealing::Quality>(quality);
+}
+
 /// The optimizer's values.
 bool readAnnealing(const Options& o, annealing::Options& a, std::string& e) {
   auto any = [](const auto&) { return true; };
@@ -167,6 +192,8 @@ bool readAnnealing(const Options& o, annealing::Options& a, std::string& e) {
                    "needs an integer >= 3", e) &&
          readOptional(o, "-iterations", a.iterations, parseInt<std::int64_t>, [](std::int64_t v) { return v >= 0; },
                    "needs an integer >= 0", e) &&
+         readOptional(o, "-seconds", a.seconds, parseReal, [](double v) { return v > 0.0; }, "needs a number of seconds > 0", e) &&
+         readWord(o, "-quality", a.quality, parseQualityWord, "needs fast, default or best", e) &&
          readValue(o, "-seed", a.seed, parseInt<std::uint64_t>, any, "needs an unsigned 64-bit integer", e) &&
          readValue(o, "-move_vertex", a.move_vertex, parseReal, [](double v) { return v >= 0.0 && v <= 1.0; },
                    "needs a probability in [0, 1]", e) &&
@@ -215,6 +242,8 @@ bool readVertexMode(const Options& o, surface::ReconstructOptions& p, std::strin
     return false;
   if (o.has("-levels") && (o.has("-vertices") || o.has("-max_error")))
     return (e = "-levels sets the vertex counts itself: do not give -vertices or -max_error too", false);
+  if (p.annealing.seconds && (o.has("-levels") || o.has("-max_error")))
+    return (e = "-seconds plans the steps of one vertex count: do not give -levels or -max_error with it", false);
   if (!readWord(o, "-max_error_norm", p.max_error_norm, annealing::parseErrorNorm, "needs rms or max", e)) return false;
   if (o.has("-max_error_norm") && !o.has("-max_error")) return (e = "-max_error_norm needs -max_error", false);
   return true;

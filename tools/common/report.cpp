@@ -40,6 +40,9 @@ std::string shellsJson(const surface::Model& model) {
         .add("final_error", sh.stats.final_error)
         .add("requested_iterations", sh.stats.requested_iterations)
         .add("iterations", sh.stats.iterations)
+        .add("steps_per_level", sh.stats.steps_per_temperature)
+        .add("seconds_budget", sh.stats.seconds_budget > 0.0 ? sh.stats.seconds_budget : kNoValue)
+        .add("stopped_by_time", sh.stats.stopped_by_time)
         .add("accepted", sh.stats.accepted)
         .add("final_rms", sh.stats.final_rms)
         .add("final_max", sh.stats.final_max)
@@ -94,7 +97,11 @@ void addModel(JsonObject& json, const surface::Reconstruction& r, const ReportRu
   const annealing::Statistics* st = one ? &m.shells[0].stats : nullptr;
   const double np = static_cast<double>(std::max<std::size_t>(m.points(), 1));
   double init_seconds = 0.0;
-  for (const auto& sh : m.shells) init_seconds += sh.stats.init_seconds;
+  bool stopped_by_time = false;
+  for (const auto& sh : m.shells) {
+    init_seconds += sh.stats.init_seconds;
+    stopped_by_time = stopped_by_time || sh.stats.stopped_by_time;
+  }
   const double anneal = m.annealSeconds();
   json.add("input_points", count(run.loaded_points + run.load_skipped + run.class_skipped))
       .add("skipped_points", count(run.load_skipped + r.skipped_points))
@@ -111,6 +118,8 @@ void addModel(JsonObject& json, const surface::Reconstruction& r, const ReportRu
       .add("iterations", m.iterations())
       .add("requested_iterations", r.requested_iterations)  // per sub-domain; -1: each its own automatic count
       .add("iterations_automatic", r.iterations_automatic)
+      .add("steps_per_level", one ? st->steps_per_temperature : std::int64_t{-1})  // -1: per sub-domain
+      .add("stopped_by_time", stopped_by_time)
       .add("accepted", m.accepted())
       // One field: the optimizer's time; a split: the whole reconstruction's.
       .add("seconds", one ? st->seconds : r.seconds_cutting + r.seconds_optimizing + r.seconds_stitching)
@@ -131,6 +140,8 @@ void addEvaluation(JsonObject& json, const ReportRun& run) {
 void addParameters(JsonObject& json, const ReconstructSettings& s) {
   const annealing::Options& a = s.options.annealing;
   json.add("seed", static_cast<std::uint64_t>(a.seed))
+      .add("quality", annealing::toString(a.quality.value_or(annealing::Quality::Default)))
+      .add("seconds_budget", a.seconds.value_or(kNoValue))  // null: none
       .add("init", annealing::toString(a.init))
       .add("heights", annealing::toString(a.heights))
       .add("domain", annealing::toString(a.domain))
@@ -221,11 +232,11 @@ const std::vector<std::string>& reportKeys() {
       "input", "output", "input_points", "skipped_points", "class_skipped_points", "vertex_attributes", "points",
       "vertices", "triangles", "initial_error",
       "final_error", "initial_rms", "final_rms", "final_max", "iterations", "requested_iterations",
-      "iterations_automatic", "accepted", "seconds", "init_seconds", "anneal_seconds", "iterations_per_second",
+      "iterations_automatic", "steps_per_level", "stopped_by_time", "accepted", "seconds", "init_seconds", "anneal_seconds", "iterations_per_second",
       "initial_temperature", "level_errors", "evaluated", "evaluate_ms", "diagonal", "rms_cloud_to_mesh",
       "mean_cloud_to_mesh", "p95_cloud_to_mesh", "max_cloud_to_mesh", "rms_mesh_to_cloud", "mean_mesh_to_cloud",
       "p95_mesh_to_cloud", "max_mesh_to_cloud", "hausdorff", "two_sided_rms", "median_spacing",
-      "mesh_to_cloud_rms_in_spacings", "percent_of_diagonal", "seed", "init", "heights", "domain", "height_prior",
+      "mesh_to_cloud_rms_in_spacings", "percent_of_diagonal", "seed", "quality", "seconds_budget", "init", "heights", "domain", "height_prior",
       "forced", "max_error", "max_error_norm", "move_vertex", "local_factor", "cooling", "steps_per_temperature",
       "start_temperature_factor", "refit_every", "budget", "domain_used", "plane_source", "plane", "plane_origin", "float64", "load_ms",
       "project_ms", "optimize_ms", "save_ms", "cutting_seconds", "optimizing_seconds", "stitching_seconds",

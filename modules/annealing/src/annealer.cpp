@@ -8,11 +8,13 @@
 #include "random.h"
 #include "surface_budget.h"
 #include "surface_support.h"
+#include "time_budget.h"
 
 #include <algorithm>
 #include <chrono>
 #include <memory>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -29,7 +31,8 @@ std::int64_t defaultIterations(std::int32_t vertices, std::int64_t min_iteration
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using detail::Clock;
+using detail::Deadline;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 void validate(const SubDomain& d, const Options& o) {
@@ -49,6 +52,7 @@ void validate(const SubDomain& d, const Options& o) {
   if (o.local_factor && !(*o.local_factor >= 0.0)) bad("local_factor must be >= 0");
   if (o.start_temperature_factor && !(*o.start_temperature_factor > 0.0)) bad("start_temperature_factor must be > 0");
   if (o.trial_steps < 1) bad("trial_steps must be >= 1");
+  if (o.seconds && !(*o.seconds > 0.0 && std::isfinite(*o.seconds))) bad("seconds must be a finite number > 0");
   if (!(o.height_prior >= 0.0) || !std::isfinite(o.height_prior)) bad("height_prior must be a finite value >= 0");
   if (o.refit_every < 0 && o.refit_every != kRefitEveryLevel) bad("refit_every must be >= 0, or kRefitEveryLevel");
   if (o.fixed_sites.size() != o.fixed_heights.size()) bad("fixed_sites and fixed_heights differ in size");
@@ -251,21 +255,42 @@ StartVertices startVertices(const SubDomain& domain, const Options& options) {
   return start;
 }
 
-/// The schedule with every automatic value resolved.
+/// The schedule with every automatic value resolved: levels of per_level steps up to iterations;
+/// `planned` the steps its levels were sized for (a time budget's plan: the levels go on, colder,
+/// while the budget and `iterations` allow).
 struct Schedule {
-  std::int64_t iterations = 0, per_level = 1;
+  std::int64_t iterations = 0, per_level = 1, planned = 0;
   double local_factor = 0.0, start_temperature_factor = 1.0;
 };
 
-Schedule resolveSchedule(const Options& options) {
+/// The schedule of `iterations` steps (the given count, the automatic one or a time budget's plan).
+Schedule resolveSchedule(const Options& options, std::int64_t iterations) {
   Schedule s;
   const std::int32_t V = options.vertices;
-  s.iterations = options.iterations ? *options.iterations : defaultIterations(V, options.min_iterations);
+  s.iterations = s.planned = iterations;
   s.per_level = options.steps_per_temperature ? *options.steps_per_temperature : std::max<std::int64_t>(1, s.iterations / 100);
   s.local_factor = options.local_factor ? *options.local_factor : 1.0 / V;
   s.start_temperature_factor = options.start_temperature_factor ? *options.start_temperature_factor
                                : options.init == InitMode::Random    ? 1.0
                                                                       : 0.3;
+  return s;
+}
+
+/// The steps of a run without a budget's plan: Options::iterations, else the preset's automatic count.
+std::int64_t givenOrAutomaticIterations(const Options& options) {
+  if (options.iterations) return *options.iterations;
+  return automaticIterations(options.vertices, options.min_iterations, options.quality.value_or(Quality::Default));
+}
+
+/// Options::seconds without Options::iterations: levels sized for the steps that fit before the
+/// loop's deadline at the rate of the trial steps (which underestimates the loop's), run until the
+/// deadline or the preset's automatic count (Best's without a preset).
+Schedule budgetSchedule(const Options& options, double trial_seconds, Clock::time_point loop_deadline) {
+  const double rate = trial_seconds > 0.0 ? static_cast<double>(options.trial_steps) / trial_seconds
+                                          : std::numeric_limits<double>::infinity();
+  const std::int64_t cap = automaticIterations(options.vertices, options.min_iterations, options.quality.value_or(Quality::Best));
+  Schedule s = resolveSchedule(options, detail::plannedIterations(rate, loop_deadline, cap));
+  s.iterations = cap;
   return s;
 }
 
@@ -316,17 +341,20 @@ void refit(SplineModel& model, const Options& options) {
 }
 
 /// The annealing loop (Algorithm 1): levels of per_level steps at one temperature, cooled after
-/// each, until the steps run out or a level accepts nothing. Fills iterations, accepted,
-/// anneal_seconds and level_errors of `stats`.
+/// each, until the steps run out, a level accepts nothing or the deadline passes (a level it cuts
+/// short ends there, as the last level of a run of that many steps would). Fills iterations,
+/// accepted, anneal_seconds, level_errors and stopped_by_time of `stats`.
 void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options& options, const Schedule& schedule,
-            double temperature, Statistics& stats, Clock::time_point t_start) {
+            double temperature, Statistics& stats, Clock::time_point t_start, Deadline& deadline) {
   const HeightMode mode = options.heights;
   const auto t_anneal = Clock::now();
   std::int64_t step = 0, accepted = 0;
   while (step < schedule.iterations) {
     std::int64_t accepted_in_level = 0;
+    const std::int64_t level_begin = step;
     const std::int64_t level_end = std::min(schedule.iterations, step + schedule.per_level);
     for (; step < level_end; ++step) {
+      if (deadline.passed(step)) break;
       model.beginStep();
       std::int32_t moved;
       if (!stepper.change(moved)) {
@@ -348,6 +376,7 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
       if (options.refit_every > 0 && (step + 1) % options.refit_every == 0 && mode == HeightMode::LeastSquares)
         refit(model, options);
     }
+    if (step == level_begin) break;  // the deadline, before the level's first step: no empty level
     accepted += accepted_in_level;
     if (options.refit_every == kRefitEveryLevel && mode == HeightMode::LeastSquares) {
       refit(model, options);  // also re-sums E
@@ -357,13 +386,14 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
     stats.level_errors.push_back(model.error());
     if (options.debug_checks) checkModel(model, options);
     if (options.progress)
-      options.progress({step, schedule.iterations, temperature, model.error(), stats.initial_error, secondsSince(t_start)});
-    if (accepted_in_level == 0) break;  // frozen
+      options.progress({step, std::max(schedule.planned, step), temperature, model.error(), stats.initial_error, secondsSince(t_start)});
+    if (accepted_in_level == 0 || deadline.fired()) break;  // frozen, or out of time
     temperature *= options.cooling;
   }
   stats.anneal_seconds = secondsSince(t_anneal);  // the loop alone: steps per second
   stats.iterations = step;
   stats.accepted = accepted;
+  stats.stopped_by_time = deadline.fired();
 }
 
 /// The data domain cannot place the budget on the data (approximate falls back to the hull).
@@ -393,11 +423,13 @@ Result approximate(const SubDomain& domain, const Options& options) {
     return approximate(domain, data);
   }
   if (options.domain != DomainMode::Data) return approximateIn(domain, options);
+  const auto t_start = Clock::now();
   try {
     return approximateIn(domain, options);
   } catch (const NoPlaceOnData&) {
     Options hull = options;
     hull.domain = DomainMode::Hull;
+    if (hull.seconds) hull.seconds = std::max(*hull.seconds - secondsSince(t_start), 1e-3 * *hull.seconds);  // what is left
     Result result = approximateIn(domain, hull);
     result.stats.hull_fallback = true;
     return result;
@@ -437,13 +469,22 @@ Result approximateIn(const SubDomain& domain, const Options& options) {
   stats.initial_rms = std::sqrt(stats.initial_error / n);
   Result initial = extract(*model, support != nullptr);
 
-  const Schedule schedule = resolveSchedule(options);
+  Schedule schedule = resolveSchedule(options, givenOrAutomaticIterations(options));
   Stepper stepper(*model, domain, options, schedule.local_factor, random, fixed);
+  const auto t_trial = Clock::now();
   const double temperature = initialTemperature(*model, stepper, options, schedule);
+  Deadline deadline;
+  if (options.seconds) {
+    const Clock::time_point loop_deadline = detail::loopDeadline(t_start, *options.seconds);
+    if (!options.iterations) schedule = budgetSchedule(options, secondsSince(t_trial), loop_deadline);
+    deadline = Deadline(loop_deadline);
+    stats.seconds_budget = *options.seconds;
+  }
   stats.initial_temperature = temperature;
-  stats.requested_iterations = schedule.iterations;
+  stats.requested_iterations = schedule.planned;
+  stats.steps_per_temperature = schedule.per_level;
   stats.level_errors.push_back(model->error());
-  anneal(*model, stepper, random, options, schedule, temperature, stats, t_start);
+  anneal(*model, stepper, random, options, schedule, temperature, stats, t_start, deadline);
   if (mode == HeightMode::LeastSquares) refit(*model, options);
   if (support) spendBudget(*model, V, fixed, mode);
 
@@ -470,8 +511,17 @@ Result approximateIn(const SubDomain& domain, const Options& options) {
 
 }  // namespace
 
+namespace {
+/// A time budget is planned for one vertex budget; a hierarchy or a search runs several.
+void refuseTimeBudget(const Options& options, const char* mode) {
+  if (options.seconds)
+    throw std::invalid_argument(std::string("olsa: a time budget (seconds) applies to one vertex count, not to ") + mode);
+}
+}  // namespace
+
 std::vector<Result> approximateLevels(const SubDomain& domain, const Options& options,
                                       const std::vector<std::int32_t>& levels) {
+  refuseTimeBudget(options, "a hierarchy of levels");
   for (std::size_t i = 1; i < levels.size(); ++i)
     if (levels[i] <= levels[i - 1]) throw std::invalid_argument("olsa: hierarchy levels must be strictly increasing");
   std::vector<Result> results;
@@ -490,6 +540,7 @@ std::vector<Result> approximateLevels(const SubDomain& domain, const Options& op
 }
 
 Result approximateToError(const SubDomain& domain, const Options& options, double max_error, ErrorNorm norm) {
+  refuseTimeBudget(options, "an error bound");
   if (!(max_error >= 0.0) || !std::isfinite(max_error)) throw std::invalid_argument("olsa: max_error must be a finite value >= 0");
   std::size_t distinct_sites = 0;
   const std::vector<std::int32_t> hull = triangulation::strictConvexHull(domain.sites, &distinct_sites);

@@ -25,6 +25,15 @@ const char* toString(InitMode mode) {
   return "?";
 }
 
+const char* toString(Quality quality) {
+  switch (quality) {
+    case Quality::Fast: return "fast";
+    case Quality::Default: return "default";
+    case Quality::Best: return "best";
+  }
+  return "?";
+}
+
 const char* toString(HeightMode mode) { return mode == HeightMode::Data ? "data" : "lsq"; }
 const char* toString(ErrorNorm norm) { return norm == ErrorNorm::Max ? "max" : "rms"; }
 const char* toString(DomainMode mode) {
@@ -39,6 +48,9 @@ const char* toString(BudgetRule rule) { return rule == BudgetRule::Area ? "area"
 
 std::optional<InitMode> parseInitMode(std::string_view word) {
   return parseWord(word, {InitMode::Random, InitMode::Greedy, InitMode::GreedyMax});
+}
+std::optional<Quality> parseQuality(std::string_view word) {
+  return parseWord(word, {Quality::Fast, Quality::Default, Quality::Best});
 }
 std::optional<HeightMode> parseHeightMode(std::string_view word) {
   return parseWord(word, {HeightMode::LeastSquares, HeightMode::Data});

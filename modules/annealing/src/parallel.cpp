@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <numeric>
@@ -85,8 +87,15 @@ std::vector<std::int32_t> splitBudget(const std::vector<SubDomain>& domains, std
 
 namespace {
 
-/// Runs job(i) for i in [0, n) on up to `threads` threads (0: hardware concurrency); the first
-/// failure, in index order, is rethrown (std::invalid_argument naming the sub-domain).
+/// The threads that run n sub-domains: `threads`, 0 for the hardware concurrency, at most n.
+unsigned threadCount(unsigned threads, std::size_t n) {
+  const unsigned count = threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  return static_cast<unsigned>(std::min<std::size_t>(count, n));
+}
+
+/// Runs job(i) for i in [0, n) on up to `threads` threads (0: hardware concurrency), taking the
+/// sub-domains in index order as threads come free; the first failure, in index order, is
+/// rethrown (std::invalid_argument naming the sub-domain).
 template <class Job>
 void forEachSubDomain(std::size_t n, unsigned threads, const Job& job) {
   std::vector<std::exception_ptr> errors(n);
@@ -102,8 +111,7 @@ void forEachSubDomain(std::size_t n, unsigned threads, const Job& job) {
       }
     }
   };
-  unsigned count = threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
-  count = static_cast<unsigned>(std::min<std::size_t>(count, n));
+  const unsigned count = threadCount(threads, n);
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < count; ++t) pool.emplace_back(work);
   work();
@@ -112,24 +120,73 @@ void forEachSubDomain(std::size_t n, unsigned threads, const Job& job) {
     if (e) std::rethrow_exception(e);
 }
 
-/// The options of sub-domain i of n: its seed; no progress callback unless it is the only one
-/// (several threads would interleave).
-Options subDomainOptions(const Options& options, std::size_t i, std::size_t n) {
+/// The progress of sub-domains optimized at once, reported as one: the steps, step totals and
+/// errors summed over the sub-domains started so far, the seconds since the start of them all;
+/// one call at a time (under a lock), on whichever thread the sub-domain runs.
+class CombinedProgress {
+ public:
+  CombinedProgress(const Options& options, std::size_t n)
+      : report_(options.progress), latest_(n), start_(std::chrono::steady_clock::now()) {}
+
+  std::function<void(const Progress&)> forSubDomain(std::size_t i) {
+    if (!report_) return nullptr;
+    return [this, i](const Progress& p) {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      latest_[i] = p;
+      Progress sum;
+      for (const Progress& q : latest_) {
+        sum.step += q.step;
+        sum.total_steps += q.total_steps;
+        sum.error += q.error;
+        sum.initial_error += q.initial_error;
+      }
+      sum.temperature = p.temperature;
+      sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      report_(sum);
+    };
+  }
+
+ private:
+  std::function<void(const Progress&)> report_;
+  std::vector<Progress> latest_;
+  std::chrono::steady_clock::time_point start_;
+  std::mutex mutex_;
+};
+
+/// The options of sub-domain i of n: its seed and its part of the combined progress.
+Options subDomainOptions(const Options& options, std::size_t i, std::size_t n, CombinedProgress& progress) {
   Options o = options;
   o.seed = options.seed + i;
-  if (n > 1) o.progress = nullptr;
+  if (n > 1) o.progress = progress.forSubDomain(i);
   return o;
 }
 
 }  // namespace
 
+std::vector<double> timeShares(const std::vector<std::int32_t>& budgets, double seconds, unsigned threads) {
+  const std::size_t n = budgets.size();
+  std::vector<double> free_at(std::max(1u, threadCount(threads, n)), 0.0);
+  for (const std::int32_t v : budgets) {
+    const auto first_free = std::min_element(free_at.begin(), free_at.end());  // ties: the lowest thread
+    *first_free += static_cast<double>(std::max(v, 1));
+  }
+  const double makespan = *std::max_element(free_at.begin(), free_at.end());
+  std::vector<double> shares(n);
+  for (std::size_t i = 0; i < n; ++i) shares[i] = seconds * static_cast<double>(std::max(budgets[i], 1)) / makespan;
+  return shares;
+}
+
 std::vector<Result> approximateAll(const std::vector<SubDomain>& domains, const Options& options,
                                    const std::vector<std::int32_t>& budgets, unsigned threads) {
   if (budgets.size() != domains.size()) throw std::invalid_argument("olsa: one budget per sub-domain is needed");
   std::vector<Result> results(domains.size());
+  CombinedProgress progress(options, domains.size());
+  std::vector<double> shares;
+  if (options.seconds) shares = timeShares(budgets, *options.seconds, threads);
   forEachSubDomain(domains.size(), threads, [&](std::size_t i) {
-    Options o = subDomainOptions(options, i, domains.size());
+    Options o = subDomainOptions(options, i, domains.size(), progress);
     o.vertices = budgets[i];
+    if (options.seconds) o.seconds = shares[i];
     results[i] = approximate(domains[i], o);
   });
   return results;
@@ -140,16 +197,19 @@ std::vector<std::vector<Result>> approximateAllLevels(const std::vector<SubDomai
                                                       unsigned threads) {
   if (levels.size() != domains.size()) throw std::invalid_argument("olsa: one list of levels per sub-domain is needed");
   std::vector<std::vector<Result>> results(domains.size());
-  forEachSubDomain(domains.size(), threads,
-                   [&](std::size_t i) { results[i] = approximateLevels(domains[i], subDomainOptions(options, i, domains.size()), levels[i]); });
+  CombinedProgress progress(options, domains.size());
+  forEachSubDomain(domains.size(), threads, [&](std::size_t i) {
+    results[i] = approximateLevels(domains[i], subDomainOptions(options, i, domains.size(), progress), levels[i]);
+  });
   return results;
 }
 
 std::vector<Result> approximateAllToError(const std::vector<SubDomain>& domains, const Options& options, double max_error,
                                           ErrorNorm norm, unsigned threads) {
   std::vector<Result> results(domains.size());
+  CombinedProgress progress(options, domains.size());
   forEachSubDomain(domains.size(), threads, [&](std::size_t i) {
-    results[i] = approximateToError(domains[i], subDomainOptions(options, i, domains.size()), max_error, norm);
+    results[i] = approximateToError(domains[i], subDomainOptions(options, i, domains.size(), progress), max_error, norm);
   });
   return results;
 }

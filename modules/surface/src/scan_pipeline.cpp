@@ -656,9 +656,10 @@ bool isOneHeightField(const std::vector<Eigen::Vector3d>& points, const segmenta
 Reconstruction bestSplit(const std::vector<Eigen::Vector3d>& points, const ReconstructOptions& options) {
   std::vector<SplitTrial> trials;
   std::vector<Reconstruction> results;
-  auto attempt = [&](Split split) {
+  auto attempt = [&](Split split, std::optional<double> seconds) {
     ReconstructOptions one = options;
     one.split = split;
+    one.annealing.seconds = seconds;
     SplitTrial trial;
     trial.split = split;
     Reconstruction r;
@@ -675,12 +676,16 @@ Reconstruction bestSplit(const std::vector<Eigen::Vector3d>& points, const Recon
     trials.push_back(trial);
     results.push_back(std::move(r));
   };
+  const std::optional<double> budget = options.annealing.seconds;
   if (isOneHeightField(points, options.auto_cuts)) {
-    attempt(Split::HalfSpaces);
+    attempt(Split::HalfSpaces, budget);
   } else {
-    attempt(Split::Patches);
+    // A time budget: half for the patches, what they left for the half-space cuts if they run.
+    attempt(Split::Patches, budget ? std::optional<double>(*budget / 2.0) : std::nullopt);
     const bool clean = !trials[0].failed && trials[0].components == results[0].levels.size() && trials[0].boundary_edges == 0;
-    if (!clean) attempt(Split::HalfSpaces);
+    std::optional<double> rest;
+    if (budget) rest = std::max(*budget - results[0].seconds_optimizing, *budget / 4.0);
+    if (!clean) attempt(Split::HalfSpaces, rest);
   }
   const std::size_t keep = keptSplit(trials);
   if (keep >= trials.size()) {
@@ -719,6 +724,8 @@ Reconstruction reconstruct(const std::vector<Eigen::Vector3d>& points, const Rec
       throw std::invalid_argument("olsa: levels must be strictly increasing vertex counts >= 3");
   if (options.max_error && !options.levels.empty())
     throw std::invalid_argument("olsa: an error bound chooses the vertex count itself: give no levels with it");
+  if (options.annealing.seconds && (options.max_error || !options.levels.empty()))
+    throw std::invalid_argument("olsa: a time budget plans the steps of one vertex count: give no levels or error bound with it");
   if (options.split != Split::Auto) return reconstructSplit(points, options);
   return bestSplit(points, options);
 }

@@ -56,6 +56,10 @@ struct Progress {
   double seconds = 0.0;
 };
 
+/// Presets of the automatic step count (olsa_reconstruct -quality): a factor on
+/// defaultIterations, qualityFactor.
+enum class Quality : std::uint8_t { Fast, Default, Best };
+
 /// Options::refit_every: refit at the end of every temperature level.
 inline constexpr std::int64_t kRefitEveryLevel = -1;
 
@@ -65,6 +69,18 @@ struct Options {
   /// The least automatic step count. A sub-domain of a stitched model is a part of one job, and
   /// the pipeline lowers this for it (surface::ReconstructOptions::sub_domain_min_iterations).
   std::int64_t min_iterations = 2000000;
+  /// The automatic step count's preset (qualityFactor); ignored when `iterations` is set.
+  /// Empty: Quality::Default (and, with `seconds`, Quality::Best's count caps the plan).
+  std::optional<Quality> quality;
+  /// A time budget in seconds (> 0) for the whole call, anytime. Without `iterations`, the
+  /// temperature levels are sized for the steps the measured rate of the trial steps fits into
+  /// the budget (Statistics::requested_iterations, steps_per_temperature: a hundredth of it) and
+  /// follow each other, colder, until the budget or the automatic count of `quality` (Best's
+  /// without one) runs out; with `iterations`, the budget only stops them. Either way the run
+  /// then ends as usual (refit, exact vertex count), and the same seed with iterations =
+  /// Statistics::iterations and steps_per_temperature = Statistics::steps_per_temperature, and
+  /// no budget, gives the same result.
+  std::optional<double> seconds;
   std::uint64_t seed = 1;
   double move_vertex = 0.7;               ///< probability that a step moves a vertex (else: edge swap)
   std::optional<double> local_factor;     ///< global move if platelet error < local_factor * E; empty: 1 / vertices
@@ -109,10 +125,20 @@ struct Options {
 /// most 4M (or `min_iterations`, if larger).
 std::int64_t defaultIterations(std::int32_t vertices, std::int64_t min_iterations = 2000000);
 
-/// The words of olsa_reconstruct's options for InitMode (-init: "random", "greedy", "greedy_max"),
+/// The factor of a preset on the automatic step count: the one table of the presets.
+double qualityFactor(Quality quality);
+
+/// The automatic step count of a preset: defaultIterations(vertices, min_iterations) times
+/// qualityFactor(quality), rounded.
+std::int64_t automaticIterations(std::int32_t vertices, std::int64_t min_iterations, Quality quality);
+
+/// The words of olsa_reconstruct's options for Quality (-quality: "fast", "default", "best"),
+/// InitMode (-init: "random", "greedy", "greedy_max"),
 /// HeightMode (-heights: "lsq", "data"), ErrorNorm (-max_error_norm: "rms", "max") and DomainMode
 /// (-domain: "hull", "data", "auto"); each parse
 /// is the inverse of its toString and gives nothing for any other word.
+const char* toString(Quality quality);
+std::optional<Quality> parseQuality(std::string_view word);
 const char* toString(InitMode mode);
 const char* toString(HeightMode mode);
 const char* toString(ErrorNorm norm);

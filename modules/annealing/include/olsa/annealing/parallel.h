@@ -1,7 +1,9 @@
 #pragma once
 // Several independent sub-domains optimized in parallel (the scan pipeline's middle step).
 // Each sub-domain is optimized on its own with seed = options.seed + its index, so the results
-// are the same whatever the number of threads.
+// are the same whatever the number of threads. Options::progress is called for all the
+// sub-domains of a call as one (the steps and errors of those started so far summed), one call
+// at a time.
 
 #include <olsa/annealing/approximate.h>
 
@@ -26,8 +28,15 @@ std::optional<BudgetRule> parseBudgetRule(std::string_view word);
 /// below the sum of the hull corners or above the sum of the distinct sites.
 std::vector<std::int32_t> splitBudget(const std::vector<SubDomain>& domains, std::int32_t total, BudgetRule rule);
 
+/// Options::seconds over sub-domains with these vertex budgets run on `threads` threads (0:
+/// hardware concurrency), each taking the next sub-domain in index order when it comes free:
+/// every sub-domain's share is in proportion to its vertices, scaled so that the threads, each
+/// sub-domain taking its share, are all done within `seconds` (the longest thread exactly then).
+std::vector<double> timeShares(const std::vector<std::int32_t>& budgets, double seconds, unsigned threads = 0);
+
 /// Optimizes every sub-domain with its budget on up to `threads` threads (0: hardware
-/// concurrency). The first failure (std::invalid_argument, naming the sub-domain) is rethrown.
+/// concurrency). With Options::seconds, sub-domain i runs with timeShares(...)[i] seconds. The
+/// first failure (std::invalid_argument, naming the sub-domain) is rethrown.
 std::vector<Result> approximateAll(const std::vector<SubDomain>& domains, const Options& options,
                                    const std::vector<std::int32_t>& budgets, unsigned threads = 0);
 

@@ -22,8 +22,13 @@ struct Statistics {
   double initial_rms = 0.0;
   double final_rms = 0.0;
   double final_max = 0.0;      ///< max |residual|
-  std::int64_t requested_iterations = 0;  ///< steps asked for (Options::iterations or the automatic count)
-  std::int64_t iterations = 0;           ///< steps run (fewer if the annealing froze)
+  /// Steps asked for (Options::iterations or the automatic count), or those a time budget's plan
+  /// sized the temperature levels for (Options::seconds).
+  std::int64_t requested_iterations = 0;
+  std::int64_t iterations = 0;           ///< steps run (fewer if the annealing froze or the clock stopped it)
+  std::int64_t steps_per_temperature = 0;  ///< steps per temperature level of the schedule run
+  double seconds_budget = 0.0;           ///< Options::seconds as given to this call; 0: no budget
+  bool stopped_by_time = false;          ///< the budget ended the annealing before its steps ran out
   std::int64_t accepted = 0;
   double initial_temperature = 0.0;
   double seconds = 0.0;

@@ -61,6 +61,14 @@ class ReconstructionBase : public pcl::SurfaceReconstruction<PointInT> {
   /// Annealing steps (each sub-domain's); empty (default): automatic (annealing::defaultIterations).
   void setIterations(std::optional<std::int64_t> iterations) { options_.annealing.iterations = iterations; }
   std::optional<std::int64_t> getIterations() const { return options_.annealing.iterations; }
+  /// The preset of the automatic step count (annealing::qualityFactor); empty (default): Default.
+  void setQuality(std::optional<annealing::Quality> quality) { options_.annealing.quality = quality; }
+  std::optional<annealing::Quality> getQuality() const { return options_.annealing.quality; }
+  /// A time budget in seconds for the optimization (annealing::Options::seconds; with a split,
+  /// shared by the sub-domains, annealing::timeShares); empty (default): none. Not with levels
+  /// or an error bound.
+  void setSeconds(std::optional<double> seconds) { options_.annealing.seconds = seconds; }
+  std::optional<double> getSeconds() const { return options_.annealing.seconds; }
   /// The same seed gives the same mesh (sub-domain i uses seed + i).
   void setSeed(std::uint64_t seed) { options_.annealing.seed = seed; }
   std::uint64_t getSeed() const { return options_.annealing.seed; }

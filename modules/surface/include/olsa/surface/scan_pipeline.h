@@ -87,7 +87,10 @@ struct SplitTrial {
 };
 
 struct ReconstructOptions {
-  annealing::Options annealing;                 ///< annealing.vertices is the whole model's budget
+  /// annealing.vertices is the whole model's budget; annealing.seconds the optimize stage's
+  /// (several sub-domains: annealing::timeShares; Split::Auto: half for the surface patches, the
+  /// rest for the half-space cuts if they run), not with `levels` or `max_error`.
+  annealing::Options annealing;
   Split split = Split::None;
   /// Non-empty: a hierarchy, one model per vertex count (strictly increasing, each >= 3; every
   /// level's vertices contain the previous level's); annealing.vertices is then ignored.
