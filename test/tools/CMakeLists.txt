@@ -167,6 +167,23 @@ if(TARGET olsa_reconstruct)
     ARGS "${pcd}" "${r}/f_heights.ply" -heights median)
   olsa_reconstruct_case(domain_unknown fail "${r}/f_domain.ply" "${r}/f_domain.json" MESSAGE "-domain needs auto, hull or data"
     ARGS "${pcd}" "${r}/f_domain.ply" -domain convex)
+  # The time budget and the presets: malformed values and the modes a budget does not plan.
+  foreach(bad IN ITEMS 0 -1 nan inf 1.5s)
+    olsa_reconstruct_case(seconds_malformed_${bad} fail "${r}/f_seconds_${bad}.ply" "${r}/f_seconds_${bad}.json"
+      MESSAGE "-seconds needs a number of seconds > 0" ARGS "${pcd}" "${r}/f_seconds_${bad}.ply" -seconds ${bad})
+  endforeach()
+  olsa_reconstruct_case(quality_unknown fail "${r}/f_quality.ply" "${r}/f_quality.json" MESSAGE "-quality needs fast, default or best"
+    ARGS "${pcd}" "${r}/f_quality.ply" -quality superb)
+  olsa_reconstruct_case(seconds_with_levels fail "${r}/f_seconds_levels.ply" "${r}/f_seconds_levels.json"
+    MESSAGE "-seconds plans the steps of one vertex count" ARGS "${pcd}" "${r}/f_seconds_levels.ply" -seconds 1 -levels 30,60)
+  olsa_reconstruct_case(seconds_with_max_error fail "${r}/f_seconds_bound.ply" "${r}/f_seconds_bound.json"
+    MESSAGE "-seconds plans the steps of one vertex count" ARGS "${pcd}" "${r}/f_seconds_bound.ply" -seconds 1 -max_error 0.01)
+  # -seconds honoured, its run reproduced by the reported steps, the progress lines of a log.
+  add_test(NAME tools.olsa_reconstruct.seconds_budget_is_kept_and_reproducible
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/check_time_budget.sh" $<TARGET_FILE:olsa_reconstruct> "${share}/bun045.ply"
+            "${r}/time_budget")
+  set_tests_properties(tools.olsa_reconstruct.seconds_budget_is_kept_and_reproducible PROPERTIES LABELS tools TIMEOUT 120
+                       RUN_SERIAL TRUE)
   if(TARGET olsa_evaluate)
     add_test(NAME tools.olsa_reconstruct.domain_data_lies_on_the_bunny
       COMMAND "${CMAKE_COMMAND}" -DRECONSTRUCT=$<TARGET_FILE:olsa_reconstruct> -DEVALUATE=$<TARGET_FILE:olsa_evaluate>

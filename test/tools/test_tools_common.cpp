@@ -249,6 +249,7 @@ TEST(OptionWords, EveryEnumParsesBackFromItsWord) {
   expectRoundTrip({HeightMode::LeastSquares, HeightMode::Data}, parseHeightMode);
   expectRoundTrip({ErrorNorm::Rms, ErrorNorm::Max}, parseErrorNorm);
   expectRoundTrip({BudgetRule::Points, BudgetRule::Area}, parseBudgetRule);
+  expectRoundTrip({Quality::Fast, Quality::Default, Quality::Best}, parseQuality);
   // The words of the command line and of the report.
   EXPECT_STREQ(toString(Split::HalfSpaces), "halfspaces");
   EXPECT_STREQ(toString(Split::Auto), "auto");
@@ -280,6 +281,51 @@ TEST(ReconstructSettings, TheSplitWordsAndACutFile) {
   s.cuts = scratch("missing_cuts.txt");
   EXPECT_FALSE(olsa::tools::completeSettings(s, error));
   EXPECT_NE(error.find("cannot read the cut file"), std::string::npos) << error;
+}
+
+/// olsa_reconstruct's settings from its arguments (after the input and output); false with `error`.
+bool readArguments(std::vector<const char*> args, olsa::tools::ReconstructSettings& s, std::string& error) {
+  olsa::tools::Options options;
+  olsa::tools::declareReconstructOptions(options);
+  args.insert(args.begin(), {"olsa_reconstruct", "in.xyz", "out.ply"});
+  s.input = "in.xyz";
+  s.output = "out.ply";
+  return options.parse(static_cast<int>(args.size()), args.data(), error) && olsa::tools::readReconstructSettings(options, s, error);
+}
+
+TEST(ReconstructSettings, APresetScalesTheAutomaticStepsAndIterationsOverrideIt) {
+  using olsa::annealing::Quality;
+  for (const Quality q : {Quality::Fast, Quality::Default}) {
+    olsa::tools::ReconstructSettings s;
+    std::string error;
+    ASSERT_TRUE(readArguments({"-quality", olsa::annealing::toString(q), "-vertices", "30"}, s, error)) << error;
+    s.options.annealing.min_iterations = 0;  // 5,000 steps per vertex
+    const auto result = olsa::surface::reconstruct(terrain(), s.options);
+    const std::int64_t expected = std::llround(5000.0 * 30 * olsa::annealing::qualityFactor(q));
+    EXPECT_EQ(result.requested_iterations, expected);
+    olsa::tools::ReportRun run;
+    const std::string report = olsa::tools::buildReport(s, result, run);
+    EXPECT_NE(report.find("\n  \"quality\": \"" + std::string(olsa::annealing::toString(q)) + "\""), std::string::npos);
+    EXPECT_NE(report.find("\n  \"requested_iterations\": " + std::to_string(expected) + ","), std::string::npos);
+  }
+  olsa::tools::ReconstructSettings s;
+  std::string error;
+  ASSERT_TRUE(readArguments({"-quality", "best", "-iterations", "2000", "-vertices", "30"}, s, error)) << error;
+  EXPECT_EQ(olsa::surface::reconstruct(terrain(), s.options).requested_iterations, 2000);
+}
+
+TEST(ReconstructSettings, MalformedBudgetsAndPresetsAreRejected) {
+  for (const char* bad : {"0", "-2", "nan", "inf", "1.5s", ""}) {
+    olsa::tools::ReconstructSettings s;
+    std::string error;
+    EXPECT_FALSE(readArguments({"-seconds", bad}, s, error)) << bad;
+  }
+  olsa::tools::ReconstructSettings s;
+  std::string error;
+  EXPECT_FALSE(readArguments({"-quality", "superb"}, s, error));
+  EXPECT_NE(error.find("-quality needs fast, default or best"), std::string::npos) << error;
+  ASSERT_TRUE(readArguments({"-seconds", "2.5"}, s, error)) << error;
+  EXPECT_EQ(s.options.annealing.seconds, 2.5);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@ namespace olsa::annealing::detail {
 
 namespace {
 /// The share of the budget kept after the loop for the end of the run.
-constexpr double kEndShare = 0.05;
+constexpr double kEndShare = 0.08;
 /// The share of the time to the deadline that the plan fills: the trial steps' rate is an
 /// estimate, and a plan that runs out before the deadline is reproducible by its step count.
 constexpr double kPlanShare = 0.9;
