@@ -20,7 +20,9 @@ the same mesh, bit for bit, and the same mesh as olsa_reconstruct on a file hold
 
 vertices: the exact vertex count (default 400, the tool's).
 options: olsa_reconstruct's options without the dash, checked as the tool checks them (the same
-  messages, raised as ValueError): seed, iterations, move_vertex, local_factor, cooling,
+  messages, raised as ValueError): seed, iterations, quality ("fast", "default", "best"), seconds
+  (a time budget: report["iterations"] and report["steps_per_level"] as iterations and
+  steps_per_temperature reproduce the mesh), move_vertex, local_factor, cooling,
   steps_per_temperature, start_temperature_factor, refit_every, init, heights, height_prior, domain,
   levels (a list), max_error, max_error_norm, force (True/False), plane ("auto", "lsq" or
   (a, b, c, d)), cuts ("auto", "halfspaces", "patches" or a cut file), estimate_normals, budget,

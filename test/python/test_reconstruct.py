@@ -85,6 +85,16 @@ def test_two_calls_give_the_same_mesh_and_report():
     assert without_times(first[2]) == without_times(second[2])
 
 
+def test_a_time_budget_is_reproduced_by_its_reported_steps():
+    points = samp54()
+    vertices, triangles, report = olsa.reconstruct(points, vertices=100, seconds=0.5)
+    assert report["seconds_budget"] == 0.5 and report["optimizing_seconds"] <= 1.1 * 0.5
+    again = olsa.reconstruct(points, vertices=100, iterations=report["iterations"],
+                             steps_per_temperature=report["steps_per_level"])
+    assert again[0].tobytes() == vertices.tobytes() and np.array_equal(again[1], triangles)
+    assert olsa.reconstruct(points, vertices=100, quality="fast", iterations=1000)[2]["quality"] == "fast"
+
+
 def test_any_array_layout_gives_the_same_mesh():
     points = samp54()
     strided = np.asfortranarray(points)
@@ -142,6 +152,10 @@ def tool_error(tmp_path, points, options):
     (samp54()[:50], {"levels": [60, 30]}),
     (samp54()[:50], {"plane": (0, 0, 0, 1)}),
     (samp54()[:50], {"max_error": 0.5, "vertices": 10}),
+    (samp54()[:50], {"seconds": 0}),
+    (samp54()[:50], {"seconds": float("nan")}),
+    (samp54()[:50], {"quality": "superb"}),
+    (samp54()[:50], {"seconds": 1, "levels": [10, 20]}),
 ])
 def test_bad_input_raises_the_tools_message(tmp_path, points, options):
     with pytest.raises(ValueError) as error:
