@@ -47,14 +47,13 @@ void declareAnnealingOptions(Options& options) {
                     std::to_string(surface::ReconstructOptions{}.sub_domain_min_iterations) + ")");
   options.value("-quality", "fast|default|best",
                 "preset of the automatic step count: " + qualityFactors() +
-                    " times it; -iterations overrides it; with -seconds its count caps the plan (default default)");
+                    " times it; -iterations overrides it; with -seconds its count caps the steps (default default)");
   options.value("-seconds", "S",
-                "time budget of the optimization in seconds, anytime: the steps are planned from the measured step "
-                "rate (at most the -quality count, without -quality the best one's) and the annealing stops at S "
-                "whatever the plan, then ends as usual; the report's iterations and steps_per_level reproduce the "
-                "mesh without -seconds (-iterations N -steps_per_temperature M; when stopped_by_time is false, "
-                "-iterations <requested_iterations> alone); with -cuts the sub-domains share it by vertices and "
-                "threads; not with -levels or -max_error (default: none)");
+                "time budget of the optimization in seconds, anytime: temperature levels sized from the measured "
+                "step rate, then on, colder, until S (or the -quality count; best's without -quality), then the "
+                "usual end; without -seconds, -iterations <iterations> -steps_per_temperature <steps_per_level> "
+                "from the report give the same mesh; with -cuts the sub-domains share S by vertices and threads; "
+                "not with -levels or -max_error (default: none)");
   options.value("-seed", "S", "random seed, the same seed gives the same mesh (default " + std::to_string(defaults.seed) + ")");
   options.value("-move_vertex", "P",
                 "probability that a step moves a vertex, else it swaps an edge (default " + number(defaults.move_vertex) + ")");
