@@ -10,11 +10,13 @@
 #include "surface_support.h"
 #include "point_sample.h"
 #include "temperature.h"
+#include "time_budget.h"
 
 #include <algorithm>
 #include <chrono>
 #include <memory>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -33,8 +35,11 @@ namespace {
 // greedy start is already good, and a hot start would first undo it (docs/benchmarks.md).
 constexpr double kRandomStartAcceptance = 0.5;
 constexpr double kGreedyStartAcceptance = 0.3;
+// Temperature levels of the automatic schedule (Options::steps_per_temperature).
+constexpr std::int64_t kAutomaticLevels = 100;
 
-using Clock = std::chrono::steady_clock;
+using detail::Clock;
+using detail::Deadline;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 void validate(const SubDomain& d, const Options& o) {
@@ -58,6 +63,7 @@ void validate(const SubDomain& d, const Options& o) {
   if (o.trial_steps < 1) bad("trial_steps must be >= 1");
   if (o.sample_per_vertex < 0) bad("sample_per_vertex must be >= 0");
   if (!(o.tail_share >= 0.0 && o.tail_share <= 1.0)) bad("tail_share must lie in [0, 1]");
+  if (o.seconds && !(*o.seconds > 0.0 && std::isfinite(*o.seconds))) bad("seconds must be a finite number > 0");
   if (!(o.height_prior >= 0.0) || !std::isfinite(o.height_prior)) bad("height_prior must be a finite value >= 0");
   if (o.refit_every < 0 && o.refit_every != kRefitEveryLevel) bad("refit_every must be >= 0, or kRefitEveryLevel");
   if (o.fixed_sites.size() != o.fixed_heights.size()) bad("fixed_sites and fixed_heights differ in size");
@@ -260,21 +266,27 @@ StartVertices startVertices(const SubDomain& domain, const Options& options) {
   return start;
 }
 
-/// The schedule with every automatic value resolved.
+/// The schedule with every automatic value resolved: levels of per_level steps up to iterations;
+/// `planned` the steps its levels were sized for (a time budget's plan: the levels go on, colder,
+/// while the budget and `iterations` allow).
 struct Schedule {
-  std::int64_t iterations = 0, per_level = 1;
+  std::int64_t iterations = 0, per_level = 1, planned = 0;
   double local_factor = 0.0, start_temperature_factor = 1.0, start_acceptance = 0.5;
   std::int64_t tail_from = 0;  ///< the first step of the cold tail
   std::size_t sample = 0;      ///< points of the sample before the tail; 0: all points
 };
 
-Schedule resolveSchedule(const Options& options, std::size_t points) {
+/// The schedule of `iterations` steps (the given count, the automatic one or a time budget's plan)
+/// over `points` points.
+Schedule resolveSchedule(const Options& options, std::int64_t iterations, std::size_t points) {
   Schedule s;
   const std::int32_t V = options.vertices;
-  s.iterations = options.iterations ? *options.iterations : defaultIterations(V, options.min_iterations);
-  s.per_level = options.steps_per_temperature ? *options.steps_per_temperature : std::max<std::int64_t>(1, s.iterations / 100);
+  s.iterations = s.planned = iterations;
+  s.per_level = options.steps_per_temperature ? *options.steps_per_temperature : std::max<std::int64_t>(1, s.iterations / kAutomaticLevels);
   s.local_factor = options.local_factor ? *options.local_factor : 1.0 / V;
-  s.tail_from = s.iterations - std::llround(options.tail_share * static_cast<double>(s.iterations));
+  // The tail: the levels after the first (1 - tail_share) of the automatic schedule's
+  // kAutomaticLevels (a time budget's levels go on, colder, in the tail).
+  s.tail_from = std::llround((1.0 - options.tail_share) * kAutomaticLevels) * s.per_level;
   // A sample only where it thins the points by a third or more.
   const auto sample = static_cast<std::size_t>(options.sample_per_vertex) * static_cast<std::size_t>(V);
   if (s.tail_from > 0 && options.sample_per_vertex > 0 && 3 * sample < 2 * points) s.sample = sample;
@@ -282,6 +294,24 @@ Schedule resolveSchedule(const Options& options, std::size_t points) {
   s.start_acceptance = options.start_acceptance ? *options.start_acceptance
                        : options.init == InitMode::Random ? kRandomStartAcceptance
                                                           : kGreedyStartAcceptance;
+  return s;
+}
+
+/// The steps of a run without a budget's plan: Options::iterations, else the preset's automatic count.
+std::int64_t givenOrAutomaticIterations(const Options& options) {
+  if (options.iterations) return *options.iterations;
+  return automaticIterations(options.vertices, options.min_iterations, options.quality.value_or(Quality::Default));
+}
+
+/// Options::seconds without Options::iterations: levels sized for the steps that fit before the
+/// loop's deadline at the rate of the trial steps (which underestimates the loop's), run until the
+/// deadline or the preset's automatic count (Best's without a preset).
+Schedule budgetSchedule(const Options& options, double trial_seconds, Clock::time_point loop_deadline, std::size_t points) {
+  const double rate = trial_seconds > 0.0 ? static_cast<double>(options.trial_steps) / trial_seconds
+                                          : std::numeric_limits<double>::infinity();
+  const std::int64_t cap = automaticIterations(options.vertices, options.min_iterations, options.quality.value_or(Quality::Best));
+  Schedule s = resolveSchedule(options, detail::plannedIterations(rate, loop_deadline, cap), points);
+  s.iterations = cap;
   return s;
 }
 
@@ -338,10 +368,11 @@ struct NoPlaceOnData : std::invalid_argument {
 };
 
 /// The annealing loop (Algorithm 1): levels of per_level steps at one temperature, cooled after
-/// each, until the steps run out or a level accepts nothing. Fills iterations, accepted,
-/// anneal_seconds and level_errors of `stats`.
+/// each, until the steps run out, a level accepts nothing or the deadline passes (a level it cuts
+/// short ends there, as the last level of a run of that many steps would). Fills iterations,
+/// accepted, anneal_seconds, level_errors and stopped_by_time of `stats`.
 void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options& options, const Schedule& schedule,
-            double temperature, std::int32_t fixed, Statistics& stats, Clock::time_point t_start) {
+            double temperature, std::int32_t fixed, Statistics& stats, Clock::time_point t_start, Deadline& deadline) {
   const HeightMode mode = options.heights;
   const auto t_anneal = Clock::now();
   std::int64_t step = 0, accepted = 0;
@@ -355,8 +386,10 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
       tail = true;
     }
     std::int64_t accepted_in_level = 0;
+    const std::int64_t level_begin = step;
     const std::int64_t level_end = std::min(schedule.iterations, step + schedule.per_level);
     for (; step < level_end; ++step) {
+      if (deadline.passed(step)) break;
       model.beginStep();
       std::int32_t moved;
       if (!stepper.change(moved)) {
@@ -388,6 +421,7 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
       if (options.refit_every > 0 && (step + 1) % options.refit_every == 0 && mode == HeightMode::LeastSquares)
         refit(model, options);
     }
+    if (step == level_begin) break;  // the deadline, before the level's first step: no empty level
     accepted += accepted_in_level;
     if (options.refit_every == kRefitEveryLevel && mode == HeightMode::LeastSquares) {
       refit(model, options);  // also re-sums E
@@ -397,14 +431,15 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
     stats.level_errors.push_back(model.error());
     if (options.debug_checks) checkModel(model, options);
     if (options.progress)
-      options.progress({step, schedule.iterations, temperature, model.error(), stats.initial_error, secondsSince(t_start)});
-    if (accepted_in_level == 0) break;  // frozen
+      options.progress({step, std::max(schedule.planned, step), temperature, model.error(), stats.initial_error, secondsSince(t_start)});
+    if (accepted_in_level == 0 || deadline.fired()) break;  // frozen, or out of time
     temperature *= options.cooling;
   }
   if (sampled) model.usePoints({});
   stats.anneal_seconds = secondsSince(t_anneal);  // the loop alone: steps per second
   stats.iterations = step;
   stats.accepted = accepted;
+  stats.stopped_by_time = deadline.fired();
 }
 
 /// The data domain's exact vertex count (spendBudgetOnSurface), refitting the heights once (a
@@ -427,11 +462,13 @@ Result approximate(const SubDomain& domain, const Options& options) {
     return approximate(domain, data);
   }
   if (options.domain != DomainMode::Data) return approximateIn(domain, options);
+  const auto t_start = Clock::now();
   try {
     return approximateIn(domain, options);
   } catch (const NoPlaceOnData&) {
     Options hull = options;
     hull.domain = DomainMode::Hull;
+    if (hull.seconds) hull.seconds = std::max(*hull.seconds - secondsSince(t_start), 1e-3 * *hull.seconds);  // what is left
     Result result = approximateIn(domain, hull);
     result.stats.hull_fallback = true;
     return result;
@@ -471,14 +508,23 @@ Result approximateIn(const SubDomain& domain, const Options& options) {
   stats.initial_rms = std::sqrt(stats.initial_error / n);
   Result initial = extract(*model, support != nullptr);
 
-  const Schedule schedule = resolveSchedule(options, domain.sites.size());
+  Schedule schedule = resolveSchedule(options, givenOrAutomaticIterations(options), domain.sites.size());
   if (schedule.sample > 0) model->usePoints(hilbertSample(domain, schedule.sample));
   Stepper stepper(*model, domain, options, schedule.local_factor, random, fixed);
+  const auto t_trial = Clock::now();
   const double temperature = initialTemperature(*model, stepper, options, schedule);
+  Deadline deadline;
+  if (options.seconds) {
+    const Clock::time_point loop_deadline = detail::loopDeadline(t_start, *options.seconds);
+    if (!options.iterations) schedule = budgetSchedule(options, secondsSince(t_trial), loop_deadline, domain.sites.size());
+    deadline = Deadline(loop_deadline);
+    stats.seconds_budget = *options.seconds;
+  }
   stats.initial_temperature = temperature;
-  stats.requested_iterations = schedule.iterations;
+  stats.requested_iterations = schedule.planned;
+  stats.steps_per_temperature = schedule.per_level;
   stats.level_errors.push_back(model->error());
-  anneal(*model, stepper, random, options, schedule, temperature, fixed, stats, t_start);
+  anneal(*model, stepper, random, options, schedule, temperature, fixed, stats, t_start, deadline);
   if (mode == HeightMode::LeastSquares) refit(*model, options);
   if (support) spendBudget(*model, V, fixed, mode);
 
@@ -505,8 +551,17 @@ Result approximateIn(const SubDomain& domain, const Options& options) {
 
 }  // namespace
 
+namespace {
+/// A time budget is planned for one vertex budget; a hierarchy or a search runs several.
+void refuseTimeBudget(const Options& options, const char* mode) {
+  if (options.seconds)
+    throw std::invalid_argument(std::string("olsa: a time budget (seconds) applies to one vertex count, not to ") + mode);
+}
+}  // namespace
+
 std::vector<Result> approximateLevels(const SubDomain& domain, const Options& options,
                                       const std::vector<std::int32_t>& levels) {
+  refuseTimeBudget(options, "a hierarchy of levels");
   for (std::size_t i = 1; i < levels.size(); ++i)
     if (levels[i] <= levels[i - 1]) throw std::invalid_argument("olsa: hierarchy levels must be strictly increasing");
   std::vector<Result> results;
@@ -525,6 +580,7 @@ std::vector<Result> approximateLevels(const SubDomain& domain, const Options& op
 }
 
 Result approximateToError(const SubDomain& domain, const Options& options, double max_error, ErrorNorm norm) {
+  refuseTimeBudget(options, "an error bound");
   if (!(max_error >= 0.0) || !std::isfinite(max_error)) throw std::invalid_argument("olsa: max_error must be a finite value >= 0");
   std::size_t distinct_sites = 0;
   const std::vector<std::int32_t> hull = triangulation::strictConvexHull(domain.sites, &distinct_sites);

@@ -56,6 +56,10 @@ struct Progress {
   double seconds = 0.0;
 };
 
+/// Presets of the automatic step count (olsa_reconstruct -quality): a factor on
+/// defaultIterations, qualityFactor.
+enum class Quality : std::uint8_t { Fast, Default, Best };
+
 /// Options::refit_every: refit at the end of every temperature level.
 inline constexpr std::int64_t kRefitEveryLevel = -1;
 
@@ -65,6 +69,18 @@ struct Options {
   /// The least automatic step count. A sub-domain of a stitched model is a part of one job, and
   /// the pipeline lowers this for it (surface::ReconstructOptions::sub_domain_min_iterations).
   std::int64_t min_iterations = 200000;
+  /// The automatic step count's preset (qualityFactor); ignored when `iterations` is set.
+  /// Empty: Quality::Default (and, with `seconds`, Quality::Best's count caps the plan).
+  std::optional<Quality> quality;
+  /// A time budget in seconds (> 0) for the whole call, anytime. Without `iterations`, the
+  /// temperature levels are sized for the steps the measured rate of the trial steps fits into
+  /// the budget (Statistics::requested_iterations, steps_per_temperature: a hundredth of it) and
+  /// follow each other, colder, until the budget or the automatic count of `quality` (Best's
+  /// without one) runs out; with `iterations`, the budget only stops them. Either way the run
+  /// then ends as usual (refit, exact vertex count), and the same seed with iterations =
+  /// Statistics::iterations and steps_per_temperature = Statistics::steps_per_temperature, and
+  /// no budget, gives the same result.
+  std::optional<double> seconds;
   std::uint64_t seed = 1;
   double move_vertex = 0.7;               ///< probability that a step moves a vertex (else: edge swap)
   std::optional<double> local_factor;     ///< global move if platelet error < local_factor * E; empty: 1 / vertices
@@ -100,9 +116,10 @@ struct Options {
   /// `outside_reach` squared on top of its residual.
   double support_reach = 2.0;
   double outside_reach = 3.0;
-  /// The cold tail, the last `tail_share` of the steps, runs on all points and (the data domain)
-  /// with exactly `vertices` used by the surface throughout; before it the surface may use fewer,
-  /// and the budget is spent on the surface as the tail begins.
+  /// The cold tail, the levels after the first (1 - tail_share) of the automatic schedule's 100
+  /// (the last tail_share of the steps), runs on all points and (the data domain) with exactly
+  /// `vertices` used by the surface throughout; before it the surface may use fewer, and the
+  /// budget is spent on the surface as the tail begins.
   double tail_share = 0.1;
   /// Before the tail, the steps run on an even sample of at most `sample_per_vertex` points per
   /// vertex (each counting for the points it stands for): a step's cost stops growing with the
@@ -125,10 +142,20 @@ inline constexpr std::int64_t kMaxDefaultIterations = 1500000;
 /// `min_iterations` and at most kMaxDefaultIterations (or `min_iterations`, if larger).
 std::int64_t defaultIterations(std::int32_t vertices, std::int64_t min_iterations = 200000);
 
-/// The words of olsa_reconstruct's options for InitMode (-init: "random", "greedy", "greedy_max"),
+/// The factor of a preset on the automatic step count: the one table of the presets.
+double qualityFactor(Quality quality);
+
+/// The automatic step count of a preset: defaultIterations(vertices, min_iterations) times
+/// qualityFactor(quality), rounded.
+std::int64_t automaticIterations(std::int32_t vertices, std::int64_t min_iterations, Quality quality);
+
+/// The words of olsa_reconstruct's options for Quality (-quality: "fast", "default", "best"),
+/// InitMode (-init: "random", "greedy", "greedy_max"),
 /// HeightMode (-heights: "lsq", "data"), ErrorNorm (-max_error_norm: "rms", "max") and DomainMode
 /// (-domain: "hull", "data", "auto"); each parse
 /// is the inverse of its toString and gives nothing for any other word.
+const char* toString(Quality quality);
+std::optional<Quality> parseQuality(std::string_view word);
 const char* toString(InitMode mode);
 const char* toString(HeightMode mode);
 const char* toString(ErrorNorm norm);
