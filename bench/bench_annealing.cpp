@@ -18,8 +18,7 @@ namespace {
 using olsa::annealing::Options;
 using olsa::annealing::SubDomain;
 
-SubDomain periodicTerrain(std::size_t n, std::uint64_t seed) {
-  const double side = std::sqrt(static_cast<double>(n) / 40000.0);
+SubDomain periodicTerrain(std::size_t n, std::uint64_t seed, double side) {
   const double tau = 2.0 * 3.14159265358979323846;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, side);
@@ -40,7 +39,8 @@ SubDomain periodicTerrain(std::size_t n, std::uint64_t seed) {
 }
 
 void BM_AnnealingSteps(benchmark::State& state) {
-  const SubDomain d = periodicTerrain(static_cast<std::size_t>(state.range(0)), 3);
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const SubDomain d = periodicTerrain(n, 3, std::sqrt(static_cast<double>(n) / 40000.0));
   Options o;
   o.vertices = static_cast<std::int32_t>(state.range(1));
   o.iterations = 500 * static_cast<std::int64_t>(o.vertices);
@@ -55,6 +55,31 @@ void BM_AnnealingSteps(benchmark::State& state) {
   state.counters["steps_per_second"] = steps / seconds;
   state.counters["accepted_share"] = accepted / steps;
 }
+// Denser data under the same triangles: 1,000 vertices on one 5 x 5 domain of the periodic
+// terrain, 40k against 400k points, the same 500 steps per vertex. A step's cost should not grow
+// with the points per triangle; `all_points_error` is E of the same run with no sampled hot phase
+// (Options::sample_per_vertex = 0), to compare the final errors.
+void BM_AnnealingDensity(benchmark::State& state) {
+  const SubDomain d = periodicTerrain(static_cast<std::size_t>(state.range(0)), 3, 5.0);
+  Options o;
+  o.vertices = 1000;
+  o.iterations = 500 * static_cast<std::int64_t>(o.vertices);
+  double steps = 0.0, seconds = 0.0, error = 0.0;
+  for (auto _ : state) {
+    const auto r = olsa::annealing::approximate(d, o);
+    steps += static_cast<double>(r.stats.iterations);
+    seconds += r.stats.anneal_seconds;
+    error = r.stats.final_error;
+    state.SetIterationTime(r.stats.anneal_seconds);
+  }
+  state.counters["steps_per_second"] = steps / seconds;
+  state.counters["final_error"] = error;
+  Options all = o;
+  all.sample_per_vertex = 0;
+  state.counters["all_points_error"] = olsa::annealing::approximate(d, all).stats.final_error;
+}
+BENCHMARK(BM_AnnealingDensity)->Arg(40000)->Arg(400000)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
 BENCHMARK(BM_AnnealingSteps)->Args({40000, 400})->Args({400000, 4000})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

@@ -299,9 +299,10 @@ TEST(ReconstructSettings, APresetScalesTheAutomaticStepsAndIterationsOverrideIt)
     olsa::tools::ReconstructSettings s;
     std::string error;
     ASSERT_TRUE(readArguments({"-quality", olsa::annealing::toString(q), "-vertices", "30"}, s, error)) << error;
-    s.options.annealing.min_iterations = 0;  // 5,000 steps per vertex
+    s.options.annealing.min_iterations = 0;  // kDefaultStepsPerVertex per vertex
     const auto result = olsa::surface::reconstruct(terrain(), s.options);
-    const std::int64_t expected = std::llround(5000.0 * 30 * olsa::annealing::qualityFactor(q));
+    const std::int64_t expected =
+        std::llround(static_cast<double>(olsa::annealing::kDefaultStepsPerVertex * 30) * olsa::annealing::qualityFactor(q));
     EXPECT_EQ(result.requested_iterations, expected);
     olsa::tools::ReportRun run;
     const std::string report = olsa::tools::buildReport(s, result, run);
