@@ -451,7 +451,9 @@ if(TARGET olsa_reconstruct)
   foreach(spec "vertices_empty|-vertices|" "vertices_exponent|-vertices|1e3" "vertices_overflow|-vertices|2147483648"
                "iterations_overflow|-iterations|99999999999999999999" "seed_negative|-seed|-1"
                "cooling_nan|-cooling|nan" "plane_infinite|-plane|1,2,3,inf" "local_factor_negative|-local_factor|-1"
-               "start_temperature_zero|-start_temperature_factor|0" "refit_malformed|-refit_every|x"
+               "start_temperature_zero|-start_temperature_factor|0" "start_acceptance_one|-start_acceptance|1"
+               "start_acceptance_zero|-start_acceptance|0" "start_acceptance_text|-start_acceptance|half"
+               "refit_malformed|-refit_every|x"
                "report_empty|-report|")
     string(REPLACE "|" ";" spec "${spec}")
     list(GET spec 0 name)

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# olsa_reconstruct -seconds and the progress in a log, on the bunny scan (36 s by default):
+# olsa_reconstruct -seconds and the progress in a log, on the bunny scan:
 #   1. -seconds 1.5: the optimize stage ends within 1.1 * 1.5 s, and the whole run within that
 #      plus its other stages (load, projection, save: the report's times);
 #   2. the report's iterations and steps_per_level, without -seconds, give the same bytes, and
 #      -quiet prints nothing on stderr;
-#   3. -seconds 6 with stderr in a file: plain progress lines (step/total, E/E0, elapsed, ETA), at
-#      least one before the end and the final one, no '\r'.
+#   3. -seconds 6 with more steps than fit (-iterations 20000000, short levels) and stderr in a file: plain
+#      progress lines (step/total, E/E0, elapsed, ETA), at least one before the end and the final
+#      one, no '\r'.
 #   check_time_budget.sh TOOL INPUT OUTDIR
 set -u
 tool=$1
@@ -45,7 +46,8 @@ echo "steps taken $steps, steps per level $per_level, planned $(key "$out/budget
 cmp -s "$out/budget.ply" "$out/again.ply" || problem "-iterations $steps -steps_per_temperature $per_level gives other bytes"
 [ ! -s "$out/again.log" ] || problem "-quiet wrote to stderr: $(head -c 200 "$out/again.log")"
 
-"$tool" "$input" "$out/logged.ply" -seconds 6 -no_evaluate 2>"$out/progress.log" >/dev/null || problem "the logged run failed"
+"$tool" "$input" "$out/logged.ply" -seconds 6 -iterations 20000000 -steps_per_temperature 20000 -no_evaluate 2>"$out/progress.log" >/dev/null ||
+  problem "the logged run failed"
 cat "$out/progress.log"
 lines=$(grep -c '^annealing: step [0-9]*/[0-9]* .* elapsed .* E/E0 [0-9.]* *ETA ' "$out/progress.log")
 [ "$lines" -ge 2 ] || problem "$lines progress lines in the log, expected one every 5 s and a final one"

@@ -43,8 +43,7 @@ void declareAnnealingOptions(Options& options) {
                     std::to_string(annealing::defaultIterations(100)) + " for 100, " +
                     std::to_string(annealing::defaultIterations(400)) + " for 400, " +
                     std::to_string(annealing::defaultIterations(2000)) +
-                    " for 2000; with -cuts and several sub-domains: per sub-domain, " +
-                    std::to_string(annealing::kDefaultStepsPerVertex) + " per vertex of its share, at least " +
+                    " for 2000; with -cuts and several sub-domains: per sub-domain, the count of its share of the vertices, at least " +
                     std::to_string(surface::ReconstructOptions{}.sub_domain_min_iterations) + ")");
   options.value("-quality", "fast|default|best",
                 "preset of the automatic step count: " + qualityFactors() +

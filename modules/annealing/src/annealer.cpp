@@ -22,11 +22,15 @@
 
 namespace olsa::annealing {
 
-// The knee of E against steps on the shared scans (docs/benchmarks.md, "Time to quality").
+// The knee of E against steps on the shared scans (docs/benchmarks.md, "Time to quality"): more
+// vertices need more steps per vertex.
 std::int64_t defaultIterations(std::int32_t vertices, std::int64_t min_iterations) {
   const std::int64_t floor = std::max<std::int64_t>(min_iterations, 0);
-  return std::clamp<std::int64_t>(kDefaultStepsPerVertex * static_cast<std::int64_t>(vertices), floor,
-                                  std::max<std::int64_t>(floor, kMaxDefaultIterations));
+  const double v = static_cast<double>(std::max(vertices, 0));
+  const double growth = std::pow(std::max(1.0, v / static_cast<double>(kStepsGrowFrom)), kStepsGrowth);
+  const double steps = static_cast<double>(kDefaultStepsPerVertex) * v * growth;
+  const std::int64_t cap = std::max<std::int64_t>(floor, kMaxDefaultIterations);
+  return steps >= static_cast<double>(cap) ? cap : std::max<std::int64_t>(floor, std::llround(steps));
 }
 
 namespace {
@@ -37,6 +41,10 @@ constexpr double kRandomStartAcceptance = 0.5;
 constexpr double kGreedyStartAcceptance = 0.3;
 // Temperature levels of the automatic schedule (Options::steps_per_temperature).
 constexpr std::int64_t kAutomaticLevels = 100;
+// Places tried for each vertex the data domain spends (spendBudgetOnSurface): few for the start,
+// which the annealing reworks; many where the tail and the end place the last vertices.
+constexpr std::size_t kStartSpendCandidates = 16;
+constexpr std::size_t kTailSpendCandidates = 96;
 
 using detail::Clock;
 using detail::Deadline;
@@ -382,7 +390,8 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
     if (!tail && step >= schedule.tail_from) {
       if (sampled) model.usePoints({});
       sampled = false;
-      if (data && !spendBudgetOnSurface(model, options.vertices, fixed, mode)) throw NoPlaceOnData(options.vertices);
+      if (data && !spendBudgetOnSurface(model, options.vertices, fixed, mode, kTailSpendCandidates))
+        throw NoPlaceOnData(options.vertices);
       tail = true;
     }
     std::int64_t accepted_in_level = 0;
@@ -444,10 +453,10 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
 
 /// The data domain's exact vertex count (spendBudgetOnSurface), refitting the heights once (a
 /// refit moves the surface, and so what is near the data) and spending the budget again.
-void spendBudget(SplineModel& model, std::int32_t vertices, std::int32_t fixed, HeightMode mode) {
+void spendBudget(SplineModel& model, std::int32_t vertices, std::int32_t fixed, HeightMode mode, std::size_t candidates) {
   for (int pass = 0; pass < 2; ++pass) {
     if (pass == 1 && mode == HeightMode::LeastSquares) refitWithinBudget(model, vertices);
-    if (!spendBudgetOnSurface(model, vertices, fixed, mode)) throw NoPlaceOnData(vertices);
+    if (!spendBudgetOnSurface(model, vertices, fixed, mode, candidates)) throw NoPlaceOnData(vertices);
   }
 }
 
@@ -495,7 +504,7 @@ Result approximateIn(const SubDomain& domain, const Options& options) {
   if (options.domain == DomainMode::Data) {
     support = std::make_unique<SurfaceSupport>(domain, options.support_cell);
     model->setSupport(support.get(), options);
-    spendBudget(*model, V, fixed, mode);
+    spendBudget(*model, V, fixed, mode, kStartSpendCandidates);
   }
 
   Statistics stats;
@@ -526,7 +535,7 @@ Result approximateIn(const SubDomain& domain, const Options& options) {
   stats.level_errors.push_back(model->error());
   anneal(*model, stepper, random, options, schedule, temperature, fixed, stats, t_start, deadline);
   if (mode == HeightMode::LeastSquares) refit(*model, options);
-  if (support) spendBudget(*model, V, fixed, mode);
+  if (support) spendBudget(*model, V, fixed, mode, kTailSpendCandidates);
 
   double final_max = 0.0;
   double final_error = model->recomputeError(&final_max);

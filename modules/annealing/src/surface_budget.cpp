@@ -6,8 +6,6 @@
 namespace olsa::annealing {
 namespace {
 
-/// Changes tried for each vertex spent (the least harmful is kept).
-constexpr std::size_t kSpendCandidates = 96;
 
 /// The vertices a surface triangle uses (usedBySurface) and the removable ones none uses.
 struct SurfaceUse {
@@ -72,16 +70,17 @@ std::vector<std::int32_t> spendCandidates(const SplineModel& model, const std::v
 
 }  // namespace
 
-bool spendBudgetOnSurface(SplineModel& model, std::int32_t vertices, std::int32_t fixed_vertices, HeightMode mode) {
+bool spendBudgetOnSurface(SplineModel& model, std::int32_t vertices, std::int32_t fixed_vertices, HeightMode mode,
+                          std::size_t candidates_per_vertex) {
   Triangulation& tri = model.triangulation();
   std::vector<char> tried;  // per triangle slot, reset after every kept change
   for (SurfaceUse use = surfaceUse(model, fixed_vertices); use.used < vertices;) {
     tried.resize(tri.triangleSlots(), 0);
-    const std::vector<std::int32_t> candidates = spendCandidates(model, tried, kSpendCandidates);
+    const std::vector<std::int32_t> candidates = spendCandidates(model, tried, candidates_per_vertex);
     if (candidates.empty()) return false;
-    // Each candidate's worst point takes an unused vertex if one can move there (the model stays
-    // as small as it is), else a new one; of the changes that add exactly one used vertex and no
-    // unused one, the one that raises E least is kept.
+    // Each candidate's worst point takes an unused vertex moved there or a new vertex (moving one
+    // re-triangulates where it was, which may cost more); of the changes that add exactly one used
+    // vertex and no unused one, the one with the lowest E is kept.
     struct Change {
       Point2 site;
       double height = 0.0, error = 0.0;
@@ -107,15 +106,18 @@ bool spendBudgetOnSurface(SplineModel& model, std::int32_t vertices, std::int32_
         const Change c{p.site(), p.value, 0.0, move, t};
         model.beginStep();
         bool kept = false;
-        if (apply(c)) {
-          const SurfaceUse now = surfaceUse(model, fixed_vertices);
-          kept = now.used == use.used + 1 && now.idle.size() + (move ? 1 : 0) <= use.idle.size();
+        double error = 0.0;
+        // The O(1) tests first (the used count, better than the best so far); the full count of
+        // used and idle vertices, O(V + T), only for a change that passes them.
+        if (apply(c) && model.usedVertices() == use.used + 1) {
+          error = model.error();
+          if (best.triangle == kNone || error < best.error) {
+            const SurfaceUse now = surfaceUse(model, fixed_vertices);
+            kept = now.used == use.used + 1 && now.idle.size() + (move ? 1 : 0) <= use.idle.size();
+          }
         }
-        const double error = model.error();
         model.reject();
-        if (!kept) continue;
-        if (best.triangle == kNone || error < best.error) best = {c.site, c.height, error, move, t};
-        break;
+        if (kept) best = {c.site, c.height, error, move, t};
       }
     }
     if (best.triangle == kNone) continue;  // none of these: the next candidates

@@ -12,12 +12,13 @@ namespace olsa::annealing {
 /// Per vertex slot: 1 if a surface triangle uses it.
 std::vector<char> usedBySurface(const SplineModel& model);
 
-/// Until exactly `vertices` vertices are used by surface triangles, a vertex no surface triangle
-/// uses (or, when it cannot move, a new vertex) goes to the worst point of the costliest surface
-/// triangle (then of any triangle with points); a change is kept only when it adds exactly one
-/// used vertex and leaves no new unused one. Unused hull corners and fixed sites (ids below
-/// `fixed_vertices`) stay in the triangulation but not in the output. False when no triangle is
-/// left to try.
-bool spendBudgetOnSurface(SplineModel& model, std::int32_t vertices, std::int32_t fixed_vertices, HeightMode mode);
+/// Until exactly `vertices` vertices are used by surface triangles, a vertex goes to the worst
+/// point of one of the `candidates_per_vertex` costliest untried surface triangles (then of any
+/// triangle with points): an unused vertex (neither a hull corner nor a fixed site, ids below
+/// `fixed_vertices`) moved there or a new one, whichever change of all adds exactly one used vertex
+/// and no unused one at the lowest E. Unused hull corners and fixed sites stay in the triangulation
+/// but not in the output. False when no triangle is left to try.
+bool spendBudgetOnSurface(SplineModel& model, std::int32_t vertices, std::int32_t fixed_vertices, HeightMode mode,
+                          std::size_t candidates_per_vertex);
 
 }  // namespace olsa::annealing

@@ -68,7 +68,7 @@ struct Options {
   std::optional<std::int64_t> iterations;  ///< annealing steps; empty: automatic (defaultIterations)
   /// The least automatic step count. A sub-domain of a stitched model is a part of one job, and
   /// the pipeline lowers this for it (surface::ReconstructOptions::sub_domain_min_iterations).
-  std::int64_t min_iterations = 200000;
+  std::int64_t min_iterations = 150000;
   /// The automatic step count's preset (qualityFactor); ignored when `iterations` is set.
   /// Empty: Quality::Default (and, with `seconds`, Quality::Best's count caps the plan).
   std::optional<Quality> quality;
@@ -134,13 +134,17 @@ struct Options {
   std::function<void(const Progress&)> progress;  ///< called once per temperature level
 };
 
-/// The automatic step count per vertex, and its largest total (defaultIterations).
-inline constexpr std::int64_t kDefaultStepsPerVertex = 500;
+/// The automatic step count (defaultIterations): per vertex, growing above kStepsGrowFrom
+/// vertices with (V / kStepsGrowFrom)^kStepsGrowth, and its largest total.
+inline constexpr std::int64_t kDefaultStepsPerVertex = 400;
+inline constexpr std::int32_t kStepsGrowFrom = 400;
+inline constexpr double kStepsGrowth = 1.3;
 inline constexpr std::int64_t kMaxDefaultIterations = 1500000;
 
-/// Steps used when Options::iterations is empty: kDefaultStepsPerVertex per vertex, at least
-/// `min_iterations` and at most kMaxDefaultIterations (or `min_iterations`, if larger).
-std::int64_t defaultIterations(std::int32_t vertices, std::int64_t min_iterations = 200000);
+/// Steps used when Options::iterations is empty: kDefaultStepsPerVertex per vertex, times
+/// (V / kStepsGrowFrom)^kStepsGrowth above kStepsGrowFrom vertices, at least `min_iterations` and
+/// at most kMaxDefaultIterations (or `min_iterations`, if larger).
+std::int64_t defaultIterations(std::int32_t vertices, std::int64_t min_iterations = 150000);
 
 /// The factor of a preset on the automatic step count: the one table of the presets.
 double qualityFactor(Quality quality);

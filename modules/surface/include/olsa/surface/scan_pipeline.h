@@ -120,7 +120,7 @@ struct ReconstructOptions {
   /// cloud: it must lie on the scanned surface; docs/benchmarks.md, "front fill").
   FrontFill front_fill = FrontFill::Default;
   /// With more than one sub-domain, each one's automatic step count is at least this (instead of
-  /// annealing.min_iterations): annealing::kDefaultStepsPerVertex per vertex of its share, so the
+  /// annealing.min_iterations): annealing::defaultIterations of its share of the vertices, so the
   /// whole model takes about what one field of its size would, not the minimum per part.
   std::int64_t sub_domain_min_iterations = 20000;
   bool force = false;       ///< optimize sub-domains that fail the height-field check
