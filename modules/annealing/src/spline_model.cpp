@@ -23,13 +23,11 @@ SplineModel::SplineModel(const SubDomain& domain, Triangulation tri, std::vector
 
 void SplineModel::usePoints(const std::vector<std::uint32_t>& subset) {
   const SubDomain& d = *domain_;
-  std::vector<triangulation::BucketPoint> points;
-  if (subset.empty()) {
-    points.resize(d.sites.size());
-    for (std::size_t i = 0; i < points.size(); ++i) points[i] = {d.sites[i].x, d.sites[i].y, d.heights[i]};
-  } else {
-    points.reserve(subset.size());
-    for (const std::uint32_t i : subset) points.push_back({d.sites[i].x, d.sites[i].y, d.heights[i]});
+  const std::size_t count = subset.empty() ? d.sites.size() : subset.size();
+  std::vector<triangulation::BucketPoint> points(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = subset.empty() ? k : subset[k];
+    points[k] = {d.sites[i].x, d.sites[i].y, d.heights[i]};
   }
   weight_ = static_cast<double>(d.sites.size()) / static_cast<double>(points.size());
   buckets_.assign(tri_, points);

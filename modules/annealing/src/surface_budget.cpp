@@ -6,7 +6,6 @@
 namespace olsa::annealing {
 namespace {
 
-
 /// The vertices a surface triangle uses (usedBySurface) and the removable ones none uses.
 struct SurfaceUse {
   std::int32_t used = 0;
