@@ -44,42 +44,67 @@ SurfaceSupport::SurfaceSupport(const SubDomain& domain, double cell_spacings) {
   nt_ = static_cast<std::int64_t>(std::floor((hi_t - lo_t) / cell_)) + 5;
   const auto total = static_cast<std::size_t>(ns_ * nt_);
 
-  // 1. Every point counts in its cell and the 8 around it: (cell, height) pairs, sorted.
-  std::vector<std::pair<std::uint32_t, float>> entries;
-  entries.reserve(9 * n);
+  // 1. Every point in its cell: (cell, height) pairs, sorted, and where each grid row's pairs begin.
+  std::vector<std::pair<std::uint32_t, float>> entries(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto a = std::clamp<std::int64_t>(static_cast<std::int64_t>((domain.sites[i].x - s0_) / cell_), 1, ns_ - 2);
     const auto b = std::clamp<std::int64_t>(static_cast<std::int64_t>((domain.sites[i].y - t0_) / cell_), 1, nt_ - 2);
-    const auto h = static_cast<float>(domain.heights[i] - h0_);
-    for (std::int64_t x = a - 1; x <= a + 1; ++x)
-      for (std::int64_t y = b - 1; y <= b + 1; ++y) entries.push_back({static_cast<std::uint32_t>(x * nt_ + y), h});
+    entries[i] = {static_cast<std::uint32_t>(a * nt_ + b), static_cast<float>(domain.heights[i] - h0_)};
   }
   std::sort(entries.begin(), entries.end());
-  // 2. Per cell, its heights merged into ranges wherever two are less than two cells apart; the
-  //    first inline, the others in ranges_.
-  const auto gap = static_cast<float>(2.0 * cell_);
+  std::vector<std::size_t> row_begin(static_cast<std::size_t>(ns_) + 1, 0);
+  for (const auto& e : entries) ++row_begin[e.first / static_cast<std::uint32_t>(nt_) + 1];
+  for (std::size_t x = 0; x < static_cast<std::size_t>(ns_); ++x) row_begin[x + 1] += row_begin[x];
+  // 2. Per cell, the heights of its points and of the 8 cells around it, merged into ranges
+  //    wherever two are less than two cells apart; the first inline, the others in ranges_.
   cells_.assign(total, Cell{});
-  for (std::size_t k = 0; k < entries.size();) {
-    const std::uint32_t cell = entries[k].first;
-    Cell& c = cells_[cell];
-    c.more = c.end = static_cast<std::uint32_t>(ranges_.size());
-    bool first = true;
-    auto close = [&](float lo, float hi) {
-      if (first) c.first = {lo, hi};
-      else ranges_.push_back({lo, hi});
-      first = false;
-    };
-    float lo = entries[k].second, hi = lo;
-    for (++k; k < entries.size() && entries[k].first == cell; ++k) {
-      if (entries[k].second - hi > gap) {
-        close(lo, hi);
-        lo = entries[k].second;
+  std::vector<char> marked(static_cast<std::size_t>(nt_), 0);
+  std::vector<float> heights;
+  for (std::int64_t x = 0; x < ns_; ++x) {
+    const std::int64_t x_lo = std::max<std::int64_t>(0, x - 1), x_hi = std::min(ns_ - 1, x + 1);
+    // The cells of row x with a point around them.
+    for (std::int64_t r = x_lo; r <= x_hi; ++r)
+      for (std::size_t k = row_begin[r]; k < row_begin[r + 1]; ++k) {
+        const std::int64_t y = entries[k].first - r * nt_;
+        for (std::int64_t dy = -1; dy <= 1; ++dy) marked[static_cast<std::size_t>(y + dy)] = 1;
       }
-      hi = entries[k].second;
+    for (std::int64_t y = 0; y < nt_; ++y) {
+      if (!marked[static_cast<std::size_t>(y)]) continue;
+      marked[static_cast<std::size_t>(y)] = 0;
+      heights.clear();
+      for (std::int64_t r = x_lo; r <= x_hi; ++r) {
+        const auto first = static_cast<std::uint32_t>(r * nt_ + std::max<std::int64_t>(0, y - 1));
+        const auto last = static_cast<std::uint32_t>(r * nt_ + std::min(nt_ - 1, y + 1));
+        auto it = std::lower_bound(entries.begin() + static_cast<std::ptrdiff_t>(row_begin[r]),
+                                   entries.begin() + static_cast<std::ptrdiff_t>(row_begin[r + 1]),
+                                   std::pair<std::uint32_t, float>{first, -HUGE_VALF});
+        for (; it != entries.end() && it->first <= last; ++it) heights.push_back(it->second);
+      }
+      std::sort(heights.begin(), heights.end());
+      addRanges(cells_[static_cast<std::size_t>(x * nt_ + y)], heights);
     }
-    close(lo, hi);
-    c.end = static_cast<std::uint32_t>(ranges_.size());
   }
+}
+
+void SurfaceSupport::addRanges(Cell& c, const std::vector<float>& sorted_heights) {
+  const auto gap = static_cast<float>(2.0 * cell_);
+  c.more = c.end = static_cast<std::uint32_t>(ranges_.size());
+  bool first = true;
+  auto close = [&](float lo, float hi) {
+    if (first) c.first = {lo, hi};
+    else ranges_.push_back({lo, hi});
+    first = false;
+  };
+  float lo = sorted_heights.front(), hi = lo;
+  for (std::size_t k = 1; k < sorted_heights.size(); ++k) {
+    if (sorted_heights[k] - hi > gap) {
+      close(lo, hi);
+      lo = sorted_heights[k];
+    }
+    hi = sorted_heights[k];
+  }
+  close(lo, hi);
+  c.end = static_cast<std::uint32_t>(ranges_.size());
 }
 
 bool SurfaceSupport::near(double fa, double fb, double q, double reach) const {

@@ -49,6 +49,9 @@ class SurfaceSupport {
     Range first{1.0f, 0.0f};
     std::uint32_t more = 0, end = 0;
   };
+  /// Sets c's ranges from the heights around it (ascending, at least one).
+  void addRanges(Cell& c, const std::vector<float>& sorted_heights);
+
   std::vector<Cell> cells_;
   std::vector<Range> ranges_;
   double h0_ = 0.0;
