@@ -34,15 +34,23 @@ std::vector<std::int32_t> hullOfLexSorted(const std::vector<Point2>& S, const st
 }  // namespace
 
 std::vector<std::int32_t> strictConvexHull(const std::vector<Point2>& sites, std::size_t* distinct) {
-  std::vector<std::int32_t> order(sites.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
-    if (sites[a] != sites[b]) return geometry::lexLess(sites[a], sites[b]);
-    return a < b;
+  // Sort contiguous (site, index) records (much faster than indices into the sites), then keep
+  // the first occurrence of each distinct site.
+  struct Record {
+    Point2 p;
+    std::int32_t index;
+  };
+  std::vector<Record> sorted(sites.size());
+  for (std::size_t i = 0; i < sites.size(); ++i) sorted[i] = {sites[i], static_cast<std::int32_t>(i)};
+  std::sort(sorted.begin(), sorted.end(), [](const Record& a, const Record& b) {
+    if (a.p != b.p) return geometry::lexLess(a.p, b.p);
+    return a.index < b.index;
   });
-  // Keep the first occurrence of each distinct site.
-  order.erase(std::unique(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) { return sites[a] == sites[b]; }),
-              order.end());
+  std::vector<std::int32_t> order;
+  order.reserve(sorted.size());
+  for (std::size_t k = 0; k < sorted.size(); ++k)
+    if (k == 0 || sorted[k].p != sorted[k - 1].p) order.push_back(sorted[k].index);
+  std::vector<Record>().swap(sorted);
   if (distinct) *distinct = order.size();
   if (order.size() < 3) return {};
   std::vector<std::int32_t> hull = hullOfLexSorted(sites, order);
