@@ -13,4 +13,6 @@ olsa_add_module(io
     src/mesh_readers.cpp
     src/ply_reader.cpp
     src/svg.cpp
-  PUBLIC_DEPS olsa::geometry Eigen3::Eigen pcl_common pcl_io pcl_kdtree)
+  PUBLIC_DEPS olsa::geometry Eigen3::Eigen pcl_common pcl_io pcl_kdtree
+  # kd_tree.cpp queries FLANN's index directly (FLANN::FLANN: PCL's own FLANN target).
+  PRIVATE_DEPS FLANN::FLANN)
