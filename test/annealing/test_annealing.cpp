@@ -244,6 +244,35 @@ TEST(Annealing, DuplicateSitesWithDifferentHeightsAreKeptAsData) {
   EXPECT_EQ(residuals(d, r).covered, d.sites.size());
 }
 
+// Points in pairs a rounding error apart with different heights (a rotated frame projects the two
+// points of an overhang so): two vertices that close make a sliver standing vertical over the
+// plane, whose corners round to one point when written. No edge of the result is that short.
+TEST(Annealing, NoTwoJoinedVerticesAreCloserThanAMillionthOfTheSpacing) {
+  SubDomain d = terrain(40, 5);
+  const std::size_t n = d.sites.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    d.sites.push_back({d.sites[i].x + 1e-14, d.sites[i].y});
+    d.heights.push_back(d.heights[i] + 0.05);
+  }
+  const double spacing = std::sqrt(1.0 / static_cast<double>(d.sites.size()));
+  for (const DomainMode domain : {DomainMode::Hull, DomainMode::Data})
+    for (const std::uint64_t seed : {1u, 2u}) {
+      Options o;
+      o.vertices = 120;
+      o.iterations = 30000;
+      o.domain = domain;
+      o.seed = seed;
+      const Result r = approximate(d, o);
+      double shortest = INFINITY;
+      for (const auto& t : r.triangles)
+        for (int k = 0; k < 3; ++k) {
+          const Point2 a = r.sites[t[k]], b = r.sites[t[(k + 1) % 3]];
+          shortest = std::min(shortest, std::hypot(a.x - b.x, a.y - b.y));
+        }
+      EXPECT_GT(shortest, 1e-6 * spacing) << "seed " << seed;
+    }
+}
+
 TEST(AnnealingHierarchy, EachLevelContainsTheCoarserOneAndTheErrorFalls) {
   const SubDomain d = terrain(40, 10);
   Options o = quick(0, InitMode::Greedy, HeightMode::LeastSquares);

@@ -661,14 +661,14 @@ if(TARGET olsa_reconstruct)
     FIXTURES_REQUIRED reconstruct_cuts_bunny LABELS tools)
 
   # -cuts patches: the sphere (no normals in the file: estimated and oriented) comes out closed,
-  # outward and enclosing its volume; the chef scan (a PCD with its own normals) closed too (at
-  # these settings one closed component of genus 0; other step counts measured the same, except
-  # 1,500 vertices / 50,000 steps: genus 1, and 2,000 / 200,000: two components).
+  # outward and enclosing its volume; the chef scan (a PCD with its own normals) closed too. Its
+  # component count is not asserted: at these settings seeds 1-5 give 1 or 2 closed components
+  # (a few small patches can close on their own; -cuts auto then keeps the half-spaces).
   olsa_reconstruct_case(cuts_patches_sphere_is_closed ok "${c}/sphere_patches.ply" "${c}/sphere_patches.json"
     CUTS CLOSED COMPONENTS 1 VERTICES 600 MAX_CUTS 0 VOLUME_MIN 3.9 VOLUME_MAX 4.3 MESSAGE "surface patches from estimated normals"
     ARGS "${sphere}" "${c}/sphere_patches.ply" -cuts patches -vertices 600 -iterations 20000 -threads 2)
   olsa_reconstruct_case(cuts_patches_chef_uses_its_normals ok "${c}/chef_patches.ply" "${c}/chef_patches.json"
-    CUTS CLOSED COMPONENTS 1 VERTICES 2000 MAX_CUTS 0 MESSAGE "surface patches from the cloud's normals"
+    CUTS CLOSED VERTICES 2000 MAX_CUTS 0 MESSAGE "surface patches from the cloud's normals"
     ARGS "${CMAKE_CURRENT_SOURCE_DIR}/../data/chef.pcd" "${c}/chef_patches.ply" -cuts patches -vertices 2000
          -iterations 50000 -threads 2)
 

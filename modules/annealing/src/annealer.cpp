@@ -147,7 +147,7 @@ class Stepper {
             const double u = 1.0 - random_.uniform();  // (0, 1]
             target = {from.x + u * (target.x - from.x), from.y + u * (target.y - from.y)};
           }
-          if (!tri.slideVertex(v, target)) return false;
+          if (!tri.slideVertex(v, target) || model_.crowded(v)) return false;
           if (options_.move_vertex == 1.0) tri.restoreDelaunay();
           model_.setHeight(v, point.value, point.value);
           moved = v;
@@ -172,14 +172,18 @@ class Stepper {
         site = domain_.sites[point];
         z = domain_.heights[point];
       }
-      if (!tri.moveVertex(v, site, hints_.hint(site))) return false;
+      if (!tri.moveVertex(v, site, hints_.hint(site)) || model_.crowded(v)) return false;
       hints_.remember(site, tri.vertexEdge(v) / 3);
       model_.setHeight(v, z, z);
       moved = v;
       return true;
     }
     const std::int32_t e = randomInteriorEdge();
-    return e != kNone && tri.flipEdge(e);
+    if (e == kNone) return false;
+    // The new edge must not join two crowded vertices (see SplineModel::crowded).
+    const Point2 c = tri.site(tri.origin(Triangulation::prev(e))), d = tri.site(tri.origin(Triangulation::prev(tri.twin(e))));
+    if (std::hypot(c.x - d.x, c.y - d.y) <= model_.minSeparation()) return false;
+    return tri.flipEdge(e);
   }
 
  private:

@@ -30,12 +30,18 @@ void addDistinctStart(const StartVertices& start, std::unordered_set<Point2, Sit
 }
 
 // The worst point of triangle t that does not sit on one of its corners (a corner can carry other
-// points of the same site: duplicates with other heights); -1 when every point sits on a corner.
+// points of the same site: duplicates with other heights), nor closer to one than the model's
+// minimum separation (SplineModel::crowded); -1 when every point sits on a corner.
 std::int32_t worstPointOffCorners(const SplineModel& model, std::int32_t t) {
   const Triangulation& tri = model.triangulation();
   const auto& pts = model.buckets().points(t);
   const std::int32_t c0 = tri.origin(3 * t), c1 = tri.origin(3 * t + 1), c2 = tri.origin(3 * t + 2);
-  auto on_corner = [&](const Point2& s) { return s == tri.site(c0) || s == tri.site(c1) || s == tri.site(c2); };
+  const double limit2 = model.minSeparation() * model.minSeparation();
+  auto near = [&](const Point2& s, std::int32_t c) {
+    const double dx = s.x - tri.site(c).x, dy = s.y - tri.site(c).y;
+    return dx * dx + dy * dy <= limit2;
+  };
+  auto on_corner = [&](const Point2& s) { return near(s, c0) || near(s, c1) || near(s, c2); };
   std::int32_t best = model.fitTriangle(t).worst;
   if (best < 0 || !on_corner(pts[best].site())) return best;
   const LinearPiece piece(tri.site(c0), model.height(c0), tri.site(c1), model.height(c1), tri.site(c2), model.height(c2));
@@ -139,7 +145,7 @@ std::unique_ptr<SplineModel> greedyConfiguration(const SubDomain& domain, const 
     const triangulation::BucketPoint p = model->buckets().points(top.slot)[best];
     model->beginStep();
     const std::int32_t v = model->triangulation().insertVertex(p.site(), top.slot, true);
-    if (v == kNone) {
+    if (v == kNone || model->crowded(v)) {
       model->reject();
       continue;
     }

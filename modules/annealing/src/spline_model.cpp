@@ -18,6 +18,10 @@ SplineModel::SplineModel(const SubDomain& domain, Triangulation tri, std::vector
       heights_(std::move(heights)),
       data_heights_(std::move(data_heights)),
       height_prior_(height_prior) {
+  if (!domain.sites.empty()) {
+    const geometry::SubDomainBounds box = geometry::boundsOf(domain);
+    min_separation_ = 1e-6 * std::sqrt(box.area() / static_cast<double>(domain.sites.size()));
+  }
   usePoints({});
 }
 

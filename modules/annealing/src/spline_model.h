@@ -45,6 +45,12 @@ class SplineModel {
   Triangulation& triangulation() { return tri_; }
   const PointBuckets& buckets() const { return buckets_; }
   const SubDomain& domain() const { return *domain_; }
+  /// Whether a neighbour of v (joined to it by an edge) lies closer than a millionth of the points'
+  /// spacing: such a pair's triangles are slivers standing vertical over the plane, and their
+  /// world coordinates may round to one point. Steps that make one are void.
+  bool crowded(std::int32_t v) const { return tri_.hasNeighbourWithin(v, min_separation_); }
+  /// A millionth of the points' spacing, sqrt(bounding box area / points).
+  double minSeparation() const { return min_separation_; }
   double height(std::int32_t v) const { return heights_[v]; }
   double dataHeight(std::int32_t v) const { return data_heights_[v]; }
   const std::vector<double>& heights() const { return heights_; }
@@ -128,6 +134,7 @@ class SplineModel {
   double error_ = 0.0;
   double height_prior_ = 0.0;
   double weight_ = 1.0;  // points each bucketed point counts for (usePoints)
+  double min_separation_ = 0.0;
   const SurfaceSupport* support_ = nullptr;
   double support_share_ = 0.5, near_ = 2.0, chord_ = 0.1, reach2_ = 0.0, outside2_ = 0.0;
   std::vector<double> fenwick_;  // prefix sums of tri_error_ (1-based)

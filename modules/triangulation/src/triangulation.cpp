@@ -248,6 +248,22 @@ void Triangulation::outgoingEdges(std::int32_t v, std::vector<std::int32_t>& out
   } while (e != kNone && e != start);
 }
 
+bool Triangulation::hasNeighbourWithin(std::int32_t v, double distance) const {
+  // Both other corners of every triangle at v: a hull vertex's last neighbour is on no outgoing edge.
+  const Point2 p = sites_[v];
+  auto near = [&](std::int32_t w) {
+    const double dx = sites_[w].x - p.x, dy = sites_[w].y - p.y;
+    return dx * dx + dy * dy <= distance * distance;
+  };
+  const std::int32_t start = vertex_edge_[v];
+  std::int32_t e = start;
+  do {
+    if (near(tri_vertex_[next(e)]) || near(tri_vertex_[prev(e)])) return true;
+    e = twin_[prev(e)];
+  } while (e != kNone && e != start);
+  return false;
+}
+
 std::int32_t Triangulation::degree(std::int32_t v) const {
   std::int32_t n = 0;
   const std::int32_t start = vertex_edge_[v];

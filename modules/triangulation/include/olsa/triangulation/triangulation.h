@@ -84,6 +84,8 @@ class Triangulation {
   std::int32_t vertexEdge(std::int32_t v) const { return vertex_edge_[v]; }
   /// Outgoing half-edges of v in counter-clockwise order (starting at vertexEdge(v)).
   void outgoingEdges(std::int32_t v, std::vector<std::int32_t>& out) const;
+  /// Whether a vertex joined to alive vertex v by an edge lies within `distance` of it (in the plane).
+  bool hasNeighbourWithin(std::int32_t v, double distance) const;
   std::int32_t degree(std::int32_t v) const;
   /// Corners of the domain in counter-clockwise order.
   const std::vector<std::int32_t>& corners() const { return corners_; }
