@@ -40,6 +40,23 @@ TEST(PointBuckets, PointOutsideTheDomainIsRejected) {
   EXPECT_THROW(buckets.assign(tri, toPoints({{0.2, 0.2}, {1, 1}})), std::invalid_argument);
 }
 
+// trim() between steps releases spare capacity only: every bucket keeps its points in order.
+void expectTrimKeepsThePoints(const Triangulation& tri, PointBuckets& buckets) {
+  std::vector<std::vector<BucketPoint>> before;
+  for (std::int32_t t = 0; t < tri.triangleSlots(); ++t) before.push_back(buckets.points(t));
+  buckets.trim();
+  for (std::int32_t t = 0; t < tri.triangleSlots(); ++t) {
+    const auto& now = buckets.points(t);
+    ASSERT_EQ(now.size(), before[static_cast<std::size_t>(t)].size());
+    for (std::size_t k = 0; k < now.size(); ++k) {
+      const BucketPoint& a = now[k];
+      const BucketPoint& b = before[static_cast<std::size_t>(t)][k];
+      ASSERT_TRUE(a.s == b.s && a.t == b.t && a.value == b.value) << "slot " << t << " point " << k;
+    }
+    EXPECT_LE(now.capacity(), 2 * now.size() + 16) << "slot " << t;
+  }
+}
+
 void runBucketedOperations(const SiteSampler& sampler, std::vector<Point2> data, std::uint64_t seed, int steps) {
   std::mt19937_64 rng(seed);
   std::vector<Point2> vertices = {{sampler.offset_x + sampler.lo, sampler.offset_y + sampler.lo},
@@ -70,6 +87,7 @@ void runBucketedOperations(const SiteSampler& sampler, std::vector<Point2> data,
       std::string why;
       ASSERT_TRUE(tri.isValid(false, &why)) << why;
       ASSERT_TRUE(buckets.matchesBruteForce(tri, &why)) << "after step " << i << ": " << why;
+      expectTrimKeepsThePoints(tri, buckets);
     }
   }
 }

@@ -441,6 +441,7 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
     } else {
       model.resumError();  // re-sum E from the triangles: no rounding drift in the running total
     }
+    model.trimBuckets();  // memory only: a long run would otherwise hold twice the points
     stats.level_errors.push_back(model.error());
     if (options.debug_checks) checkModel(model, options);
     if (options.progress)

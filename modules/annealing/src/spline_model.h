@@ -94,6 +94,8 @@ class SplineModel {
   void setHeightPrior(double weight) { height_prior_ = weight; }
   /// Releases memory left over from large re-bucketing steps (see PointBuckets::compact).
   void compact() { buckets_.compact(); }
+  /// Releases the buckets' spare capacity where it is more than their points (PointBuckets::trim).
+  void trimBuckets() { buckets_.trim(); }
   /// Recomputes every triangle's error and E.
   void recomputeAll();
   /// E re-summed from the per-triangle errors (O(triangles)): removes the rounding drift of the

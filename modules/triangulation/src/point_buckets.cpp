@@ -196,6 +196,11 @@ void PointBuckets::compact() {
   pool_.shrink_to_fit();
 }
 
+void PointBuckets::trim() {
+  for (auto& bucket : buckets_)
+    if (bucket.capacity() > 2 * bucket.size() + 16) bucket.shrink_to_fit();
+}
+
 bool PointBuckets::matchesBruteForce(const Triangulation& tri, std::string* why) const {
   std::ostringstream msg;
   std::size_t total = 0;

@@ -49,6 +49,10 @@ class PointBuckets {
   /// the largest set of points it ever held; greedy insertion starts from a few huge triangles).
   /// Call between steps.
   void compact();
+  /// Releases the spare capacity of the buckets holding less than half of it (re-bucketing grows a
+  /// bucket's vector to the most points it ever held, and swaps vectors between slots): O(slots)
+  /// plus the copies. Call between steps, e.g. once per temperature level.
+  void trim();
 
   /// Cross-check against brute force: every point owned by exactly the triangle it is stored in,
   /// every alive triangle's bucket consistent, no point lost or duplicated. O(N T): for tests.
