@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -736,26 +737,35 @@ Evaluation evaluateMesh(const std::vector<Eigen::Vector3d>& points, const std::v
   ev.index_samples = mesh.index.size();
   ev.index_seconds = secondsSince(start);
 
-  start = Clock::now();
-  std::vector<double> dist = cloudToMesh(points, mesh, options.brute_force);
-  ev.cloud_to_mesh = distanceStatistics(dist);
-  if (options.keep_distances) ev.distances = std::move(dist);
-  ev.cloud_to_mesh_seconds = secondsSince(start);
+  // Two independent halves on two threads, each writing its own fields of ev: the distances both
+  // ways (mesh->cloud reads cloud->mesh's maximum), and the cloud's scales with the vertical check.
+  auto scales_and_vertical = [&] {
+    auto begin = Clock::now();
+    ev.diagonal = boundingBoxDiagonal(points);
+    ev.median_spacing = medianSpacing(points, options.brute_force);
+    ev.spacing_seconds = secondsSince(begin);
+    begin = Clock::now();
+    if (options.vertical) verticalResiduals(points, vertices, triangles, options, ev);
+    else ev.uncovered_points = points.size();
+    ev.vertical_seconds = secondsSince(begin);
+  };
+  std::future<void> second_half = std::async(std::launch::async, scales_and_vertical);
+  try {
+    start = Clock::now();
+    std::vector<double> dist = cloudToMesh(points, mesh, options.brute_force);
+    ev.cloud_to_mesh = distanceStatistics(dist);
+    if (options.keep_distances) ev.distances = std::move(dist);
+    ev.cloud_to_mesh_seconds = secondsSince(start);
 
-  start = Clock::now();
-  meshToCloud(points, vertices, triangles, mesh, options, ev);
-  ev.mesh_to_cloud_seconds = secondsSince(start);
-  ev.two_sided_rms = twoSidedRms(ev.cloud_to_mesh.rms, ev.mesh_to_cloud.rms);
-
-  start = Clock::now();
-  ev.diagonal = boundingBoxDiagonal(points);
-  ev.median_spacing = medianSpacing(points, options.brute_force);
-  ev.spacing_seconds = secondsSince(start);
-
-  start = Clock::now();
-  if (options.vertical) verticalResiduals(points, vertices, triangles, options, ev);
-  else ev.uncovered_points = points.size();
-  ev.vertical_seconds = secondsSince(start);
+    start = Clock::now();
+    meshToCloud(points, vertices, triangles, mesh, options, ev);
+    ev.mesh_to_cloud_seconds = secondsSince(start);
+    ev.two_sided_rms = twoSidedRms(ev.cloud_to_mesh.rms, ev.mesh_to_cloud.rms);
+  } catch (...) {
+    second_half.wait();  // it reads the inputs: let it finish before they go
+    throw;
+  }
+  second_half.get();
 
   start = Clock::now();
   const Validity projected = ev.validity;
