@@ -181,8 +181,8 @@ class Stepper {
     const std::int32_t e = randomInteriorEdge();
     if (e == kNone) return false;
     // The new edge must not join two crowded vertices (see SplineModel::crowded).
-    const Point2 c = tri.site(tri.origin(Triangulation::prev(e))), d = tri.site(tri.origin(Triangulation::prev(tri.twin(e))));
-    if (std::hypot(c.x - d.x, c.y - d.y) <= model_.minSeparation()) return false;
+    if (model_.tooClose(tri.site(tri.origin(Triangulation::prev(e))), tri.site(tri.origin(Triangulation::prev(tri.twin(e))))))
+      return false;
     return tri.flipEdge(e);
   }
 

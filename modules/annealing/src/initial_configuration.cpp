@@ -36,12 +36,9 @@ std::int32_t worstPointOffCorners(const SplineModel& model, std::int32_t t) {
   const Triangulation& tri = model.triangulation();
   const auto& pts = model.buckets().points(t);
   const std::int32_t c0 = tri.origin(3 * t), c1 = tri.origin(3 * t + 1), c2 = tri.origin(3 * t + 2);
-  const double limit2 = model.minSeparation() * model.minSeparation();
-  auto near = [&](const Point2& s, std::int32_t c) {
-    const double dx = s.x - tri.site(c).x, dy = s.y - tri.site(c).y;
-    return dx * dx + dy * dy <= limit2;
+  auto on_corner = [&](const Point2& s) {
+    return model.tooClose(s, tri.site(c0)) || model.tooClose(s, tri.site(c1)) || model.tooClose(s, tri.site(c2));
   };
-  auto on_corner = [&](const Point2& s) { return near(s, c0) || near(s, c1) || near(s, c2); };
   std::int32_t best = model.fitTriangle(t).worst;
   if (best < 0 || !on_corner(pts[best].site())) return best;
   const LinearPiece piece(tri.site(c0), model.height(c0), tri.site(c1), model.height(c1), tri.site(c2), model.height(c2));

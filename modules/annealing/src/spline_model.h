@@ -49,8 +49,12 @@ class SplineModel {
   /// spacing: such a pair's triangles are slivers standing vertical over the plane, and their
   /// world coordinates may round to one point. Steps that make one are void.
   bool crowded(std::int32_t v) const { return tri_.hasNeighbourWithin(v, min_separation_); }
-  /// A millionth of the points' spacing, sqrt(bounding box area / points).
-  double minSeparation() const { return min_separation_; }
+  /// Whether sites a and b are closer than that minimum separation (a millionth of the points'
+  /// spacing, sqrt(bounding box area / points)).
+  bool tooClose(const Point2& a, const Point2& b) const {
+    const double dx = a.x - b.x, dy = a.y - b.y;
+    return dx * dx + dy * dy <= min_separation_ * min_separation_;
+  }
   double height(std::int32_t v) const { return heights_[v]; }
   double dataHeight(std::int32_t v) const { return data_heights_[v]; }
   const std::vector<double>& heights() const { return heights_; }

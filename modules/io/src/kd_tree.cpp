@@ -31,7 +31,6 @@ std::array<float, 3> KdTree::toTree(const Eigen::Vector3d& p) const {
 void KdTree::build(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& pivot) {
   index_.reset();
   pivot_ = pivot;
-  size_ = points.size();
   data_.resize(3 * points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto q = toTree(points[i]);
@@ -44,8 +43,8 @@ std::size_t KdTree::nearest(const Eigen::Vector3d& q, std::size_t k, pcl::Indice
                             std::vector<double>& squared_distances) const {
   indices.clear();
   squared_distances.clear();
-  if (size_ == 0 || k == 0) return 0;
-  k = std::min(k, size_);
+  if (empty() || k == 0) return 0;
+  k = std::min(k, size());
   // The result set FLANN's own knnSearch takes: a heap above KNN_HEAP_THRESHOLD neighbours.
   if (k > KNN_HEAP_THRESHOLD) {
     flann::KNNResultSet2<float> result(k);
@@ -70,7 +69,7 @@ std::size_t KdTree::collect(ResultSet& result, const Eigen::Vector3d& q, std::si
 }
 
 std::int32_t KdTree::nearest(const Eigen::Vector3d& q, double* squared_distance) const {
-  if (size_ == 0) return -1;
+  if (empty()) return -1;
   const auto query = toTree(q);
   flann::KNNSimpleResultSet<float> result(1);
   index_->tree.findNeighbors(result, query.data(), index_->params);
@@ -86,9 +85,9 @@ std::size_t KdTree::within(const Eigen::Vector3d& q, double radius, pcl::Indices
                            std::vector<double>& squared_distances) const {
   indices.clear();
   squared_distances.clear();
-  if (size_ == 0) return 0;
+  if (empty()) return 0;
   flann::RadiusResultSet<float> result(static_cast<float>(radius * radius));
-  return collect(result, q, size_, indices, squared_distances);
+  return collect(result, q, size(), indices, squared_distances);
 }
 
 }  // namespace olsa::io

@@ -5,7 +5,6 @@
 #include "hilbert.h"
 
 #include <algorithm>
-#include <numeric>
 #include <stdexcept>
 
 namespace olsa::triangulation {
@@ -14,6 +13,23 @@ using geometry::orient2d;
 
 
 namespace {
+struct SiteRecord {
+  Point2 p;
+  std::int32_t index;
+};
+
+// The sites as (site, index) records, lexicographically, ties by index (contiguous records sort
+// much faster than indices into the sites).
+std::vector<SiteRecord> lexSorted(const std::vector<Point2>& sites) {
+  std::vector<SiteRecord> sorted(sites.size());
+  for (std::size_t i = 0; i < sites.size(); ++i) sorted[i] = {sites[i], static_cast<std::int32_t>(i)};
+  std::sort(sorted.begin(), sorted.end(), [](const SiteRecord& a, const SiteRecord& b) {
+    if (a.p != b.p) return geometry::lexLess(a.p, b.p);
+    return a.index < b.index;
+  });
+  return sorted;
+}
+
 // Andrew's monotone chain over ids sorted lexicographically by site, distinct sites; collinear
 // points are dropped, so the result is the strict hull, counter-clockwise.
 std::vector<std::int32_t> hullOfLexSorted(const std::vector<Point2>& S, const std::vector<std::int32_t>& lex) {
@@ -34,23 +50,14 @@ std::vector<std::int32_t> hullOfLexSorted(const std::vector<Point2>& S, const st
 }  // namespace
 
 std::vector<std::int32_t> strictConvexHull(const std::vector<Point2>& sites, std::size_t* distinct) {
-  // Sort contiguous (site, index) records (much faster than indices into the sites), then keep
-  // the first occurrence of each distinct site.
-  struct Record {
-    Point2 p;
-    std::int32_t index;
-  };
-  std::vector<Record> sorted(sites.size());
-  for (std::size_t i = 0; i < sites.size(); ++i) sorted[i] = {sites[i], static_cast<std::int32_t>(i)};
-  std::sort(sorted.begin(), sorted.end(), [](const Record& a, const Record& b) {
-    if (a.p != b.p) return geometry::lexLess(a.p, b.p);
-    return a.index < b.index;
-  });
+  // The first occurrence of each distinct site, in lexicographic order.
   std::vector<std::int32_t> order;
-  order.reserve(sorted.size());
-  for (std::size_t k = 0; k < sorted.size(); ++k)
-    if (k == 0 || sorted[k].p != sorted[k - 1].p) order.push_back(sorted[k].index);
-  std::vector<Record>().swap(sorted);
+  {
+    const std::vector<SiteRecord> sorted = lexSorted(sites);
+    order.reserve(sorted.size());
+    for (std::size_t k = 0; k < sorted.size(); ++k)
+      if (k == 0 || sorted[k].p != sorted[k - 1].p) order.push_back(sorted[k].index);
+  }
   if (distinct) *distinct = order.size();
   if (order.size() < 3) return {};
   std::vector<std::int32_t> hull = hullOfLexSorted(sites, order);
@@ -65,21 +72,10 @@ struct MergedSites {
   std::vector<std::int32_t> site_to_vertex, group_vertex, first_of_group;
 };
 
-// Sorts (site, index) records lexicographically (contiguous records sort much faster than indices
-// into the sites); vertex ids follow first occurrence.
+// Vertex ids follow first occurrence.
 MergedSites mergeDuplicates(const std::vector<Point2>& sites) {
   const std::size_t n = sites.size();
-  struct Record {
-    Point2 p;
-    std::int32_t index;
-  };
-  std::vector<Record> sorted(n);
-  for (std::size_t i = 0; i < n; ++i) sorted[i] = {sites[i], static_cast<std::int32_t>(i)};
-  std::sort(sorted.begin(), sorted.end(), [](const Record& a, const Record& b) {
-    if (a.p.x != b.p.x) return a.p.x < b.p.x;
-    if (a.p.y != b.p.y) return a.p.y < b.p.y;
-    return a.index < b.index;
-  });
+  const std::vector<SiteRecord> sorted = lexSorted(sites);
   MergedSites merged;
   merged.site_to_vertex.assign(n, kNone);
   std::vector<std::int32_t>& first_of_group = merged.first_of_group;  // representative per group, lex order

@@ -1,10 +1,11 @@
 #pragma once
 // A FLANN kd-tree over double-precision points (the index pcl::KdTreeFLANN builds, with its
-// parameters, queried one point at a time without FLANN's per-call OpenMP region and buffers): the points are stored as
-// float32 offsets from a pivot, p - pivot computed in double and then rounded, so that
-// coordinates far from the origin (UTM-sized) keep their digits relative to each other. Queries
-// are rounded the same way; the squared distances returned are the tree's float32 ones (exactly
-// converted to double): callers that need exact distances confirm the candidates in double.
+// parameters, queried one point at a time without FLANN's per-call OpenMP region and buffers):
+// the points are stored as float32 offsets from a pivot, p - pivot computed in double and then
+// rounded, so that coordinates far from the origin (UTM-sized) keep their digits relative to each
+// other. Queries are rounded the same way; the squared distances returned are the tree's float32
+// ones (exactly converted to double): callers that need exact distances confirm the candidates in
+// double.
 
 #include <pcl/point_types.h>
 #include <pcl/types.h>
@@ -30,8 +31,8 @@ class KdTree {
   /// Builds the tree over `points` (replacing any earlier ones), stored relative to `pivot`.
   void build(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& pivot = Eigen::Vector3d::Zero());
 
-  std::size_t size() const { return size_; }
-  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return data_.size() / 3; }
+  bool empty() const { return data_.empty(); }
   const Eigen::Vector3d& pivot() const { return pivot_; }
 
   /// The k nearest points of q (at most size()): their indices and float32 squared distances.
@@ -60,7 +61,6 @@ class KdTree {
   std::vector<float> data_;  // x, y, z per point
   std::unique_ptr<Index> index_;
   Eigen::Vector3d pivot_ = Eigen::Vector3d::Zero();
-  std::size_t size_ = 0;
 };
 
 }  // namespace olsa::io
