@@ -694,6 +694,62 @@ TEST(Predicates, FilterIsExactNearItsUnderflowAndLiftThresholds) {
   }
 }
 
+// ---- the semi-static line filter ---------------------------------------------------------
+
+// LineSideFilter certifies a sign only when it is orientReference's, for points in its box: random,
+// nearly on the line (a few ulps off), exactly on it (grid nodes), at every scale and at UTM
+// offsets. Away from the line it decides almost always.
+TEST(Predicates, LineSideFilterCertifiesOnlyExactSignsInsideItsBox) {
+  Random rng(41);
+  for (const double scale : {1e-300, 1e-150, 1e-8, 1.0, 1e6, 1e150, 1e300}) {
+    for (const Point2 offset : {Point2{0.0, 0.0}, Point2{5e5 * scale, 5e6 * scale}}) {
+      int decided = 0, random_points = 0;
+      for (int i = 0; i < 400; ++i) {
+        Point2 a = rng.point(scale), b = rng.point(scale);
+        a = {a.x + offset.x, a.y + offset.y};
+        b = {b.x + offset.x, b.y + offset.y};
+        Point2 lo{std::min(a.x, b.x), std::min(a.y, b.y)}, hi{std::max(a.x, b.x), std::max(a.y, b.y)};
+        std::vector<Point2> queries;
+        for (int k = 0; k < 4; ++k) {
+          const Point2 p = rng.point(scale);
+          queries.push_back({p.x + offset.x, p.y + offset.y});
+          queries.push_back(nearlyOnLine(rng, a, b));
+        }
+        for (const Point2& q : queries) {
+          lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)};
+          hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+        }
+        const olsa::geometry::LineSideFilter line(a, b, lo, hi);
+        for (std::size_t k = 0; k < queries.size(); ++k) {
+          const int side = line.side(queries[k]);
+          if (side != 0) {
+            EXPECT_EQ(side, orientReference(a, b, queries[k])) << describe({a, b, queries[k]});
+          }
+          if (k % 2 == 0) {
+            ++random_points;
+            decided += side != 0;
+          }
+        }
+      }
+      // Near underflow and overflow the filter never decides (its error model does not hold there).
+      if (scale >= 1e-8 && scale <= 1e6) {
+        EXPECT_GT(decided, random_points * 95 / 100) << scale;
+      }
+      if (scale == 1e-300 || scale == 1e300) {
+        EXPECT_EQ(decided, 0) << scale;
+      }
+    }
+  }
+  // On a grid: exactly collinear nodes are never decided, every other node is, with the right sign.
+  const Point2 a{3.0, 1.0}, b{11.0, 7.0}, lo{0.0, 0.0}, hi{16.0, 16.0};
+  const olsa::geometry::LineSideFilter line(a, b, lo, hi);
+  for (int y = 0; y <= 16; ++y)
+    for (int x = 0; x <= 16; ++x) {
+      const Point2 p{static_cast<double>(x), static_cast<double>(y)};
+      EXPECT_EQ(line.side(p), orientReference(a, b, p)) << x << " " << y;
+    }
+}
+
 TEST(Predicates, NonFiniteInputReturnsZero) {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   for (const double bad : {nan, inf, -inf}) {

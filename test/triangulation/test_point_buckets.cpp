@@ -131,5 +131,83 @@ TEST(PointBuckets, UpdateTouchesOnlyTheTrianglesOfTheOperation) {
   expectMatches(buckets, tri);
 }
 
+// Two copies of one triangulation take the same random operations; one's buckets follow by
+// update(), the other's by stage(), classifying only some sources before commit() or rollback().
+// Both must hold the same points in the same order after every step.
+void expectStagingMatchesUpdate(const SiteSampler& sampler, const std::vector<Point2>& data, std::uint64_t seed) {
+  std::mt19937_64 build_rng(seed);
+  std::vector<Point2> vertices = {{sampler.offset_x + sampler.lo, sampler.offset_y + sampler.lo},
+                                  {sampler.offset_x + sampler.hi, sampler.offset_y + sampler.lo},
+                                  {sampler.offset_x + sampler.hi, sampler.offset_y + sampler.hi},
+                                  {sampler.offset_x + sampler.lo, sampler.offset_y + sampler.hi}};
+  for (int i = 0; i < 60; ++i) vertices.push_back(sampler(build_rng));
+  Triangulation updated = Triangulation::build(vertices), staged = Triangulation::build(vertices);
+  PointBuckets by_update, by_stage;
+  by_update.assign(updated, toPoints(data));
+  by_stage.assign(staged, toPoints(data));
+  std::mt19937_64 ops_update(seed + 1), ops_stage(seed + 1), choice(seed + 2);
+  OperationCounts counts;
+  for (int i = 0; i < 600; ++i) {
+    updated.beginStep();
+    staged.beginStep();
+    const int ops = 1 + static_cast<int>(choice() % 3);
+    for (int k = 0; k < ops; ++k) {
+      randomOperation(updated, ops_update, sampler, false, counts);
+      randomOperation(staged, ops_stage, sampler, false, counts);
+    }
+    by_update.update(updated);
+    by_stage.stage(staged);
+    ASSERT_TRUE(by_stage.staged());
+    ASSERT_TRUE(staged.touchedTriangles().empty());
+    const std::size_t classified = choice() % (by_stage.stagedSources() + 1);
+    for (std::size_t j = 0; j < classified; ++j) {
+      const std::int32_t* owner = by_stage.classify(staged, j);
+      const auto& points = by_stage.stagedPoints(j);
+      for (std::size_t p = 0; p < points.size(); ++p) {
+        ASSERT_GE(owner[p], 0);
+        ASSERT_LT(owner[p], by_stage.stagedTriangles());
+        ASSERT_TRUE(staged.ownsPoint(by_stage.stagedSlot(owner[p]), points[p].site())) << "step " << i;
+      }
+    }
+    if (choice() % 2) {
+      updated.rollbackStep();
+      by_update.rollback();
+      staged.rollbackStep();
+      by_stage.rollback();
+    } else {
+      updated.commitStep();
+      by_update.commit();
+      staged.commitStep();
+      by_stage.commit();
+    }
+    ASSERT_FALSE(by_stage.staged());
+    ASSERT_EQ(updated.triangleSlots(), staged.triangleSlots());
+    for (std::int32_t t = 0; t < staged.triangleSlots(); ++t) {
+      const auto& a = by_update.points(t);
+      const auto& b = by_stage.points(t);
+      ASSERT_EQ(a.size(), b.size()) << "step " << i << " slot " << t;
+      for (std::size_t k = 0; k < a.size(); ++k)
+        ASSERT_TRUE(a[k].s == b[k].s && a[k].t == b[k].t && a[k].value == b[k].value) << "step " << i << " slot " << t;
+    }
+    if (i % 100 == 99) expectMatches(by_stage, staged);
+  }
+}
+
+TEST(PointBuckets, StagedStepsGiveTheBucketsOfUpdateOnRandomPoints) {
+  SiteSampler sampler{false, 0.0, 1.0};
+  std::mt19937_64 rng(11);
+  std::vector<Point2> data;
+  for (int i = 0; i < 2000; ++i) data.push_back(sampler(rng));
+  expectStagingMatchesUpdate(sampler, data, 12);
+}
+
+TEST(PointBuckets, StagedStepsGiveTheBucketsOfUpdateOnGridPoints) {
+  SiteSampler sampler{true, 0.0, 16.0};
+  std::vector<Point2> data;
+  for (int j = 0; j <= 32; ++j)
+    for (int i = 0; i <= 32; ++i) data.push_back({0.5 * i, 0.5 * j});
+  expectStagingMatchesUpdate(sampler, data, 13);
+}
+
 }  // namespace
 }  // namespace olsa::test

@@ -412,7 +412,7 @@ void anneal(SplineModel& model, Stepper& stepper, Random& random, const Options&
       // One acceptance draw per step. The points' part of the change comes first: when even it is
       // worse than the draw allows, the step is rejected without the data domain's terms.
       const double draw = random.uniform();
-      const double bound = model.settleFit(moved, mode);
+      const double bound = model.settleFit(moved, mode, -temperature * std::log(draw));
       if (bound > 0.0 && !(draw < std::exp(-bound / temperature))) {
         model.reject();
         continue;

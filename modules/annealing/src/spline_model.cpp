@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace olsa::annealing {
 
@@ -94,7 +95,7 @@ double SplineModel::triangleEnergy(std::int32_t t) const {
   return evaluate(t, surface);
 }
 
-double SplineModel::evaluate(std::int32_t t, double sse, bool& surface) const {
+double SplineModel::evaluate(std::int32_t t, double sse, std::size_t points, bool& surface) const {
   surface = true;
   if (!support_) return sse;
   const double share = supportShare(*support_, tri_, heights_, t, near_, chord_);
@@ -106,7 +107,7 @@ double SplineModel::evaluate(std::int32_t t, double sse, bool& surface) const {
   }
   // Points under a triangle that is not surface are left out: their residual still counts (leaving
   // a misfit out is never cheaper than fitting it), plus a reach each.
-  return sse + weight_ * static_cast<double>(buckets_.points(t).size()) * outside2_;
+  return sse + weight_ * static_cast<double>(points) * outside2_;
 }
 
 void SplineModel::recomputeAll() {
@@ -318,22 +319,132 @@ void SplineModel::setHeight(std::int32_t v, double h, double data_h) {
   data_heights_[v] = data_h;
 }
 
-double SplineModel::settleFit(std::int32_t moved, HeightMode mode) {
-  // The triangles to re-evaluate: those the operations touched (buckets clear the list).
+double SplineModel::stagedLowerBound() const {
+  double fixed = 0.0, rr = 0.0, lr = 0.0, ll = 0.0;
+  for (const StagedFit& f : staged_fits_) {
+    if (f.weight.inv_det == 0.0) {
+      fixed += f.rr;
+    } else {
+      rr += f.rr;
+      lr += f.lr;
+      ll += f.ll;
+    }
+  }
+  // min over dz of rr - 2 dz lr + dz^2 ll
+  const double moving = ll > 0.0 ? std::max(0.0, rr - lr * lr / ll) : rr;
+  return weight_ * (fixed + moving);
+}
+
+void SplineModel::prepareStagedFits(std::int32_t moved) {
+  const std::int32_t region = buckets_.stagedTriangles();
+  staged_fits_.clear();
+  for (std::int32_t k = 0; k < region; ++k) {
+    const std::int32_t t = buckets_.stagedSlot(k);
+    const std::int32_t c[3] = {tri_.origin(3 * t), tri_.origin(3 * t + 1), tri_.origin(3 * t + 2)};
+    staged_fits_.push_back({LinearPiece(tri_.site(c[0]), heights_[c[0]], tri_.site(c[1]), heights_[c[1]], tri_.site(c[2]), heights_[c[2]]),
+                            BarycentricWeight(tri_.site(c[0]), tri_.site(c[1]), tri_.site(c[2]))});
+    StagedFit& f = staged_fits_.back();
+    const std::int32_t corner = c[0] == moved ? 0 : c[1] == moved ? 1 : c[2] == moved ? 2 : -1;
+    if (moved == kNone || corner < 0) {
+      f.weight.inv_det = 0.0;  // l = 0: the moved vertex is not a corner
+    } else {
+      f.weight = BarycentricWeight(tri_.site(c[corner]), tri_.site(c[(corner + 1) % 3]), tri_.site(c[(corner + 2) % 3]));
+    }
+  }
+}
+
+void SplineModel::fitStagedSource(std::size_t j) {
+  const std::int32_t* owner = buckets_.classify(tri_, j);
+  const auto& points = buckets_.stagedPoints(j);
+  // Runs of points with one owner (most of an old triangle's points stay together) are summed in
+  // registers.
+  for (std::size_t i = 0; i < points.size();) {
+    const std::int32_t k = owner[i];
+    StagedFit& f = staged_fits_[k];
+    double rr = 0.0, lr = 0.0, ll = 0.0;
+    const std::size_t run_begin = i;
+    for (; i < points.size() && owner[i] == k; ++i) {
+      const triangulation::BucketPoint& p = points[i];
+      const double r = p.value - f.piece(p.s, p.t);
+      const double l = f.weight(p.s, p.t);
+      rr += r * r;
+      lr += l * r;
+      ll += l * l;
+    }
+    f.rr += rr;
+    f.lr += lr;
+    f.ll += ll;
+    f.points += i - run_begin;
+  }
+}
+
+double SplineModel::leastSquaresHeight(std::int32_t v) const {
+  // Residual of point i at height z0 + dz: r_i - l_i dz; the minimizer of the weighted sum plus
+  // prior * (z - data height)^2 over v's star (all of it in the region).
+  const double z0 = heights_[v];
+  double lr = 0.0, ll = 0.0;
+  const std::int32_t start = tri_.vertexEdge(v);
+  std::int32_t e = start;
+  do {
+    const std::int32_t k = buckets_.stagedIndex(e / 3);
+    if (k < 0) throw std::logic_error("olsa: internal error: a moved vertex's triangle was not touched");
+    lr += staged_fits_[k].lr;
+    ll += staged_fits_[k].ll;
+    e = tri_.twin(Triangulation::prev(e));
+  } while (e != kNone && e != start);
+  const double num = weight_ * (lr + z0 * ll) + height_prior_ * data_heights_[v];
+  const double den = weight_ * ll + height_prior_;
+  return den > 0.0 ? num / den : data_heights_[v];
+}
+
+double SplineModel::settleFit(std::int32_t moved, HeightMode mode, double reject_above) {
+  // The triangles to re-evaluate: those the operations touched (staging clears the list).
   const auto& touched = tri_.touchedTriangles();
   step_triangles_.assign(touched.begin(), touched.end());
-  buckets_.update(tri_);
+  buckets_.stage(tri_);
   if (tri_error_.size() < static_cast<std::size_t>(tri_.triangleSlots())) {
     tri_error_.resize(tri_.triangleSlots(), 0.0);
     rebuildFenwick();
   }
-  if (moved != kNone && mode == HeightMode::LeastSquares)
-    setHeight(moved, optimalHeight(moved), data_heights_[moved]);
+  // 1. The staged points, one old triangle at a time: per new triangle the residuals r against
+  //    the current heights and the moved vertex's barycentric weight l (where it is a corner).
+  //    Sums of r^2, l r and l^2 give the squared residuals for any height of the moved vertex.
+  const bool optimize = moved != kNone && mode == HeightMode::LeastSquares;
+  prepareStagedFits(optimize ? moved : kNone);
+  // Every sum of squares only grows with more points, and so does its minimum over the moved
+  // vertex's height: once that lower bound of the change of E passes `reject_above`, the step is
+  // rejected without the rest of its points.
+  double before = 0.0;
+  for (const std::int32_t t : step_triangles_) before += tri_error_[t];
+  const bool may_stop = reject_above < std::numeric_limits<double>::infinity();
+  const double stop_above = reject_above + 1e-9 * std::fabs(reject_above);  // beyond rounding
+  const std::size_t sources = buckets_.stagedSources();
+  for (std::size_t j = 0; j < sources; ++j) {
+    fitStagedSource(j);
+    if (may_stop && j + 1 < sources && stagedLowerBound() - before > stop_above) return std::numeric_limits<double>::infinity();
+  }
+  // 2. The moved vertex's least-squares height.
+  double dz = 0.0;
+  if (optimize) {
+    const double h = leastSquaresHeight(moved);
+    dz = h - heights_[moved];
+    setHeight(moved, h, data_heights_[moved]);
+  }
+  // 3. Each touched triangle's weighted squared residuals at that height.
   step_sse_.clear();
+  step_points_.clear();
   double bound = 0.0;
   for (const std::int32_t t : step_triangles_) {
-    const double sse = tri_.triangleAlive(t) ? weight_ * fitTriangle(t).sse : 0.0;
+    const std::int32_t k = tri_.triangleAlive(t) ? buckets_.stagedIndex(t) : -1;
+    double sse = 0.0;
+    std::size_t points = 0;
+    if (k >= 0) {
+      const StagedFit& f = staged_fits_[k];
+      sse = weight_ * std::max(0.0, f.rr - 2.0 * dz * f.lr + dz * dz * f.ll);
+      points = f.points;
+    }
     step_sse_.push_back(sse);
+    step_points_.push_back(points);
     bound += sse - tri_error_[t];
   }
   return bound;
@@ -346,7 +457,7 @@ double SplineModel::settleEnergy() {
     const std::int32_t t = step_triangles_[k];
     const double old = tri_error_[t];
     bool surface = true;
-    const double now = tri_.triangleAlive(t) ? evaluate(t, step_sse_[k], surface) : 0.0;
+    const double now = tri_.triangleAlive(t) ? evaluate(t, step_sse_[k], step_points_[k], surface) : 0.0;
     old_errors_.push_back({t, old});
     setTriangleError(t, now);
     if (support_) {

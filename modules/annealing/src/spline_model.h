@@ -5,11 +5,13 @@
 
 #include <olsa/annealing/options.h>
 #include <olsa/annealing/result.h>
+#include "plane.h"
 #include "point_buckets.h"
 #include <olsa/triangulation/triangulation.h>
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace olsa::annealing {
@@ -84,7 +86,8 @@ class SplineModel {
   double plateletError(std::int32_t v) const;
   /// The height of v that minimizes the squared residuals of the points in its platelet plus
   /// prior * (h - data height)^2 (the other heights fixed); its data height when nothing
-  /// constrains it.
+  /// constrains it. Computed from the buckets, point by point (settleFit gets the same height
+  /// from its staged sums; tests compare the two).
   double optimalHeight(std::int32_t v) const;
   /// Global least-squares refit of all heights (sparse normal equations, Cholesky), with the same
   /// prior toward the data heights (at least a tiny one, so the system stays regular).
@@ -124,7 +127,10 @@ class SplineModel {
   /// settle()'s first half: re-buckets, sets the height and fits the touched triangles' points.
   /// Returns a lower bound of the change of E (the data domain's terms of the new triangles, which
   /// are >= 0, left out; exact with the hull domain). E and the triangle errors are not changed yet.
-  double settleFit(std::int32_t moved, HeightMode mode);
+  /// Returns infinity, without fitting every point, as soon as the bound is sure to exceed
+  /// `reject_above` (then only reject() may follow).
+  double settleFit(std::int32_t moved, HeightMode mode,
+                   double reject_above = std::numeric_limits<double>::infinity());
   /// settle()'s second half: the touched triangles' energies; returns the change of E.
   double settleEnergy();
   void accept();
@@ -156,14 +162,35 @@ class SplineModel {
 
   void setTriangleError(std::int32_t t, double e);
   /// Triangle t's energy and whether it is surface, from its current heights and bucket.
-  double evaluate(std::int32_t t, bool& surface) const { return evaluate(t, weight_ * fitTriangle(t).sse, surface); }
-  /// The same, given the weighted sum of squared residuals of its points.
-  double evaluate(std::int32_t t, double sse, bool& surface) const;
+  double evaluate(std::int32_t t, bool& surface) const {
+    return evaluate(t, weight_ * fitTriangle(t).sse, buckets_.points(t).size(), surface);
+  }
+  /// The same, given the weighted sum of squared residuals of its points and how many they are.
+  double evaluate(std::int32_t t, double sse, std::size_t points, bool& surface) const;
   void rebuildFenwick();
 
   // Step journal.
   std::vector<std::int32_t> step_triangles_;
   std::vector<double> step_sse_;  // per step triangle, its points' weighted squared residuals (settleFit)
+  std::vector<std::size_t> step_points_;  // and how many points it holds
+  /// A staged triangle's sums (settleFit): residuals r against the heights before the moved
+  /// vertex's least squares, its barycentric weight l (0 when not a corner).
+  struct StagedFit {
+    LinearPiece piece;
+    BarycentricWeight weight;
+    double rr = 0.0, lr = 0.0, ll = 0.0;
+    std::size_t points = 0;
+  };
+  std::vector<StagedFit> staged_fits_;
+  /// A lower bound of the staged triangles' weighted squared residuals from the points fitted so
+  /// far, whatever the moved vertex's height.
+  double stagedLowerBound() const;
+  /// settleFit()'s parts: the staged region's pieces (`moved`: the vertex whose weight is summed,
+  /// or kNone); one source's points added to the sums; the moved vertex's least-squares height
+  /// from the sums.
+  void prepareStagedFits(std::int32_t moved);
+  void fitStagedSource(std::size_t j);
+  double leastSquaresHeight(std::int32_t v) const;
   std::vector<std::pair<std::int32_t, double>> old_errors_;
   std::vector<std::pair<std::int32_t, char>> old_surface_;  // the data domain's surface flags
   std::vector<std::pair<std::int32_t, std::array<std::int32_t, 3>>> old_counted_;  // and counted corners

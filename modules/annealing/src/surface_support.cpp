@@ -21,6 +21,28 @@ double occupiedArea(const SubDomain& d, double lo_s, double lo_t, double c) {
   return cells * c * c;
 }
 
+/// The sample lattice of share(): for n = 1..kMaxSamplesPerSide, the n x n sub-triangles'
+/// centroids as fractions (u, v) along the triangle's two edges, n^2 of them from offset n.
+constexpr int kMaxSamplesPerSide = 12;
+struct SampleLattice {
+  std::vector<std::pair<double, double>> uv;
+  std::size_t offset[kMaxSamplesPerSide + 2] = {};
+  SampleLattice() {
+    for (int n = 1; n <= kMaxSamplesPerSide; ++n) {
+      offset[n] = uv.size();
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; i + j < n; ++j)
+          for (int down = 0; down < (i + j + 1 < n ? 2 : 1); ++down)
+            uv.emplace_back((i + (down ? 2.0 : 1.0) / 3.0) / n, (j + (down ? 2.0 : 1.0) / 3.0) / n);
+    }
+    offset[kMaxSamplesPerSide + 1] = uv.size();
+  }
+};
+const SampleLattice& sampleLattice() {
+  static const SampleLattice lattice;
+  return lattice;
+}
+
 }  // namespace
 
 SurfaceSupport::SurfaceSupport(const SubDomain& domain, double cell_spacings) {
@@ -137,17 +159,17 @@ double SurfaceSupport::share(const geometry::Point2& a, double ha, const geometr
   const double reach = reach_spacings * spacing_ + chord_share * size;
   // n x n sub-triangles, each sampled at its centroid: n^2 samples spread evenly over the surface,
   // interpolated in grid coordinates.
-  const int n = std::clamp(static_cast<int>(std::ceil(longest / (2.0 * cell_))), 1, 12);
+  const int n = std::clamp(static_cast<int>(std::ceil(longest / (2.0 * cell_))), 1, kMaxSamplesPerSide);
   const double as = (a.x - s0_) / cell_, at = (a.y - t0_) / cell_, aq = ha - h0_;
   const double bs = (b.x - s0_) / cell_ - as, bt = (b.y - t0_) / cell_ - at, bq = hb - h0_ - aq;
   const double cs = (c.x - s0_) / cell_ - as, ct = (c.y - t0_) / cell_ - at, cq = hc - h0_ - aq;
+  // One flat loop over the lattice (a loop nest of varying short lengths mispredicts its exits).
+  const SampleLattice& lattice = sampleLattice();
   int inside = 0;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; i + j < n; ++j)
-      for (int down = 0; down < (i + j + 1 < n ? 2 : 1); ++down) {
-        const double u = (i + (down ? 2.0 : 1.0) / 3.0) / n, v = (j + (down ? 2.0 : 1.0) / 3.0) / n;
-        if (near(as + u * bs + v * cs, at + u * bt + v * ct, aq + u * bq + v * cq, reach)) ++inside;
-      }
+  for (std::size_t k = lattice.offset[n]; k < lattice.offset[n + 1]; ++k) {
+    const double u = lattice.uv[k].first, v = lattice.uv[k].second;
+    inside += near(as + u * bs + v * cs, at + u * bt + v * ct, aq + u * bq + v * cq, reach) ? 1 : 0;
+  }
   return static_cast<double>(inside) / static_cast<double>(n * n);
 }
 

@@ -44,50 +44,13 @@ void PointBuckets::prefetch(std::int32_t t) const {
 
 void PointBuckets::update(Triangulation& tri) {
   if (tri.touchedTriangles().empty()) return;
-  const auto& touched = tri.touchedTriangles();
-  const auto slots = static_cast<std::size_t>(tri.triangleSlots());
-  if (buckets_.size() < slots) buckets_.resize(slots);
-  if (saved_stamp_.size() < buckets_.size()) saved_stamp_.resize(buckets_.size(), 0);
-  pool_.clear();
-  candidates_.clear();
-  // 0. The touched buckets lie anywhere in memory (a step goes to a random place): ask for all of
-  //    their cache lines at once, so the misses overlap instead of stalling one by one.
-  for (const std::int32_t t : touched) prefetch(t);
-  poolTouched(tri);
-  buildRegion(tri);
-  distributePool(tri);
-  tri.markTouched();
+  stage(tri);
+  moveStaged();
   if (!tri.inStep()) commit();
 }
 
-// 1. Pool the points of every touched slot; the first time a slot is touched in this step its
-//    bucket is swapped out intact, for rollback().
-void PointBuckets::poolTouched(const Triangulation& tri) {
-  const auto& touched = tri.touchedTriangles();
-  const auto slots = static_cast<std::size_t>(tri.triangleSlots());
-  for (const std::int32_t t : touched) {
-    auto& bucket = buckets_[t];
-    if (saved_stamp_[t] != step_epoch_) {
-      saved_stamp_[t] = step_epoch_;
-      if (saved_buckets_.size() <= saved_count_) {
-        saved_buckets_.emplace_back();
-        saved_slots_.emplace_back();
-      }
-      std::swap(saved_buckets_[saved_count_], bucket);
-      saved_slots_[saved_count_] = t;
-      const auto& original = saved_buckets_[saved_count_];
-      pool_.insert(pool_.end(), original.begin(), original.end());
-      ++saved_count_;
-    } else {
-      pool_.insert(pool_.end(), bucket.begin(), bucket.end());
-    }
-    bucket.clear();
-    if (static_cast<std::size_t>(t) < slots && tri.triangleAlive(t)) candidates_.push_back(t);
-  }
-}
-
-// 2. The touched triangles alive now, copied into a compact array with local adjacency: the region
-//    over which distributePool() walks.
+// The touched triangles alive now, copied into a compact array with local adjacency: the region
+// over which regionOwner() walks.
 void PointBuckets::buildRegion(const Triangulation& tri) {
   const auto slots = static_cast<std::size_t>(tri.triangleSlots());
   if (region_stamp_.size() < slots) {
@@ -99,12 +62,21 @@ void PointBuckets::buildRegion(const Triangulation& tri) {
     region_epoch_ = 1;
   }
   region_.clear();
+  // The region's box holds every point to distribute (each lies in one of its triangles).
+  Point2 lo{HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL};
+  for (const std::int32_t t : candidates_)
+    for (std::int32_t i = 0; i < 3; ++i) {
+      const Point2& c = tri.site(tri.origin(3 * t + i));
+      lo = {std::min(lo.x, c.x), std::min(lo.y, c.y)};
+      hi = {std::max(hi.x, c.x), std::max(hi.y, c.y)};
+    }
   for (const std::int32_t t : candidates_) {
     region_stamp_[t] = region_epoch_;
     region_index_[t] = static_cast<std::int32_t>(region_.size());
     RegionTriangle r;
     r.slot = t;
-    for (std::int32_t i = 0; i < 3; ++i) r.corner[i] = tri.site(tri.origin(3 * t + i));
+    for (std::int32_t i = 0; i < 3; ++i)
+      r.edge[i] = geometry::LineSideFilter(tri.site(tri.origin(3 * t + i)), tri.site(tri.origin(3 * t + (i + 1) % 3)), lo, hi);
     region_.push_back(r);
   }
   for (RegionTriangle& r : region_) {
@@ -116,16 +88,14 @@ void PointBuckets::buildRegion(const Triangulation& tri) {
   }
 }
 
-// 3. Distributes the pooled points over the region. Points come in runs from the same old triangle,
-//    so a walk from the last owner ends after a step or two. The inline filter decides almost every
-//    edge test; exact ties go to the triangulation's perturbed rule.
-void PointBuckets::distributePool(const Triangulation& tri) {
-  auto inside = [&](const RegionTriangle& r, const Point2& site, std::int32_t& exit_edge) {
+// Points come in runs from the same old triangle, so a walk from the last owner ends after a step
+// or two. The inline filter decides almost every edge test; exact ties go to the triangulation's
+// perturbed rule.
+std::int32_t PointBuckets::regionOwner(const Triangulation& tri, const Point2& site, std::int32_t& current) const {
+  auto inside = [&](const RegionTriangle& r, std::int32_t& exit_edge) {
     // All three filters first (no data-dependent branch between them): the common case is a
     // point decisively inside.
-    const int s0 = geometry::orient2dFilter(r.corner[0], r.corner[1], site);
-    const int s1 = geometry::orient2dFilter(r.corner[1], r.corner[2], site);
-    const int s2 = geometry::orient2dFilter(r.corner[2], r.corner[0], site);
+    const int s0 = r.edge[0].side(site), s1 = r.edge[1].side(site), s2 = r.edge[2].side(site);
     if (s0 + s1 + s2 == 3) return true;  // all +1
     const int sides[3] = {s0, s1, s2};
     for (std::int32_t i = 0; i < 3; ++i) {
@@ -137,43 +107,112 @@ void PointBuckets::distributePool(const Triangulation& tri) {
     }
     return true;
   };
-  std::int32_t current = 0;
   const auto region_size = static_cast<std::int32_t>(region_.size());
-  for (const BucketPoint& p : pool_) {
-    const Point2 site = p.site();
-    std::int32_t owner = kNone;
-    // Walk inside the region; the region need not be convex, so a walk that would leave it
-    // falls back to scanning the region's few triangles.
-    for (std::int32_t step = 0; step <= region_size; ++step) {
-      std::int32_t exit_edge = -1;
-      if (inside(region_[current], site, exit_edge)) {
-        owner = region_[current].slot;
-        break;
-      }
-      const std::int32_t n = region_[current].neighbour[exit_edge];
-      if (n < 0) break;
-      current = n;
+  // Walk inside the region; the region need not be convex, so a walk that would leave it falls
+  // back to scanning the region's few triangles.
+  for (std::int32_t step = 0; step <= region_size; ++step) {
+    std::int32_t exit_edge = -1;
+    if (inside(region_[current], exit_edge)) return current;
+    const std::int32_t n = region_[current].neighbour[exit_edge];
+    if (n < 0) break;
+    current = n;
+  }
+  for (std::int32_t k = 0; k < region_size; ++k) {
+    std::int32_t exit_edge = -1;
+    if (inside(region_[k], exit_edge)) return current = k;
+  }
+  throw std::logic_error("olsa: internal error: a bucketed point left its region");
+}
+
+void PointBuckets::stage(Triangulation& tri) {
+  if (staged_) throw std::logic_error("olsa: internal error: a second stage in one step");
+  staged_sources_.clear();
+  staged_owner_.clear();
+  staged_classified_ = 0;
+  staged_tri_ = &tri;
+  candidates_.clear();
+  const auto& touched = tri.touchedTriangles();
+  const auto slots = static_cast<std::size_t>(tri.triangleSlots());
+  if (buckets_.size() < slots) buckets_.resize(slots);
+  if (saved_stamp_.size() < buckets_.size()) saved_stamp_.resize(buckets_.size(), 0);
+  // The touched buckets lie anywhere in memory (a step goes to a random place): ask for all of
+  // their cache lines at once, so the misses overlap instead of stalling one by one.
+  for (const std::int32_t t : touched) prefetch(t);
+  for (const std::int32_t t : touched) {
+    staged_sources_.push_back(t);
+    if (static_cast<std::size_t>(t) < slots && tri.triangleAlive(t)) candidates_.push_back(t);
+  }
+  buildRegion(tri);
+  staged_ = true;
+  tri.markTouched();
+}
+
+const std::int32_t* PointBuckets::classify(const Triangulation& tri, std::size_t j) {
+  if (j != staged_classified_) throw std::logic_error("olsa: internal error: staged sources classified out of order");
+  const std::size_t first = staged_owner_.size();
+  const std::int32_t t = staged_sources_[j];
+  const auto& points = buckets_[t];
+  staged_owner_.resize(first + points.size());
+  std::int32_t* owner = staged_owner_.data() + first;
+  // Most points of a slot alive in the region stay in it (a slide reshapes its star's slots, a
+  // flip reuses both of its slots): test that triangle first, in registers.
+  const std::int32_t home = stagedIndex(t);
+  std::int32_t current = home >= 0 ? home : first == 0 ? 0 : owner[-1];
+  if (home >= 0) {
+    const geometry::LineSideFilter e0 = region_[home].edge[0], e1 = region_[home].edge[1], e2 = region_[home].edge[2];
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Point2 site = points[i].site();
+      owner[i] = e0.side(site) + e1.side(site) + e2.side(site) == 3 ? home : regionOwner(tri, site, current);
     }
-    for (std::int32_t k = 0; owner == kNone && k < region_size; ++k) {
-      std::int32_t exit_edge = -1;
-      if (inside(region_[k], site, exit_edge)) {
-        owner = region_[k].slot;
-        current = k;
+  } else {
+    for (std::size_t i = 0; i < points.size(); ++i) owner[i] = regionOwner(tri, points[i].site(), current);
+  }
+  ++staged_classified_;
+  return owner;
+}
+
+// The staged points moved: the first time a slot is a source in this step its bucket is swapped
+// out intact (for rollback()), a later time (update() called again in the step) its points are
+// pooled; then every point is appended to its owner's bucket, in order.
+void PointBuckets::moveStaged() {
+  while (staged_classified_ < staged_sources_.size()) classify(*staged_tri_, staged_classified_);
+  staged_ = false;
+  pool_.clear();
+  source_points_.clear();
+  for (const std::int32_t t : staged_sources_) {
+    if (saved_stamp_[t] != step_epoch_) {
+      saved_stamp_[t] = step_epoch_;
+      if (saved_buckets_.size() <= saved_count_) {
+        saved_buckets_.emplace_back();
+        saved_slots_.emplace_back();
       }
+      std::swap(saved_buckets_[saved_count_], buckets_[t]);
+      saved_slots_[saved_count_] = t;
+      source_points_.push_back(static_cast<std::int64_t>(saved_count_));
+      ++saved_count_;
+    } else {
+      pool_.emplace_back();
+      std::swap(pool_.back(), buckets_[t]);
+      source_points_.push_back(-static_cast<std::int64_t>(pool_.size()));
     }
-    if (owner == kNone) throw std::logic_error("olsa: internal error: a bucketed point left its region");
-    buckets_[owner].push_back(p);
+    buckets_[t].clear();
+  }
+  std::size_t i = 0;
+  for (const std::int64_t k : source_points_) {
+    const auto& points = k >= 0 ? saved_buckets_[static_cast<std::size_t>(k)] : pool_[static_cast<std::size_t>(-k - 1)];
+    for (const BucketPoint& p : points) buckets_[region_[staged_owner_[i++]].slot].push_back(p);
   }
 }
 
 void PointBuckets::commit() {
+  if (staged_) moveStaged();
   // The swapped-out vectors are reused by later steps; one that held a huge bucket (greedy
   // insertion's first triangles) would otherwise keep its capacity for ever.
   const std::size_t keep = 256 + 4 * point_count_ / std::max<std::size_t>(1, buckets_.size());
   for (std::size_t k = 0; k < saved_count_; ++k)
     if (saved_buckets_[k].capacity() > keep) std::vector<BucketPoint>().swap(saved_buckets_[k]);
   saved_count_ = 0;
-  if (pool_.capacity() > 4 * keep) std::vector<BucketPoint>().swap(pool_);
+  pool_.clear();
   if (++step_epoch_ == 0) {
     std::fill(saved_stamp_.begin(), saved_stamp_.end(), 0u);
     step_epoch_ = 1;
@@ -181,6 +220,7 @@ void PointBuckets::commit() {
 }
 
 void PointBuckets::rollback() {
+  staged_ = false;
   for (std::size_t k = saved_count_; k-- > 0;) std::swap(buckets_[saved_slots_[k]], saved_buckets_[k]);
   commit();
 }
@@ -194,6 +234,8 @@ void PointBuckets::compact() {
   saved_count_ = 0;
   pool_.clear();
   pool_.shrink_to_fit();
+  source_points_.clear();
+  source_points_.shrink_to_fit();
 }
 
 void PointBuckets::trim() {

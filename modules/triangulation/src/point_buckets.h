@@ -40,10 +40,33 @@ class PointBuckets {
   /// and before reading points(); at the end of the step call commit() or rollback() together with
   /// Triangulation::commitStep() / rollbackStep().
   void update(Triangulation& tri);
-  /// Keeps the buckets as they are now.
+  /// Keeps the buckets as they are now (and moves the staged points, see stage()).
   void commit();
-  /// Restores the buckets as they were before the first update() of this step.
+  /// Restores the buckets as they were before the first update() of this step (and drops the
+  /// staged assignment).
   void rollback();
+
+  /// update() without moving a point, in two parts: stage() takes the touched triangles' points as
+  /// the sources and the touched triangles alive now as the region; classify(j) decides the new
+  /// owner of source j's points. The buckets stay as they were, so a step rejected on the way costs
+  /// no copy and no undo. commit() moves the points (the same buckets, in the same order, as
+  /// update() would give), rollback() drops them. A pending stage must be committed or rolled back
+  /// before the next stage() or update().
+  void stage(Triangulation& tri);
+  bool staged() const { return staged_; }
+  /// The region's triangles: index k in [0, stagedTriangles()) is triangle slot stagedSlot(k).
+  std::int32_t stagedTriangles() const { return static_cast<std::int32_t>(region_.size()); }
+  std::int32_t stagedSlot(std::int32_t k) const { return region_[k].slot; }
+  /// Region index of slot t, or -1 when t is not in the staged region.
+  std::int32_t stagedIndex(std::int32_t t) const {
+    return static_cast<std::size_t>(t) < region_stamp_.size() && region_stamp_[t] == region_epoch_ ? region_index_[t] : -1;
+  }
+  std::size_t stagedSources() const { return staged_sources_.size(); }
+  /// The points of source j (as points() of its slot).
+  const std::vector<BucketPoint>& stagedPoints(std::size_t j) const { return buckets_[staged_sources_[j]]; }
+  /// The region index of each point of source j, in order. Sources are classified in order
+  /// 0, 1, ... (each once).
+  const std::int32_t* classify(const Triangulation& tri, std::size_t j);
 
   /// Releases the spare capacity that re-bucketing leaves behind (a bucket keeps the capacity of
   /// the largest set of points it ever held; greedy insertion starts from a few huge triangles).
@@ -61,11 +84,12 @@ class PointBuckets {
  private:
   /// Asks the memory system for every cache line of slot t's points (a hint, no effect on results).
   void prefetch(std::int32_t t) const;
-  // The steps of update(): pool the touched buckets' points, copy the touched triangles alive now
-  // into the region, hand each pooled point to its owner in the region.
-  void poolTouched(const Triangulation& tri);
+  /// Copies the touched triangles alive now (candidates_) into the region.
   void buildRegion(const Triangulation& tri);
-  void distributePool(const Triangulation& tri);
+  /// The region index of the triangle owning site (exact), walking from region index `current`.
+  std::int32_t regionOwner(const Triangulation& tri, const Point2& site, std::int32_t& current) const;
+  /// Moves the staged points to their new buckets.
+  void moveStaged();
 
   std::vector<std::vector<BucketPoint>> buckets_;
   std::size_t point_count_ = 0;
@@ -78,12 +102,14 @@ class PointBuckets {
   std::vector<std::uint32_t> saved_stamp_;
   std::uint32_t step_epoch_ = 1;
 
-  // Scratch reused across updates.
-  std::vector<BucketPoint> pool_;
+  // Scratch reused across updates: the buckets of slots that were sources twice in one step, and
+  // where each source's points are in moveStaged() (k >= 0: saved_buckets_[k], else pool_[-k - 1]).
+  std::vector<std::vector<BucketPoint>> pool_;
+  std::vector<std::int64_t> source_points_;
   std::vector<std::int32_t> candidates_;
   // The re-triangulated region, copied compactly for the distribution walk.
   struct RegionTriangle {
-    Point2 corner[3];
+    geometry::LineSideFilter edge[3];  // edge i: corner i -> corner i + 1, over the region's box
     std::int32_t slot;
     std::int32_t neighbour[3];  // region index across edge i (corner[i] -> corner[i+1]), or -1
   };
@@ -91,6 +117,14 @@ class PointBuckets {
   std::vector<std::int32_t> region_index_;  // slot -> region index, valid where region_stamp_ matches
   std::vector<std::uint32_t> region_stamp_;
   std::uint32_t region_epoch_ = 0;
+
+  // stage(): the touched slots whose points move, and each classified point's new owner (region
+  // index), in the order of the slots and of their buckets.
+  bool staged_ = false;
+  std::size_t staged_classified_ = 0;
+  const Triangulation* staged_tri_ = nullptr;
+  std::vector<std::int32_t> staged_sources_;
+  std::vector<std::int32_t> staged_owner_;
 };
 
 }  // namespace olsa::triangulation

@@ -104,4 +104,34 @@ inline int incircle(const Point2& a, const Point2& b, const Point2& c, const Poi
   return detail::incircleExact(a, b, c, d);
 }
 
+/// orient2d(a, b, p)'s filter for many points p inside one known box: the line's differences and
+/// the error bound are computed once for the whole box (a semi-static filter), so a query costs
+/// two subtractions, two products and a comparison. side() is +1 or -1 when it can certify the
+/// sign, 0 when it cannot (then call orient2d or a tie-break). Valid only for p inside the box.
+class LineSideFilter {
+ public:
+  LineSideFilter() = default;
+  /// `lo`, `hi`: corners of a box holding a, b and every point that will be asked.
+  LineSideFilter(const Point2& a, const Point2& b, const Point2& lo, const Point2& hi)
+      : ax_(a.x), ay_(a.y), dx_(b.x - a.x), dy_(b.y - a.y) {
+    // With q = p - a rounded and d = b - a rounded, dx qy - dy qx carries at most three roundings
+    // per product and one for the difference: |error| <= (3u + O(u^2)) (|dx| |qy| + |dy| |qx|),
+    // and |qx| <= wx, |qy| <= wy over the box (the 4u below leaves room for the roundings of wx,
+    // wy and the bound itself). Near underflow the relative model fails, and near overflow a
+    // product could: never decide there.
+    const double wx = std::fmax(std::fabs(hi.x - a.x), std::fabs(lo.x - a.x));
+    const double wy = std::fmax(std::fabs(hi.y - a.y), std::fabs(lo.y - a.y));
+    const double permanent = std::fabs(dx_) * wy + std::fabs(dy_) * wx;
+    const bool in_range = permanent >= detail::kOrientMinPermanent && permanent <= 0x1p1000;  // false for NaN
+    bound_ = in_range ? 4.0 * detail::kEpsilon * permanent : HUGE_VAL;
+  }
+  int side(const Point2& p) const {
+    const double det = dx_ * (p.y - ay_) - dy_ * (p.x - ax_);
+    return (det > bound_) - (det < -bound_);
+  }
+
+ private:
+  double ax_ = 0.0, ay_ = 0.0, dx_ = 0.0, dy_ = 0.0, bound_ = HUGE_VAL;
+};
+
 }  // namespace olsa::geometry
