@@ -129,11 +129,16 @@ void SurfaceSupport::addRanges(Cell& c, const std::vector<float>& sorted_heights
   c.end = static_cast<std::uint32_t>(ranges_.size());
 }
 
-bool SurfaceSupport::near(double fa, double fb, double q, double reach) const {
-  if (!(fa >= 0.0 && fb >= 0.0)) return false;
+std::int64_t SurfaceSupport::cellAt(double fa, double fb) const {
+  if (!(fa >= 0.0 && fb >= 0.0)) return -1;
   const auto a = static_cast<std::int64_t>(fa), b = static_cast<std::int64_t>(fb);
-  if (a >= ns_ || b >= nt_) return false;
-  const Cell& cell = cells_[static_cast<std::size_t>(a * nt_ + b)];
+  if (a >= ns_ || b >= nt_) return -1;
+  return a * nt_ + b;
+}
+
+bool SurfaceSupport::near(std::int64_t cell_index, double q, double reach) const {
+  if (cell_index < 0) return false;
+  const Cell& cell = cells_[static_cast<std::size_t>(cell_index)];
   auto within = [&](const Range& r) {
     const double lo = r.lo, hi = r.hi;
     return (q < lo ? lo - q : (q > hi ? q - hi : 0.0)) <= reach;
@@ -163,14 +168,22 @@ double SurfaceSupport::share(const geometry::Point2& a, double ha, const geometr
   const double as = (a.x - s0_) / cell_, at = (a.y - t0_) / cell_, aq = ha - h0_;
   const double bs = (b.x - s0_) / cell_ - as, bt = (b.y - t0_) / cell_ - at, bq = hb - h0_ - aq;
   const double cs = (c.x - s0_) / cell_ - as, ct = (c.y - t0_) / cell_ - at, cq = hc - h0_ - aq;
-  // One flat loop over the lattice (a loop nest of varying short lengths mispredicts its exits).
+  // The samples' cells first, each asked of the memory system at once (a large cloud's grid is far
+  // from the cache, and a triangle's samples lie in different rows), then tested: one flat loop
+  // each (a loop nest of varying short lengths mispredicts its exits).
   const SampleLattice& lattice = sampleLattice();
-  int inside = 0;
-  for (std::size_t k = lattice.offset[n]; k < lattice.offset[n + 1]; ++k) {
-    const double u = lattice.uv[k].first, v = lattice.uv[k].second;
-    inside += near(as + u * bs + v * cs, at + u * bt + v * ct, aq + u * bq + v * cq, reach) ? 1 : 0;
+  const std::size_t first = lattice.offset[n], count = lattice.offset[n + 1] - first;
+  std::int64_t cell[kMaxSamplesPerSide * kMaxSamplesPerSide];
+  double height[kMaxSamplesPerSide * kMaxSamplesPerSide];
+  for (std::size_t k = 0; k < count; ++k) {
+    const double u = lattice.uv[first + k].first, v = lattice.uv[first + k].second;
+    cell[k] = cellAt(as + u * bs + v * cs, at + u * bt + v * ct);
+    height[k] = aq + u * bq + v * cq;
+    if (cell[k] >= 0) __builtin_prefetch(&cells_[static_cast<std::size_t>(cell[k])]);
   }
-  return static_cast<double>(inside) / static_cast<double>(n * n);
+  int inside = 0;
+  for (std::size_t k = 0; k < count; ++k) inside += near(cell[k], height[k], reach) ? 1 : 0;
+  return static_cast<double>(inside) / static_cast<double>(count);
 }
 
 }  // namespace olsa::annealing

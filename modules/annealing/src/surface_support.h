@@ -34,9 +34,11 @@ class SurfaceSupport {
   double areaPerPoint() const { return spacing_ * spacing_; }
 
  private:
-  /// Whether height q (relative to h0_) lies within `reach` of a height range of the cell at grid
-  /// coordinates (fa, fb) (none outside the grid).
-  bool near(double fa, double fb, double q, double reach) const;
+  /// The index of the cell at grid coordinates (fa, fb), or -1 outside the grid.
+  std::int64_t cellAt(double fa, double fb) const;
+  /// Whether height q (relative to h0_) lies within `reach` of a height range of cell
+  /// `cell_index` (never for -1).
+  bool near(std::int64_t cell_index, double q, double reach) const;
 
   double spacing_ = 0.0, cell_ = 0.0;
   double s0_ = 0.0, t0_ = 0.0;
