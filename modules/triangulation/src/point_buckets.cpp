@@ -197,6 +197,11 @@ void PointBuckets::moveStaged() {
     }
     buckets_[t].clear();
   }
+  // Every region triangle is a source, so it is empty now and will hold exactly the points staged
+  // for it: one allocation at most, instead of growing push by push.
+  region_counts_.assign(region_.size(), 0);
+  for (const std::int32_t k : staged_owner_) ++region_counts_[static_cast<std::size_t>(k)];
+  for (std::size_t k = 0; k < region_.size(); ++k) buckets_[region_[k].slot].reserve(region_counts_[k]);
   std::size_t i = 0;
   for (const std::int64_t k : source_points_) {
     const auto& points = k >= 0 ? saved_buckets_[static_cast<std::size_t>(k)] : pool_[static_cast<std::size_t>(-k - 1)];

@@ -125,6 +125,7 @@ class PointBuckets {
   const Triangulation* staged_tri_ = nullptr;
   std::vector<std::int32_t> staged_sources_;
   std::vector<std::int32_t> staged_owner_;
+  std::vector<std::size_t> region_counts_;  // moveStaged(): points per region triangle
 };
 
 }  // namespace olsa::triangulation
