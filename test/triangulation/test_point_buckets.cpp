@@ -57,14 +57,19 @@ void expectTrimKeepsThePoints(const Triangulation& tri, PointBuckets& buckets) {
   }
 }
 
-void runBucketedOperations(const SiteSampler& sampler, std::vector<Point2> data, std::uint64_t seed, int steps) {
-  std::mt19937_64 rng(seed);
+// The sampler's square's corners and 60 sites drawn from it.
+std::vector<Point2> startVertices(const SiteSampler& sampler, std::mt19937_64& rng) {
   std::vector<Point2> vertices = {{sampler.offset_x + sampler.lo, sampler.offset_y + sampler.lo},
                                   {sampler.offset_x + sampler.hi, sampler.offset_y + sampler.lo},
                                   {sampler.offset_x + sampler.hi, sampler.offset_y + sampler.hi},
                                   {sampler.offset_x + sampler.lo, sampler.offset_y + sampler.hi}};
   for (int i = 0; i < 60; ++i) vertices.push_back(sampler(rng));
-  Triangulation tri = Triangulation::build(vertices);
+  return vertices;
+}
+
+void runBucketedOperations(const SiteSampler& sampler, std::vector<Point2> data, std::uint64_t seed, int steps) {
+  std::mt19937_64 rng(seed);
+  Triangulation tri = Triangulation::build(startVertices(sampler, rng));
   PointBuckets buckets;
   buckets.assign(tri, toPoints(data));
   OperationCounts counts;
@@ -136,11 +141,7 @@ TEST(PointBuckets, UpdateTouchesOnlyTheTrianglesOfTheOperation) {
 // Both must hold the same points in the same order after every step.
 void expectStagingMatchesUpdate(const SiteSampler& sampler, const std::vector<Point2>& data, std::uint64_t seed) {
   std::mt19937_64 build_rng(seed);
-  std::vector<Point2> vertices = {{sampler.offset_x + sampler.lo, sampler.offset_y + sampler.lo},
-                                  {sampler.offset_x + sampler.hi, sampler.offset_y + sampler.lo},
-                                  {sampler.offset_x + sampler.hi, sampler.offset_y + sampler.hi},
-                                  {sampler.offset_x + sampler.lo, sampler.offset_y + sampler.hi}};
-  for (int i = 0; i < 60; ++i) vertices.push_back(sampler(build_rng));
+  const std::vector<Point2> vertices = startVertices(sampler, build_rng);
   Triangulation updated = Triangulation::build(vertices), staged = Triangulation::build(vertices);
   PointBuckets by_update, by_stage;
   by_update.assign(updated, toPoints(data));
