@@ -177,25 +177,26 @@ const std::int32_t* PointBuckets::classify(const Triangulation& tri, std::size_t
 void PointBuckets::moveStaged() {
   while (staged_classified_ < staged_sources_.size()) classify(*staged_tri_, staged_classified_);
   staged_ = false;
+  // Room for every source first, so the pointers into both stay valid.
+  if (saved_buckets_.size() < saved_count_ + staged_sources_.size()) {
+    saved_buckets_.resize(saved_count_ + staged_sources_.size());
+    saved_slots_.resize(saved_buckets_.size());
+  }
   pool_.clear();
+  pool_.reserve(staged_sources_.size());
   source_points_.clear();
   for (const std::int32_t t : staged_sources_) {
+    std::vector<BucketPoint>* from;
     if (saved_stamp_[t] != step_epoch_) {
       saved_stamp_[t] = step_epoch_;
-      if (saved_buckets_.size() <= saved_count_) {
-        saved_buckets_.emplace_back();
-        saved_slots_.emplace_back();
-      }
-      std::swap(saved_buckets_[saved_count_], buckets_[t]);
       saved_slots_[saved_count_] = t;
-      source_points_.push_back(static_cast<std::int64_t>(saved_count_));
-      ++saved_count_;
+      from = &saved_buckets_[saved_count_++];
     } else {
-      pool_.emplace_back();
-      std::swap(pool_.back(), buckets_[t]);
-      source_points_.push_back(-static_cast<std::int64_t>(pool_.size()));
+      from = &pool_.emplace_back();
     }
+    std::swap(*from, buckets_[t]);
     buckets_[t].clear();
+    source_points_.push_back(from);
   }
   // Every region triangle is a source, so it is empty now and will hold exactly the points staged
   // for it: one allocation at most, instead of growing push by push.
@@ -203,10 +204,8 @@ void PointBuckets::moveStaged() {
   for (const std::int32_t k : staged_owner_) ++region_counts_[static_cast<std::size_t>(k)];
   for (std::size_t k = 0; k < region_.size(); ++k) buckets_[region_[k].slot].reserve(region_counts_[k]);
   std::size_t i = 0;
-  for (const std::int64_t k : source_points_) {
-    const auto& points = k >= 0 ? saved_buckets_[static_cast<std::size_t>(k)] : pool_[static_cast<std::size_t>(-k - 1)];
-    for (const BucketPoint& p : points) buckets_[region_[staged_owner_[i++]].slot].push_back(p);
-  }
+  for (const std::vector<BucketPoint>* points : source_points_)
+    for (const BucketPoint& p : *points) buckets_[region_[staged_owner_[i++]].slot].push_back(p);
 }
 
 void PointBuckets::commit() {

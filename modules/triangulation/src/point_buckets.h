@@ -103,9 +103,9 @@ class PointBuckets {
   std::uint32_t step_epoch_ = 1;
 
   // Scratch reused across updates: the buckets of slots that were sources twice in one step, and
-  // where each source's points are in moveStaged() (k >= 0: saved_buckets_[k], else pool_[-k - 1]).
+  // where each source's points are in moveStaged().
   std::vector<std::vector<BucketPoint>> pool_;
-  std::vector<std::int64_t> source_points_;
+  std::vector<const std::vector<BucketPoint>*> source_points_;
   std::vector<std::int32_t> candidates_;
   // The re-triangulated region, copied compactly for the distribution walk.
   struct RegionTriangle {
