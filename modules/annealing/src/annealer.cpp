@@ -50,6 +50,34 @@ using detail::Clock;
 using detail::Deadline;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+std::size_t countDistinct(std::vector<Point2> sites) {
+  std::sort(sites.begin(), sites.end(), geometry::lexLess);
+  return static_cast<std::size_t>(std::unique(sites.begin(), sites.end()) - sites.begin());
+}
+
+/// Options::outline_sites: finite, distinct, counter-clockwise and convex, winding once (its
+/// strict corners are those of its convex hull), with a greedy start and the hull domain.
+void validateOutline(const Options& o) {
+  auto bad = [](const std::string& what) { throw std::invalid_argument("olsa: invalid outline: " + what); };
+  const std::vector<Point2>& q = o.outline_sites;
+  if (q.empty() && o.outline_heights.empty()) return;
+  if (q.size() != o.outline_heights.size()) bad("outline_sites and outline_heights differ in size");
+  if (q.size() < 3) bad("fewer than 3 vertices");
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (!std::isfinite(q[i].x) || !std::isfinite(q[i].y) || !std::isfinite(o.outline_heights[i]))
+      bad("vertex " + std::to_string(i) + " is not finite");
+  if (countDistinct(q) != q.size()) bad("two vertices coincide");
+  std::size_t corners = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const int turn = geometry::orient2d(q[(i + q.size() - 1) % q.size()], q[i], q[(i + 1) % q.size()]);
+    if (turn < 0) bad("not convex and counter-clockwise at vertex " + std::to_string(i));
+    if (turn > 0) ++corners;
+  }
+  if (corners != triangulation::strictConvexHull(q).size()) bad("it winds more than once");
+  if (o.init == InitMode::Random) bad("it needs a greedy start (init greedy or greedy_max)");
+  if (o.domain == DomainMode::Data) bad("it needs the hull domain");
+}
+
 void validate(const SubDomain& d, const Options& o) {
   if (d.sites.size() != d.heights.size())
     throw std::invalid_argument("olsa: " + std::to_string(d.sites.size()) + " sites but " +
@@ -78,11 +106,7 @@ void validate(const SubDomain& d, const Options& o) {
   for (std::size_t i = 0; i < o.fixed_sites.size(); ++i)
     if (!std::isfinite(o.fixed_sites[i].x) || !std::isfinite(o.fixed_sites[i].y) || !std::isfinite(o.fixed_heights[i]))
       bad("fixed site " + std::to_string(i) + " is not finite");
-}
-
-std::size_t countDistinct(std::vector<Point2> sites) {
-  std::sort(sites.begin(), sites.end(), geometry::lexLess);
-  return static_cast<std::size_t>(std::unique(sites.begin(), sites.end()) - sites.begin());
+  validateOutline(o);
 }
 
 /// The output arrays of the model's current state: its surface triangles (all of them with the
@@ -147,7 +171,7 @@ class Stepper {
             const double u = 1.0 - random_.uniform();  // (0, 1]
             target = {from.x + u * (target.x - from.x), from.y + u * (target.y - from.y)};
           }
-          if (!tri.slideVertex(v, target) || model_.crowded(v)) return false;
+          if (!tri.slideVertex(v, target) || model_.misplaced(v)) return false;
           if (options_.move_vertex == 1.0) tri.restoreDelaunay();
           model_.setHeight(v, point.value, point.value);
           moved = v;
@@ -172,7 +196,7 @@ class Stepper {
         site = domain_.sites[point];
         z = domain_.heights[point];
       }
-      if (!tri.moveVertex(v, site, hints_.hint(site)) || model_.crowded(v)) return false;
+      if (!tri.moveVertex(v, site, hints_.hint(site)) || model_.misplaced(v)) return false;
       hints_.remember(site, tri.vertexEdge(v) / 3);
       model_.setHeight(v, z, z);
       moved = v;
@@ -242,9 +266,54 @@ class Stepper {
 
 namespace {
 
-/// The start vertices (hull corners, then the fixed sites) of a budget that fits the data: checks
-/// the sites and the budget.
+/// Appends the fixed sites to the start; each must lie in the closed convex polygon `corners`
+/// (counter-clockwise). Then checks that V covers the start and that `places` (the distinct sites
+/// a vertex can take) cover V.
+void addFixedSitesAndCheckBudget(const std::vector<Point2>& corners, const Options& options, std::size_t places,
+                                 StartVertices& start) {
+  for (std::size_t i = 0; i < options.fixed_sites.size(); ++i) {
+    const Point2& p = options.fixed_sites[i];
+    for (std::size_t k = 0; k < corners.size(); ++k)
+      if (geometry::orient2d(corners[k], corners[(k + 1) % corners.size()], p) < 0)
+        throw std::invalid_argument("olsa: fixed site " + std::to_string(i) + " lies outside the " +
+                                    (start.outline > 0 ? "outline" : "convex hull of the data"));
+    start.sites.push_back(p);
+    start.heights.push_back(options.fixed_heights[i]);
+  }
+  const std::int32_t V = options.vertices;
+  const std::size_t start_count = countDistinct(start.sites);
+  if (static_cast<std::size_t>(V) < start_count)
+    throw std::invalid_argument("olsa: vertex budget " + std::to_string(V) + " is below the " + std::to_string(start_count) +
+                                (start.outline > 0 ? " outline vertices and fixed sites" : " hull corners and fixed sites"));
+  if (static_cast<std::size_t>(V) > places)
+    throw std::invalid_argument("olsa: vertex budget " + std::to_string(V) + " exceeds the " + std::to_string(places) +
+                                (start.outline > 0 ? " places a vertex can take (the outline vertices and the distinct sites inside it)" : " distinct sites"));
+}
+
+/// The start vertices of an outline (Options::outline_sites), then the fixed sites: every site
+/// must lie in the outline; the vertices other than the outline's take the sites strictly inside.
+StartVertices outlineStartVertices(const SubDomain& domain, const Options& options) {
+  const std::vector<Point2>& q = options.outline_sites;
+  std::vector<Point2> corners;  // strict corners, counter-clockwise (validateOutline)
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (geometry::orient2d(q[(i + q.size() - 1) % q.size()], q[i], q[(i + 1) % q.size()]) > 0) corners.push_back(q[i]);
+  std::vector<Point2> inside;
+  for (std::size_t i = 0; i < domain.sites.size(); ++i) {
+    int least = 1;
+    for (std::size_t k = 0; k < corners.size(); ++k)
+      least = std::min(least, geometry::orient2d(corners[k], corners[(k + 1) % corners.size()], domain.sites[i]));
+    if (least < 0) throw std::invalid_argument("olsa: point " + std::to_string(i) + " lies outside the outline");
+    if (least > 0) inside.push_back(domain.sites[i]);
+  }
+  StartVertices start{q, options.outline_heights, static_cast<std::int32_t>(q.size())};
+  addFixedSitesAndCheckBudget(corners, options, q.size() + countDistinct(std::move(inside)), start);
+  return start;
+}
+
+/// The start vertices (hull corners, or an outline, then the fixed sites) of a budget that fits
+/// the data: checks the sites and the budget.
 StartVertices startVertices(const SubDomain& domain, const Options& options) {
+  if (!options.outline_sites.empty()) return outlineStartVertices(domain, options);
   std::size_t distinct = 0;
   const std::vector<std::int32_t> hull = triangulation::strictConvexHull(domain.sites, &distinct);
   if (hull.empty())
@@ -256,25 +325,13 @@ StartVertices startVertices(const SubDomain& domain, const Options& options) {
     throw std::invalid_argument("olsa: vertex budget " + std::to_string(V) + " is below the " +
                                 std::to_string(hull.size()) + " corners of the convex hull");
   StartVertices start;
+  std::vector<Point2> corners;
   for (const std::int32_t i : hull) {
     start.sites.push_back(domain.sites[i]);
     start.heights.push_back(domain.heights[i]);
+    corners.push_back(domain.sites[i]);
   }
-  for (std::size_t i = 0; i < options.fixed_sites.size(); ++i) {
-    const Point2& p = options.fixed_sites[i];
-    for (std::size_t k = 0; k < hull.size(); ++k)
-      if (geometry::orient2d(domain.sites[hull[k]], domain.sites[hull[(k + 1) % hull.size()]], p) < 0)
-        throw std::invalid_argument("olsa: fixed site " + std::to_string(i) + " lies outside the convex hull of the data");
-    start.sites.push_back(p);
-    start.heights.push_back(options.fixed_heights[i]);
-  }
-  const std::size_t start_count = countDistinct(start.sites);
-  if (static_cast<std::size_t>(V) < start_count)
-    throw std::invalid_argument("olsa: vertex budget " + std::to_string(V) + " is below the " +
-                                std::to_string(start_count) + " hull corners and fixed sites");
-  if (static_cast<std::size_t>(V) > distinct)
-    throw std::invalid_argument("olsa: vertex budget " + std::to_string(V) + " exceeds the " +
-                                std::to_string(distinct) + " distinct sites");
+  addFixedSitesAndCheckBudget(corners, options, distinct, start);
   return start;
 }
 
@@ -470,10 +527,10 @@ Result approximateIn(const SubDomain& domain, const Options& options);
 }  // namespace
 
 Result approximate(const SubDomain& domain, const Options& options) {
-  if (options.domain == DomainMode::Automatic) {  // one height field: the data domain
-    Options data = options;
-    data.domain = DomainMode::Data;
-    return approximate(domain, data);
+  if (options.domain == DomainMode::Automatic) {  // one height field: the data domain; a tile: the hull
+    Options resolved = options;
+    resolved.domain = options.outline_sites.empty() ? DomainMode::Data : DomainMode::Hull;
+    return approximate(domain, resolved);
   }
   if (options.domain != DomainMode::Data) return approximateIn(domain, options);
   const auto t_start = Clock::now();
@@ -598,8 +655,12 @@ Result approximateToError(const SubDomain& domain, const Options& options, doubl
   if (!(max_error >= 0.0) || !std::isfinite(max_error)) throw std::invalid_argument("olsa: max_error must be a finite value >= 0");
   std::size_t distinct_sites = 0;
   const std::vector<std::int32_t> hull = triangulation::strictConvexHull(domain.sites, &distinct_sites);
-  if (hull.empty()) throw std::invalid_argument("olsa: fewer than 3 distinct sites, or all collinear");
-  const auto distinct = static_cast<std::int32_t>(distinct_sites);
+  const bool outline = !options.outline_sites.empty();
+  if (hull.empty() && !outline) throw std::invalid_argument("olsa: fewer than 3 distinct sites, or all collinear");
+  // The most vertices a level can have: every distinct site (and, with an outline, its vertices).
+  const auto distinct = static_cast<std::int32_t>(distinct_sites + (outline ? options.outline_sites.size() : 0));
+  // The first level: the hull's corners, or the outline.
+  const auto first = static_cast<std::int32_t>(outline ? options.outline_sites.size() : hull.size());
   auto error_of = [norm](const Result& r) { return norm == ErrorNorm::Rms ? r.stats.final_rms : r.stats.final_max; };
   auto run = [&](std::int32_t vertices, const Result* coarse, std::uint64_t seed) {
     Options o = options;
@@ -615,7 +676,7 @@ Result approximateToError(const SubDomain& domain, const Options& options, doubl
   };
   // 1. Grow until the bound is met.
   std::uint64_t seed = options.seed;
-  Result fail = run(static_cast<std::int32_t>(hull.size()), nullptr, seed++);
+  Result fail = run(first, nullptr, seed++);
   if (error_of(fail) <= max_error) return fail;
   Result meet;
   bool met = false;

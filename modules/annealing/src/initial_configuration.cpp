@@ -3,21 +3,13 @@
 #include "plane.h"
 
 #include <cmath>
-#include <cstring>
 #include <queue>
 #include <unordered_set>
 
 namespace olsa::annealing {
 
 namespace {
-struct SiteHash {
-  std::size_t operator()(const Point2& p) const {
-    std::uint64_t a, b;
-    std::memcpy(&a, &p.x, sizeof a);
-    std::memcpy(&b, &p.y, sizeof b);
-    return static_cast<std::size_t>(a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull + (a << 6) + (a >> 2)));
-  }
-};
+using SiteHash = geometry::Point2Hash;
 
 // The start vertices, each distinct site once (the first occurrence), appended to sites / heights.
 void addDistinctStart(const StartVertices& start, std::unordered_set<Point2, SiteHash>& used, std::vector<Point2>& sites,
@@ -69,7 +61,7 @@ void fillWithRandomSites(SplineModel& model, const SubDomain& domain, std::int32
     if (used.count(domain.sites[i])) continue;
     model.beginStep();
     const std::int32_t v = model.triangulation().insertVertex(domain.sites[i], kNone, true);
-    if (v == kNone) {
+    if (v == kNone || model.onLockedOutline(v)) {
       model.reject();
       continue;
     }
@@ -109,6 +101,7 @@ std::unique_ptr<SplineModel> greedyConfiguration(const SubDomain& domain, const 
     addDistinctStart(start, seen, sites, heights);
   }
   auto model = std::make_unique<SplineModel>(domain, Triangulation::build(sites), heights, heights, height_prior);
+  model->lockOutline(start.outline);
   if (mode == HeightMode::LeastSquares) model->refitHeights();
 
   // Max-heap of (key, slot, version); entries of rewritten slots are stale and skipped.
@@ -142,7 +135,7 @@ std::unique_ptr<SplineModel> greedyConfiguration(const SubDomain& domain, const 
     const triangulation::BucketPoint p = model->buckets().points(top.slot)[best];
     model->beginStep();
     const std::int32_t v = model->triangulation().insertVertex(p.site(), top.slot, true);
-    if (v == kNone || model->crowded(v)) {
+    if (v == kNone || model->misplaced(v)) {
       model->reject();
       continue;
     }

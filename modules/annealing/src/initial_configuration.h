@@ -14,6 +14,9 @@ namespace olsa::annealing {
 struct StartVertices {
   std::vector<Point2> sites;
   std::vector<double> heights;
+  /// The first `outline` start vertices are a fixed outline (Options::outline_sites): their
+  /// heights are locked and no other vertex goes on the domain's boundary.
+  std::int32_t outline = 0;
 };
 
 /// The start vertices plus random distinct data sites up to `vertices`; Delaunay; data heights.

@@ -272,10 +272,16 @@ void SplineModel::refitHeights() {
       }
     }
     for (int i = 0; i < 3; ++i) {
+      if (corner[i] < locked_outline_) continue;  // a locked height: its own row below
       rhs[corner[i]] += weight_ * r[i];
       trace += weight_ * m[i][i];
-      for (int j = 0; j < 3; ++j)
-        if (m[i][j] != 0.0) triplets.emplace_back(corner[i], corner[j], weight_ * m[i][j]);
+      for (int j = 0; j < 3; ++j) {
+        if (m[i][j] == 0.0) continue;
+        if (corner[j] < locked_outline_)
+          rhs[corner[i]] -= weight_ * m[i][j] * heights_[corner[j]];  // a known term
+        else
+          triplets.emplace_back(corner[i], corner[j], weight_ * m[i][j]);
+      }
     }
   }
   // A tiny pull toward the data heights keeps unconstrained vertices (no point in the platelet)
@@ -283,6 +289,11 @@ void SplineModel::refitHeights() {
   const double mu = std::max(height_prior_, 1e-9 * std::max(trace / std::max(1, n), 1e-300));
   for (std::int32_t v = 0; v < n; ++v) {
     if (!tri_.vertexAlive(v)) continue;
+    if (v < locked_outline_) {
+      triplets.emplace_back(v, v, 1.0);
+      rhs[v] = heights_[v];
+      continue;
+    }
     triplets.emplace_back(v, v, mu);
     rhs[v] += mu * data_heights_[v];
   }
@@ -292,7 +303,7 @@ void SplineModel::refitHeights() {
   if (solver.info() != Eigen::Success) return;
   const Eigen::VectorXd h = solver.solve(rhs);
   if (solver.info() != Eigen::Success || !h.allFinite()) return;
-  for (std::int32_t v = 0; v < n; ++v)
+  for (std::int32_t v = locked_outline_; v < n; ++v)
     if (tri_.vertexAlive(v)) heights_[v] = h[v];
   recomputeAll();
 }

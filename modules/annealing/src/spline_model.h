@@ -51,6 +51,15 @@ class SplineModel {
   /// spacing: such a pair's triangles are slivers standing vertical over the plane, and their
   /// world coordinates may round to one point. Steps that make one are void.
   bool crowded(std::int32_t v) const { return tri_.hasNeighbourWithin(v, min_separation_); }
+  /// Vertex ids below `count` are a fixed outline: their heights stay as they are through every
+  /// refit, and a vertex placed on the domain's boundary is misplaced.
+  void lockOutline(std::int32_t count) { locked_outline_ = count; }
+  /// Whether v, just placed, lies on a locked outline (where only the outline's own vertices go).
+  bool onLockedOutline(std::int32_t v) const {
+    return locked_outline_ > 0 && v >= locked_outline_ && tri_.kind(v) != triangulation::VertexKind::Interior;
+  }
+  /// Whether a step that placed v is void: v crowds a neighbour or sits on a locked outline.
+  bool misplaced(std::int32_t v) const { return crowded(v) || onLockedOutline(v); }
   /// Whether sites a and b are closer than that minimum separation (a millionth of the points'
   /// spacing, sqrt(bounding box area / points)).
   bool tooClose(const Point2& a, const Point2& b) const {
@@ -147,6 +156,7 @@ class SplineModel {
   double height_prior_ = 0.0;
   double weight_ = 1.0;  // points each bucketed point counts for (usePoints)
   double min_separation_ = 0.0;
+  std::int32_t locked_outline_ = 0;
   const SurfaceSupport* support_ = nullptr;
   double support_share_ = 0.5, near_ = 2.0, chord_ = 0.1, reach2_ = 0.0, outside2_ = 0.0;
   std::vector<double> fenwick_;  // prefix sums of tri_error_ (1-based)

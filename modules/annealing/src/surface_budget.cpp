@@ -90,7 +90,7 @@ bool spendBudgetOnSurface(SplineModel& model, std::int32_t vertices, std::int32_
     auto apply = [&](const Change& c) {
       const std::int32_t idle = use.idle.empty() ? kNone : use.idle.front();
       const std::int32_t v = c.move ? (tri.moveVertex(idle, c.site, c.triangle) ? idle : kNone) : tri.insertVertex(c.site, c.triangle, true);
-      if (v == kNone || model.crowded(v)) return false;
+      if (v == kNone || model.misplaced(v)) return false;
       model.setHeight(v, c.height, c.height);
       model.settle(v, mode);
       return true;

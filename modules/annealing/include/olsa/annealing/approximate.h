@@ -25,7 +25,7 @@ std::vector<Result> approximateLevels(const SubDomain& domain, const Options& op
 
 /// Error-bounded mode: the smallest vertex budget whose result has a vertical error (RMS or max
 /// |residual|) of at most `max_error`, found by growing a hierarchy by factors of 1.5 from the
-/// hull and then bisecting between the last level that fails and the first that meets the bound,
+/// hull (or Options::outline_sites) and then bisecting between the last level that fails and the first that meets the bound,
 /// each probe refining the failing level (so coarse work is reused, never restarted). Bisection
 /// stops when the bracket is within 1 % (or 1 vertex). options.vertices is ignored. Throws
 /// std::invalid_argument if even every distinct site as a vertex cannot meet the bound.

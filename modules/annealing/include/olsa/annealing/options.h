@@ -131,6 +131,14 @@ struct Options {
   /// `fixed_heights` (same size) start their heights; least squares refits them like any other.
   std::vector<Point2> fixed_sites;
   std::vector<double> fixed_heights;
+  /// A fixed outline instead of the convex hull of the sites (a tile of a survey, olsa/tiling):
+  /// the vertices of a convex polygon, counter-clockwise, collinear ones allowed along its sides,
+  /// enclosing every site. They are vertices of the result with exactly `outline_heights` (no
+  /// least squares changes them), and no other vertex is placed on the outline: tiles given the
+  /// same vertices along a common side meet edge to edge. Takes the hull domain (Automatic
+  /// resolves to it) and a greedy start.
+  std::vector<Point2> outline_sites;
+  std::vector<double> outline_heights;
   std::function<void(const Progress&)> progress;  ///< called once per temperature level
 };
 

@@ -16,6 +16,9 @@
 // or with -ffast-math; see predicates.cpp.
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
 
 namespace olsa::geometry {
 
@@ -26,6 +29,17 @@ struct Point2 {
 
 inline bool operator==(const Point2& a, const Point2& b) { return a.x == b.x && a.y == b.y; }
 inline bool operator!=(const Point2& a, const Point2& b) { return !(a == b); }
+/// A hash of a point's coordinates for unordered containers: equal points (-0 and +0 alike)
+/// hash alike.
+struct Point2Hash {
+  std::size_t operator()(const Point2& p) const {
+    const double x = p.x + 0.0, y = p.y + 0.0;  // -0 becomes +0
+    std::uint64_t a, b;
+    std::memcpy(&a, &x, sizeof a);
+    std::memcpy(&b, &y, sizeof b);
+    return static_cast<std::size_t>(a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull + (a << 6) + (a >> 2)));
+  }
+};
 /// Lexicographic order (x, then y): the order in which duplicates become neighbours.
 inline bool lexLess(const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
 
