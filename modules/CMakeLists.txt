@@ -1,6 +1,6 @@
 # Layers, bottom up; an arrow points only downwards (docs/design.md draws the links):
 #   core, C++17 + Eigen: geometry <- triangulation <- annealing; geometry (+ triangulation)
-#     <- segmentation; geometry, mesh <- stitching
+#     <- segmentation; geometry, mesh <- stitching; annealing, mesh <- tiling
 #   mesh (connectivity: disjoint sets, edge table, boundary loops) depends on nothing
 #   PCL adapters: io <- surface (annealing, segmentation, stitching, io) ; evaluation (geometry, mesh, io)
 add_subdirectory(geometry)
@@ -9,6 +9,7 @@ add_subdirectory(triangulation)
 add_subdirectory(annealing)
 add_subdirectory(segmentation)
 add_subdirectory(stitching)
+add_subdirectory(tiling)
 add_subdirectory(io)
 add_subdirectory(surface)
 add_subdirectory(evaluation)

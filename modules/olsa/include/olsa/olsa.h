@@ -3,7 +3,7 @@
 // (surface::reconstruct) and its PCL classes (olsa::LinearSplineApproximation<PointInT> for one
 // height field, olsa::ScanReconstruction<PointInT> for split, optimized and stitched scans), the
 // optimizer on a projected sub-domain, the exact predicates, the dynamic triangulation, the
-// segmentation and stitching steps, cloud and mesh files, and the evaluation of a mesh against a
+// segmentation and stitching steps, tiled surveys with crack-free seams, cloud and mesh files, and the evaluation of a mesh against a
 // cloud in both directions.
 
 #include <olsa/geometry/point_triangle_distance.h>
@@ -18,6 +18,7 @@
 #include <olsa/segmentation/height_field_check.h>
 #include <olsa/segmentation/patches.h>
 #include <olsa/stitching/stitching.h>
+#include <olsa/tiling/tiled_survey.h>
 #include <olsa/io/cloud_io.h>
 #include <olsa/io/mesh_io.h>
 #include <olsa/surface/float32_rounding.h>
