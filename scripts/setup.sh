@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libxml2-utils
   pybind11-dev python3-dev python3-numpy python3-pytest
+  libopenmpi-dev openmpi-bin
 )
 # `setup.sh --bench`: also what the benchmark scripts need (GNU time for peak memory, jq, CGAL for
 # the grid + edge-collapse peer of scripts/benchmark_peer.sh) and VTK with Xvfb for

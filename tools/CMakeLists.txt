@@ -27,3 +27,23 @@ add_executable(olsa_evaluate olsa_evaluate.cpp)
 target_link_libraries(olsa_evaluate PRIVATE olsa_tools_common olsa::evaluation olsa::io pcl_common)
 olsa_target_warnings(olsa_evaluate)
 install(TARGETS olsa_evaluate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# olsa_tiles shares a survey's tiles among threads; olsa_tiles_mpi, the same source, among the
+# ranks of an MPI job too (built when CMake finds MPI: Debian's libopenmpi-dev).
+add_executable(olsa_tiles olsa_tiles.cpp common/tile_ranks_local.cpp)
+target_link_libraries(olsa_tiles PRIVATE olsa_tools_common olsa::tiling olsa::io pcl_common)
+olsa_target_warnings(olsa_tiles)
+install(TARGETS olsa_tiles RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+option(OLSA_WITH_MPI "Build olsa_tiles_mpi when MPI is found" ON)
+if(OLSA_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    add_executable(olsa_tiles_mpi olsa_tiles.cpp common/tile_ranks_mpi.cpp)
+    target_link_libraries(olsa_tiles_mpi PRIVATE olsa_tools_common olsa::tiling olsa::io pcl_common MPI::MPI_CXX)
+    olsa_target_warnings(olsa_tiles_mpi)
+    install(TARGETS olsa_tiles_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  else()
+    message(STATUS "olsa: MPI not found, olsa_tiles_mpi is not built (install libopenmpi-dev)")
+  endif()
+endif()

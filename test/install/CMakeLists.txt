@@ -3,7 +3,7 @@
 # install.shared_consumer does the same for a BUILD_SHARED_LIBS=ON build of the same sources
 # (modules and tools only), and checks the libraries' SONAME and the installed tools' RPATH.
 set(olsa_tools "")
-foreach(tool olsa_reconstruct olsa_evaluate olsa_triangulate)
+foreach(tool olsa_reconstruct olsa_evaluate olsa_triangulate olsa_tiles)
   if(TARGET ${tool})
     list(APPEND olsa_tools ${tool})
   endif()
@@ -36,7 +36,7 @@ if(NOT OLSA_SANITIZE AND NOT BUILD_SHARED_LIBS)
       "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
       "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/shared"
       "-DBUILD_TYPE=${CMAKE_BUILD_TYPE}"
-      "-DTOOLS=olsa_reconstruct|olsa_evaluate|olsa_triangulate"
+      "-DTOOLS=olsa_reconstruct|olsa_evaluate|olsa_triangulate|olsa_tiles"
       ${common_args}
       -P "${CMAKE_CURRENT_SOURCE_DIR}/shared_build.cmake")
   set_tests_properties(install.shared_consumer PROPERTIES LABELS install TIMEOUT 1800 RUN_SERIAL ON)

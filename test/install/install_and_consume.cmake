@@ -53,7 +53,7 @@ endforeach()
 
 if(SHARED)
   # Every module: libolsa_<m>.so -> .so.<SOVERSION> -> .so.<VERSION>, the SONAME the middle name.
-  foreach(module geometry mesh triangulation annealing segmentation stitching io surface evaluation)
+  foreach(module geometry mesh triangulation annealing segmentation stitching tiling io surface evaluation)
     set(lib "${libdir}/libolsa_${module}.so.${VERSION}")
     if(NOT EXISTS "${lib}" OR NOT EXISTS "${libdir}/libolsa_${module}.so.${SOVERSION}" OR NOT EXISTS "${libdir}/libolsa_${module}.so")
       message(FATAL_ERROR "libolsa_${module}.so, .so.${SOVERSION} and .so.${VERSION} are not all installed")

@@ -795,3 +795,40 @@ if(TARGET olsa_reconstruct)
 endif()
 
 include("${CMAKE_CURRENT_SOURCE_DIR}/las_and_text_cases.cmake")
+
+# olsa_tiles: a synthetic 4 x 4 survey, crack-free and the same on 1 and 2 threads, bad tiles named.
+if(TARGET olsa_tiles)
+  add_executable(check_tile_seams check_tile_seams.cpp)
+  target_link_libraries(check_tile_seams PRIVATE olsa::io olsa::mesh)
+  olsa_target_warnings(check_tile_seams)
+  add_test(NAME tools.olsa_tiles.survey_seams_match_bit_for_bit_on_one_and_two_threads
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/check_tiles.sh" $<TARGET_FILE:olsa_tiles> $<TARGET_FILE:check_tile_seams>
+      "${PROJECT_SOURCE_DIR}/scripts/synthetic_survey.sh" "${CMAKE_CURRENT_BINARY_DIR}/tiles")
+  set_tests_properties(tools.olsa_tiles.survey_seams_match_bit_for_bit_on_one_and_two_threads PROPERTIES LABELS tools TIMEOUT 600)
+  function(olsa_tiles_case name mode output)
+    add_test(NAME tools.olsa_tiles.${name}
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/expect.sh" ${mode} "${output}" -- $<TARGET_FILE:olsa_tiles> ${ARGN})
+    set_tests_properties(tools.olsa_tiles.${name} PROPERTIES LABELS tools TIMEOUT 300)
+  endfunction()
+  set(t "${CMAKE_CURRENT_BINARY_DIR}/tiles_cases")
+  file(MAKE_DIRECTORY "${t}")
+  olsa_tiles_case(help help - -h)
+  olsa_tiles_case(one_scan_as_two_by_two_tiles ok "${t}/samp54/index.json" "${share}/samp54.txt" "${t}/samp54" -tile_size 110,150 -vertices_per_tile 100 -iterations 5000 -quiet)
+  olsa_tiles_case(missing_input_is_refused fail "${t}/missing/index.json" "${t}/no_such.xyz" "${t}/missing")
+  olsa_tiles_case(zero_tile_size_is_refused fail "${t}/zero/index.json" "${share}/samp54.txt" "${t}/zero" -tile_size 0)
+  olsa_tiles_case(malformed_tile_size_is_refused fail "${t}/bad_size/index.json" "${share}/samp54.txt" "${t}/bad_size" -tile_size 10,x)
+  olsa_tiles_case(budget_below_four_is_refused fail "${t}/few/index.json" "${share}/samp54.txt" "${t}/few" -vertices_per_tile 3)
+  olsa_tiles_case(density_and_count_together_are_refused fail "${t}/both/index.json" "${share}/samp54.txt" "${t}/both" -vertices_per_tile 100 -vertex_density 0.1)
+  olsa_tiles_case(one_argument_is_refused fail "${t}/alone/index.json" "${share}/samp54.txt")
+  olsa_tiles_case(zero_error_bound_is_refused fail "${t}/zero_error/index.json" "${share}/samp54.txt" "${t}/zero_error" -max_error 0)
+  olsa_tiles_case(error_bound_with_a_budget_is_refused fail "${t}/bound_budget/index.json" "${share}/samp54.txt" "${t}/bound_budget" -max_error 1 -vertices 500)
+  # The same survey on two MPI ranks: the threaded run's bytes; a failing rank's tile is named.
+  if(TARGET olsa_tiles_mpi AND MPIEXEC_EXECUTABLE)
+    add_test(NAME tools.olsa_tiles_mpi.two_ranks_write_the_bytes_of_the_threaded_run
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/check_tiles_mpi.sh" $<TARGET_FILE:olsa_tiles> $<TARGET_FILE:olsa_tiles_mpi>
+        "${MPIEXEC_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/synthetic_survey.sh" "${CMAKE_CURRENT_BINARY_DIR}/tiles_mpi")
+    # Open MPI's own start-up allocations are not released at exit: no leak check for its ranks.
+    set_tests_properties(tools.olsa_tiles_mpi.two_ranks_write_the_bytes_of_the_threaded_run PROPERTIES LABELS tools TIMEOUT 600
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+endif()

@@ -2,7 +2,7 @@
 # Runs one olsa tool invocation and checks its outcome.
 #   expect.sh ok   OUTPUT -- command...   exit 0, OUTPUT exists and is not empty
 #   expect.sh fail OUTPUT -- command...   exit 1..127 (an error, not a crash), OUTPUT does not exist
-#   expect.sh help -      -- command...   exit 0 and the text mentions every option's default
+#   expect.sh help -      -- command...   exit 0 and every option line (but -h) gives its default
 #   expect.sh MODE OUTPUT --message TEXT -- command...   also: the output of the command contains TEXT
 # In every mode no temporary file OUTPUT.tmp-* may remain.
 set -u
@@ -48,9 +48,14 @@ case "$mode" in
     ;;
   help)
     [ "$rc" -eq 0 ] || problem "expected exit status 0, got $rc"
-    for option in -ascii -plane -quiet; do
-      printf '%s\n' "$log" | grep -- "$option" | grep -q "default" || problem "-h does not give the default of $option"
-    done
+    # Every option line but -h's own gives its default.
+    options=$(printf '%s\n' "$log" | grep -E '^  -[a-z]' | grep -v -E '^  -h ' || true)
+    [ -n "$options" ] || problem "-h lists no option"
+    while IFS= read -r line; do
+      printf '%s\n' "$line" | grep -q "default" || problem "-h does not give the default of: $line"
+    done <<< "$options"
+    printf '%s\n' "$log" | grep -q -E '^  -quiet' || problem "-h does not list -quiet"
+    
     ;;
   *)
     problem "unknown mode $mode"
