@@ -102,6 +102,48 @@ TEST(DataDomain, AStepGetsNoSkirt) {
   EXPECT_FALSE(spans(r));
 }
 
+/// Whether p lies in an output triangle's projection (closed).
+bool covered(const Result& r, const Point2& p) {
+  for (const auto& tri : r.triangles) {
+    const Point2 a = r.sites[tri[0]], b = r.sites[tri[1]], c = r.sites[tri[2]];
+    const auto side = [&](const Point2& u, const Point2& v) { return (v.x - u.x) * (p.y - u.y) - (v.y - u.y) * (p.x - u.x); };
+    if (side(a, b) >= 0 && side(b, c) >= 0 && side(c, a) >= 0) return true;
+  }
+  return false;
+}
+
+TEST(DataDomain, AnIslandAwayFromTheBodyIsCoveredNotLeftOut) {
+  // The body: a wavy surface over the unit square that has work for every vertex. The island: 4 x 4
+  // points 24 spacings beside it on the same surface continued, so that a web from the body fits
+  // them; left out, each would lie about 0.4 from the mesh, not a reach of 3 spacings away.
+  const auto surface = [](double s, double t) { return 0.2 * std::sin(9.0 * s) * std::cos(6.0 * t); };
+  SubDomain d;
+  for (int j = 0; j < kSide; ++j)
+    for (int i = 0; i < kSide; ++i) {
+      const double s = i * kSpacing, t = j * kSpacing;
+      d.sites.push_back({s, t});
+      d.heights.push_back(surface(s, t));
+    }
+  std::vector<Point2> island;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      island.push_back({1.4 + i * kSpacing, 0.4 + j * kSpacing});
+      d.sites.push_back(island.back());
+      d.heights.push_back(surface(island.back().x, island.back().y));
+    }
+  const std::int32_t vertices = 40;
+  const Result r = approximate(d, dataDomain(vertices));
+  EXPECT_EQ(r.sites.size(), static_cast<std::size_t>(vertices));
+  std::set<std::int32_t> used;
+  for (const auto& tri : r.triangles) used.insert(tri.begin(), tri.end());
+  EXPECT_EQ(used.size(), static_cast<std::size_t>(vertices)) << "every vertex is used by an output triangle";
+  std::size_t inside = 0;
+  for (const Point2& p : island) inside += covered(r, p) ? 1 : 0;
+  EXPECT_GE(3 * inside, island.size()) << "the island is meshed, not left out";
+  // No webbing to it: nothing output over the empty band between body and island.
+  EXPECT_FALSE(reachesInto(r, [](double s, double t) { return s > 1.0 + 3 * kSpacing && s < 1.4 - 3 * kSpacing && t >= 0.0; }));
+}
+
 TEST(DataDomain, TheSameSeedGivesTheSameMesh) {
   const SubDomain d = notchedGridWithHole();
   const Result a = approximate(d, dataDomain(50)), b = approximate(d, dataDomain(50));

@@ -564,7 +564,7 @@ Result approximateIn(const SubDomain& domain, const Options& options) {
   // The data domain: the energy knows where the data is, and the start is a valid output too.
   std::unique_ptr<SurfaceSupport> support;
   if (options.domain == DomainMode::Data) {
-    support = std::make_unique<SurfaceSupport>(domain, options.support_cell);
+    support = std::make_unique<SurfaceSupport>(domain, options.support_cell, options.outside_reach);
     model->setSupport(support.get(), options);
     spendBudget(*model, V, fixed, mode, kStartSpendCandidates);
   }

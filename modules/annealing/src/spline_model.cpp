@@ -63,6 +63,7 @@ TriangleFit SplineModel::fitTriangle(std::int32_t t) const {
 
 void SplineModel::setSupport(const SurfaceSupport* support, const Options& options) {
   support_ = support;
+  islands_ = support && support->hasIslands();
   support_share_ = options.support_share;
   near_ = options.support_near;
   chord_ = options.support_chord;
@@ -74,9 +75,9 @@ void SplineModel::setSupport(const SurfaceSupport* support, const Options& optio
 
 namespace {
 double supportShare(const SurfaceSupport& support, const Triangulation& tri, const std::vector<double>& heights,
-                    std::int32_t t, double near, double chord) {
+                    std::int32_t t, double near, double chord, double* island) {
   const std::int32_t a = tri.origin(3 * t), b = tri.origin(3 * t + 1), c = tri.origin(3 * t + 2);
-  return support.share(tri.site(a), heights[a], tri.site(b), heights[b], tri.site(c), heights[c], near, chord);
+  return support.share(tri.site(a), heights[a], tri.site(b), heights[b], tri.site(c), heights[c], near, chord, island);
 }
 double surfaceArea(const Triangulation& tri, const std::vector<double>& heights, std::int32_t t) {
   const std::int32_t a = tri.origin(3 * t), b = tri.origin(3 * t + 1), c = tri.origin(3 * t + 2);
@@ -98,7 +99,8 @@ double SplineModel::triangleEnergy(std::int32_t t) const {
 double SplineModel::evaluate(std::int32_t t, double sse, std::size_t points, bool& surface) const {
   surface = true;
   if (!support_) return sse;
-  const double share = supportShare(*support_, tri_, heights_, t, near_, chord_);
+  double island = 0.0;
+  const double share = supportShare(*support_, tri_, heights_, t, near_, chord_, islands_ ? &island : nullptr);
   surface = share >= support_share_;
   if (surface) {
     // The uncovered part of a surface triangle costs like the points it would hold if it were data.
@@ -107,7 +109,8 @@ double SplineModel::evaluate(std::int32_t t, double sse, std::size_t points, boo
   }
   // Points under a triangle that is not surface are left out: their residual still counts (leaving
   // a misfit out is never cheaper than fitting it), plus a reach each.
-  return sse + weight_ * static_cast<double>(points) * outside2_;
+  // Points of an island that is left out lie as far from the mesh as the island from the other data.
+  return sse + weight_ * static_cast<double>(points) * outside2_ + island;
 }
 
 void SplineModel::recomputeAll() {

@@ -18,20 +18,25 @@ using geometry::SubDomain;
 
 class SurfaceSupport {
  public:
-  /// Cells of `cell_spacings` times the points' spacing in the plane.
-  explicit SurfaceSupport(const SubDomain& domain, double cell_spacings = 1.5);
+  /// Cells of `cell_spacings` times the points' spacing in the plane; an island's points left out
+  /// cost their squared distance beyond `reach_spacings` (what any point left out costs already).
+  explicit SurfaceSupport(const SubDomain& domain, double cell_spacings = 1.5, double reach_spacings = 3.0);
 
   /// The share of the triangle's surface (corners in (s, t) and heights) within reach of the data:
   /// a lattice of samples over its surface, about two cells apart, each within `reach` of a height
-  /// range of its cell. The reach is `reach_spacings` point spacings plus `chord_share` times the
+  /// range of its cell. `island`, if given, receives the island mass under the triangle (the sum, over
+  /// the islands' points under it, of their squared distance to the other data), estimated from the
+  /// samples' cells. The reach is `reach_spacings` point spacings plus `chord_share` times the
   /// triangle's size, sqrt(2 * area) (a coarse triangle is a chord of a curved surface).
   double share(const geometry::Point2& a, double ha, const geometry::Point2& b, double hb, const geometry::Point2& c,
-               double hc, double reach_spacings = 2.0, double chord_share = 0.1) const;
+               double hc, double reach_spacings = 2.0, double chord_share = 0.1, double* island = nullptr) const;
 
   /// The spacing of the points in the plane: sqrt(occupied area / points).
   double spacing() const { return spacing_; }
   /// Projected area per point (spacing squared).
   double areaPerPoint() const { return spacing_ * spacing_; }
+  /// Whether any point lies in a small component of the data away from the rest (an island).
+  bool hasIslands() const { return !island_.empty(); }
 
  private:
   /// The index of the cell at grid coordinates (fa, fb), or -1 outside the grid.
@@ -53,6 +58,14 @@ class SurfaceSupport {
   };
   /// Sets c's ranges from the heights around it (ascending, at least one).
   void addRanges(Cell& c, const std::vector<float>& sorted_heights);
+
+  /// Islands: connected components of the data (cells 8-connected, height ranges of their own points
+  /// less than two cells apart) other than the largest, with fewer than a twentieth of the points.
+  /// Per cell, the points of islands in it times the squared distance from their island to the
+  /// nearest other data beyond the reach (an uncovered island is that far from the mesh, not a reach
+  /// away), per unit of projected area; empty when no island lies beyond the reach.
+  void findIslands(const std::vector<std::pair<std::uint32_t, float>>& sorted_entries, double reach);
+  std::vector<float> island_;
 
   std::vector<Cell> cells_;
   std::vector<Range> ranges_;
