@@ -1,9 +1,9 @@
 #include "surface_support.h"
 
+#include "data_islands.h"
+
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <numeric>
 #include <utility>
 
 namespace olsa::annealing {
@@ -108,111 +108,8 @@ SurfaceSupport::SurfaceSupport(const SubDomain& domain, double cell_spacings, do
       addRanges(cells_[static_cast<std::size_t>(x * nt_ + y)], heights);
     }
   }
-  findIslands(entries, reach_spacings * spacing_);
-}
-
-void SurfaceSupport::findIslands(const std::vector<std::pair<std::uint32_t, float>>& entries, double reach) {
-  // 1. Nodes: per cell, its own points' heights, split where two are more than two cells apart
-  //    (entries are sorted by cell, then height; so are the nodes).
-  struct Node {
-    std::uint32_t cell;
-    float lo, hi;
-    std::uint32_t points;
-  };
-  const auto gap = static_cast<float>(2.0 * cell_);
-  std::vector<Node> nodes;
-  for (std::size_t k = 0; k < entries.size();) {
-    const std::uint32_t c = entries[k].first;
-    Node node{c, entries[k].second, entries[k].second, 0};
-    for (; k < entries.size() && entries[k].first == c; ++k) {
-      if (entries[k].second - node.hi > gap) {
-        nodes.push_back(node);
-        node = {c, entries[k].second, entries[k].second, 0};
-      }
-      node.hi = entries[k].second;
-      ++node.points;
-    }
-    nodes.push_back(node);
-  }
-  auto nodesIn = [&](std::int64_t x, std::int64_t y) {
-    if (x < 0 || y < 0 || x >= ns_ || y >= nt_) return std::pair<std::size_t, std::size_t>{0, 0};
-    const auto c = static_cast<std::uint32_t>(x * nt_ + y);
-    const auto less = [](const Node& n, std::uint32_t cell) { return n.cell < cell; };
-    const auto first = std::lower_bound(nodes.begin(), nodes.end(), c, less);
-    auto last = first;
-    while (last != nodes.end() && last->cell == c) ++last;
-    return std::pair<std::size_t, std::size_t>{static_cast<std::size_t>(first - nodes.begin()),
-                                               static_cast<std::size_t>(last - nodes.begin())};
-  };
-  auto apart = [](const Node& a, const Node& b) { return std::max({0.0f, a.lo - b.hi, b.lo - a.hi}); };
-  // 2. Components: nodes of cells at most two apart whose heights are less than two cells apart.
-  std::vector<std::uint32_t> parent(nodes.size());
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const std::int64_t x = nodes[i].cell / nt_, y = nodes[i].cell % nt_;
-    // The cells up to two away that come later (scan lines leave empty cells between them).
-    for (std::int64_t dx = 0; dx <= 2; ++dx)
-      for (std::int64_t dy = -2; dy <= 2; ++dy) {
-        if (dx == 0 && dy <= 0) continue;
-        const auto [first, last] = nodesIn(x + dx, y + dy);
-        for (std::size_t j = first; j < last; ++j)
-          if (apart(nodes[i], nodes[j]) <= gap) parent[find(static_cast<std::uint32_t>(i))] = find(static_cast<std::uint32_t>(j));
-      }
-  }
-  // 3. The largest component is the body; the others with 3 points to a twentieth of all are islands.
-  std::vector<std::uint32_t> root(nodes.size());
-  std::vector<std::size_t> component_points(nodes.size(), 0);
-  for (std::size_t i = 0; i < nodes.size(); ++i) component_points[root[i] = find(static_cast<std::uint32_t>(i))] += nodes[i].points;
-  const auto body = static_cast<std::uint32_t>(std::max_element(component_points.begin(), component_points.end()) - component_points.begin());
-  auto isIsland = [&](std::uint32_t r) {
-    return r != body && component_points[r] >= 3 && 20 * component_points[r] < entries.size();
-  };
-  bool any = false;
-  for (std::size_t i = 0; i < nodes.size() && !any; ++i) any = isIsland(root[i]);
-  if (!any) return;
-  // 4. Each island's squared distance to the nearest other data: rings of cells around each of its
-  //    nodes, out to kRings cells (farther islands count as that far).
-  constexpr std::int64_t kRings = 32;
-  const double far2 = (kRings * cell_) * (kRings * cell_);
-  std::vector<double> distance2(nodes.size(), far2);
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    if (!isIsland(root[i])) continue;
-    const std::int64_t x = nodes[i].cell / nt_, y = nodes[i].cell % nt_;
-    double best = distance2[root[i]];
-    for (std::int64_t r = 0; r <= kRings; ++r) {
-      const double ring_near = std::max<double>(0.0, static_cast<double>(r - 1)) * cell_;
-      if (ring_near * ring_near >= best) break;
-      for (std::int64_t dx = -r; dx <= r; ++dx)
-        for (std::int64_t dy = -r; dy <= r; ++dy) {
-          if (std::max(std::abs(dx), std::abs(dy)) != r) continue;  // the ring only
-          const auto [first, last] = nodesIn(x + dx, y + dy);
-          const double planar = std::max(0.0, std::sqrt(static_cast<double>(dx * dx + dy * dy)) - 1.0) * cell_;
-          for (std::size_t j = first; j < last; ++j) {
-            if (root[j] == root[i]) continue;
-            const double h = apart(nodes[i], nodes[j]);
-            best = std::min(best, planar * planar + h * h);
-          }
-        }
-    }
-    distance2[root[i]] = best;
-  }
-  // 5. Per cell, the far islands' points times their squared distance beyond the reach, per unit
-  //    of projected area.
-  // Islands nearer than four reaches are left to the support rule: the triangles around them
-  // reach them (measured: at one reach the dragon scan's fragments, 5-10 spacings apart, pull
-  // vertices into overhangs).
-  const double reach2 = reach * reach, per_area = 1.0 / (cell_ * cell_), far_enough = 16.0 * reach2;
-  bool beyond = false;
-  for (std::size_t i = 0; i < nodes.size() && !beyond; ++i) beyond = isIsland(root[i]) && distance2[root[i]] > far_enough;
-  if (!beyond) return;
-  island_.assign(cells_.size(), 0.0f);
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    if (isIsland(root[i]) && distance2[root[i]] > far_enough)
-      island_[nodes[i].cell] += static_cast<float>(nodes[i].points * (distance2[root[i]] - reach2) * per_area);
+  // 3. The far islands' mass per cell.
+  island_ = islandMass(entries, CellGrid{ns_, nt_, cell_}, reach_spacings * spacing_);
 }
 
 void SurfaceSupport::addRanges(Cell& c, const std::vector<float>& sorted_heights) {

@@ -35,7 +35,7 @@ class SurfaceSupport {
   double spacing() const { return spacing_; }
   /// Projected area per point (spacing squared).
   double areaPerPoint() const { return spacing_ * spacing_; }
-  /// Whether any point lies in a small component of the data away from the rest (an island).
+  /// Whether any point lies in a far island (data_islands.h).
   bool hasIslands() const { return !island_.empty(); }
 
  private:
@@ -59,12 +59,8 @@ class SurfaceSupport {
   /// Sets c's ranges from the heights around it (ascending, at least one).
   void addRanges(Cell& c, const std::vector<float>& sorted_heights);
 
-  /// Islands: connected components of the data (cells 8-connected, height ranges of their own points
-  /// less than two cells apart) other than the largest, with fewer than a twentieth of the points.
-  /// Per cell, the points of islands in it times the squared distance from their island to the
-  /// nearest other data beyond the reach (an uncovered island is that far from the mesh, not a reach
-  /// away), per unit of projected area; empty when no island lies beyond the reach.
-  void findIslands(const std::vector<std::pair<std::uint32_t, float>>& sorted_entries, double reach);
+  /// Per cell, the far islands' mass (data_islands.h: their points times their squared distance to
+  /// the other data beyond the reach, per unit of projected area); empty when there is none.
   std::vector<float> island_;
 
   std::vector<Cell> cells_;
