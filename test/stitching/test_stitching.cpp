@@ -798,3 +798,61 @@ TEST(StitchShells, NeverClosesALoneTriangleWithItsOwnTwin) {
   }
   EXPECT_EQ(result.triangles.size(), 33u);  // the shells' own triangles, nothing to fill
 }
+
+namespace olsa::stitching {
+namespace {
+
+/// A bipyramid over the triangle around (0, 0, z): apex `low` below it, `high` above, outward.
+void addBipyramid(std::vector<Eigen::Vector3d>& v, std::vector<Triangle>& t, double z, std::int32_t low, std::int32_t high) {
+  const auto a = static_cast<std::int32_t>(v.size());
+  for (int k = 0; k < 3; ++k) v.emplace_back(std::cos(2.0943951 * k), std::sin(2.0943951 * k), z);
+  for (int k = 0; k < 3; ++k) {
+    const std::int32_t p = a + k, q = a + (k + 1) % 3;
+    t.push_back({p, q, high});
+    t.push_back({q, p, low});
+  }
+}
+
+TEST(StitchShells, APinchedTentOfThreeBecomesItsRimTriangleAndEveryVertexStaysInUse) {
+  // Two closed bipyramids touching at one apex (vertex 0): vertex 0 has two fans of three.
+  std::vector<Eigen::Vector3d> v{{0, 0, 0}, {0, 0, 2}, {0, 0, -2}};
+  std::vector<Triangle> shell;
+  addBipyramid(v, shell, 1.0, 0, 1);
+  addBipyramid(v, shell, -1.0, 2, 0);
+  auto none = [](std::int32_t, std::int32_t) { return std::int32_t{-1}; };
+  const StitchResult r = stitchShells(v, {shell}, none);
+  EXPECT_EQ(r.flattened_tents, 1u);
+  EXPECT_EQ(r.non_manifold_vertices, 0u);
+  EXPECT_EQ(r.boundary_edges, 0u);
+  EXPECT_EQ(r.non_manifold_edges, 0u);
+  EXPECT_EQ(r.orientation_conflicts, 0u);
+  EXPECT_EQ(r.triangles.size(), 12u - 3u + 1u);
+  std::set<std::int32_t> used;
+  for (const Triangle& t : r.triangles) used.insert(t.begin(), t.end());
+  EXPECT_EQ(used.size(), v.size()) << "the apex keeps its other fan";
+  EXPECT_EQ(r.shell_triangles + r.strip_triangles + r.gap_triangles, r.triangles.size());
+  // Both closed pieces stay outward: positive signed volume about the origin.
+  double volume = 0.0;
+  for (const Triangle& t : r.triangles) volume += v[t[0]].dot(v[t[1]].cross(v[t[2]]));
+  EXPECT_GT(volume, 0.0);
+}
+
+TEST(StitchShells, ATentWhoseRimTriangleExistsIsLeftAlone) {
+  // A closed tetrahedron touching a bipyramid at its apex: flattening it would repeat its base.
+  std::vector<Eigen::Vector3d> v{{0, 0, 0}, {0, 0, -2}};
+  std::vector<Triangle> shell;
+  addBipyramid(v, shell, -1.0, 1, 0);
+  const auto a = static_cast<std::int32_t>(v.size());
+  for (int k = 0; k < 3; ++k) v.emplace_back(std::cos(2.0943951 * k), std::sin(2.0943951 * k), 1.0);
+  for (int k = 0; k < 3; ++k) shell.push_back({a + (k + 1) % 3, a + k, 0});  // the tent, apex below
+  shell.push_back({a, a + 1, a + 2});                                         // its base, facing up
+  auto none = [](std::int32_t, std::int32_t) { return std::int32_t{-1}; };
+  const StitchResult r = stitchShells(v, {shell}, none);
+  EXPECT_EQ(r.flattened_tents, 1u) << "the bipyramid's tent goes instead";
+  EXPECT_EQ(r.non_manifold_vertices, 0u);
+  EXPECT_EQ(r.non_manifold_edges, 0u);
+  EXPECT_EQ(r.triangles.size(), 10u - 3u + 1u);
+}
+
+}  // namespace
+}  // namespace olsa::stitching

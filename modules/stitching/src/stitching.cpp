@@ -615,6 +615,76 @@ class Stitcher {
     result_.components = members.size();
   }
 
+  /// A vertex where a closed fan of three triangles (a tent over the triangle of its rim) touches
+  /// the rest: the tent becomes its rim triangle, oriented as the tent's rim edges run. The vertex
+  /// stays in use through its other fan, and every rim edge keeps its number of triangles.
+  void flattenPinchedTents() {
+    std::unordered_map<std::int32_t, std::vector<std::size_t>> around;
+    for (std::size_t t = 0; t < result_.triangles.size(); ++t)
+      for (const std::int32_t v : result_.triangles[t]) around[v].push_back(t);
+    std::set<Triangle> existing;  // corner sets, sorted
+    for (Triangle t : result_.triangles) {
+      std::sort(t.begin(), t.end());
+      existing.insert(t);
+    }
+    std::vector<char> drop(result_.triangles.size(), 0);
+    std::vector<Triangle> rims;
+    std::vector<std::int32_t> apexes;  // in order of the vertices, for determinism
+    for (const auto& [v, list] : around) apexes.push_back(v);
+    std::sort(apexes.begin(), apexes.end());
+    for (const std::int32_t v : apexes) {
+      const std::vector<std::size_t>& list = around[v];
+      if (list.size() < 4) continue;
+      mesh::DisjointSets fans(list.size());
+      for (std::size_t i = 0; i < list.size(); ++i)
+        for (std::size_t j = i + 1; j < list.size(); ++j)
+          if (sharesEdgeAt(result_.triangles[list[i]], result_.triangles[list[j]], v)) fans.unite(i, j);
+      std::map<std::size_t, std::vector<std::size_t>> members;
+      for (std::size_t i = 0; i < list.size(); ++i) members[fans.find(i)].push_back(list[i]);
+      if (members.size() < 2) continue;
+      for (const auto& [root, tent] : members) {
+        if (tent.size() != 3 || std::any_of(tent.begin(), tent.end(), [&](std::size_t t) { return drop[t] != 0; })) continue;
+        // The rim edge of each tent triangle, in its direction: the edge opposite v.
+        Triangle rim{};
+        std::map<std::int32_t, std::int32_t> next;
+        for (const std::size_t t : tent) {
+          const Triangle& tr = result_.triangles[t];
+          const int k = tr[0] == v ? 0 : tr[1] == v ? 1 : 2;
+          next[tr[(k + 1) % 3]] = tr[(k + 2) % 3];
+        }
+        if (next.size() != 3) continue;
+        rim[0] = next.begin()->first;
+        rim[1] = next[rim[0]];
+        rim[2] = next.count(rim[1]) ? next[rim[1]] : rim[0];
+        if (rim[2] == rim[0] || next[rim[2]] != rim[0]) continue;  // not a closed loop of three
+        Triangle key = rim;
+        std::sort(key.begin(), key.end());
+        const Eigen::Vector3d area = (vertices_[rim[1]] - vertices_[rim[0]]).cross(vertices_[rim[2]] - vertices_[rim[0]]);
+        if (existing.count(key) || !(area.norm() > 0.0)) continue;
+        existing.insert(key);
+        for (const std::size_t t : tent) drop[t] = 1;
+        rims.push_back(rim);
+        break;  // one tent per vertex: its other fans keep it in use
+      }
+    }
+    if (rims.empty()) return;
+    std::vector<Triangle> kept;
+    std::size_t shell = 0, strip = 0;
+    for (std::size_t t = 0; t < result_.triangles.size(); ++t) {
+      if (drop[t]) continue;
+      if (t < result_.shell_triangles) ++shell;
+      else if (t < result_.shell_triangles + result_.strip_triangles) ++strip;
+      kept.push_back(result_.triangles[t]);
+    }
+    const std::size_t gap = kept.size() - shell - strip + rims.size();
+    kept.insert(kept.end(), rims.begin(), rims.end());
+    result_.triangles = std::move(kept);
+    result_.shell_triangles = shell;
+    result_.strip_triangles = strip;
+    result_.gap_triangles = gap;
+    result_.flattened_tents = rims.size();
+  }
+
   /// The result with its edge counts.
   StitchResult finish() {
     const mesh::EdgeStatistics counts = mesh::edgeStatistics(result_.triangles);
@@ -721,6 +791,13 @@ class Stitcher {
   /// Per triangle: whether it belongs to a fan of fill triangles only that touches a fan with a
   /// shell triangle at a vertex only (fans at a vertex: triangles joined when they share an edge
   /// at it).
+  /// Whether triangles a and b share an edge that ends at v.
+  static bool sharesEdgeAt(const Triangle& a, const Triangle& b, std::int32_t v) {
+    for (const std::int32_t x : a)
+      if (x != v && std::find(b.begin(), b.end(), x) != b.end()) return true;
+    return false;
+  }
+
   std::vector<char> pinchedFillFans() const {
     std::unordered_map<std::int32_t, std::vector<std::size_t>> around;
     for (std::size_t t = 0; t < result_.triangles.size(); ++t)
@@ -792,6 +869,7 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
   stitcher.closeGaps();
   stitcher.removePinchedFans();
   stitcher.orientComponents();
+  stitcher.flattenPinchedTents();
   return stitcher.finish();
 }
 
