@@ -571,17 +571,7 @@ class Stitcher {
     for (int round = 0; round < 3; ++round) {
       const std::vector<char> drop = pinchedFillFans();
       if (std::find(drop.begin(), drop.end(), 1) == drop.end()) break;
-      std::vector<Triangle> kept;
-      std::size_t kept_strips = 0;
-      for (std::size_t t = 0; t < result_.triangles.size(); ++t) {
-        if (drop[t]) continue;
-        if (t >= result_.shell_triangles && t < result_.shell_triangles + result_.strip_triangles) ++kept_strips;
-        kept.push_back(result_.triangles[t]);
-      }
-      const std::size_t removed = result_.triangles.size() - kept.size();
-      result_.gap_triangles -= removed - (result_.strip_triangles - kept_strips);
-      result_.strip_triangles = kept_strips;
-      result_.triangles = std::move(kept);
+      replaceTriangles(drop, {});
       edges_ = EdgeTable(result_.triangles);
       closeGapLoops();
     }
@@ -619,9 +609,7 @@ class Stitcher {
   /// the rest: the tent becomes its rim triangle, oriented as the tent's rim edges run. The vertex
   /// stays in use through its other fan, and every rim edge keeps its number of triangles.
   void flattenPinchedTents() {
-    std::unordered_map<std::int32_t, std::vector<std::size_t>> around;
-    for (std::size_t t = 0; t < result_.triangles.size(); ++t)
-      for (const std::int32_t v : result_.triangles[t]) around[v].push_back(t);
+    const auto around = trianglesAround();
     std::set<Triangle> existing;  // corner sets, sorted
     for (Triangle t : result_.triangles) {
       std::sort(t.begin(), t.end());
@@ -633,30 +621,25 @@ class Stitcher {
     for (const auto& [v, list] : around) apexes.push_back(v);
     std::sort(apexes.begin(), apexes.end());
     for (const std::int32_t v : apexes) {
-      const std::vector<std::size_t>& list = around[v];
+      const std::vector<std::size_t>& list = around.at(v);
       if (list.size() < 4) continue;
-      mesh::DisjointSets fans(list.size());
-      for (std::size_t i = 0; i < list.size(); ++i)
-        for (std::size_t j = i + 1; j < list.size(); ++j)
-          if (sharesEdgeAt(result_.triangles[list[i]], result_.triangles[list[j]], v)) fans.unite(i, j);
+      mesh::DisjointSets fans = fansAround(v, list);
       std::map<std::size_t, std::vector<std::size_t>> members;
       for (std::size_t i = 0; i < list.size(); ++i) members[fans.find(i)].push_back(list[i]);
       if (members.size() < 2) continue;
       for (const auto& [root, tent] : members) {
         if (tent.size() != 3 || std::any_of(tent.begin(), tent.end(), [&](std::size_t t) { return drop[t] != 0; })) continue;
         // The rim edge of each tent triangle, in its direction: the edge opposite v.
-        Triangle rim{};
         std::map<std::int32_t, std::int32_t> next;
         for (const std::size_t t : tent) {
           const Triangle& tr = result_.triangles[t];
           const int k = tr[0] == v ? 0 : tr[1] == v ? 1 : 2;
           next[tr[(k + 1) % 3]] = tr[(k + 2) % 3];
         }
-        if (next.size() != 3) continue;
-        rim[0] = next.begin()->first;
-        rim[1] = next[rim[0]];
-        rim[2] = next.count(rim[1]) ? next[rim[1]] : rim[0];
-        if (rim[2] == rim[0] || next[rim[2]] != rim[0]) continue;  // not a closed loop of three
+        const auto follow = [&](std::int32_t x) { const auto it = next.find(x); return it == next.end() ? -1 : it->second; };
+        const std::int32_t first = next.begin()->first;
+        const Triangle rim{first, follow(first), follow(follow(first))};
+        if (next.size() != 3 || rim[2] < 0 || follow(rim[2]) != first) continue;  // not a loop of three
         Triangle key = rim;
         std::sort(key.begin(), key.end());
         const Eigen::Vector3d area = (vertices_[rim[1]] - vertices_[rim[0]]).cross(vertices_[rim[2]] - vertices_[rim[0]]);
@@ -668,6 +651,13 @@ class Stitcher {
       }
     }
     if (rims.empty()) return;
+    replaceTriangles(drop, rims);
+    result_.flattened_tents = rims.size();
+  }
+
+  /// Removes the triangles marked in `drop` and appends `added` as gap triangles; the shell, strip
+  /// and gap counts follow.
+  void replaceTriangles(const std::vector<char>& drop, const std::vector<Triangle>& added) {
     std::vector<Triangle> kept;
     std::size_t shell = 0, strip = 0;
     for (std::size_t t = 0; t < result_.triangles.size(); ++t) {
@@ -676,13 +666,11 @@ class Stitcher {
       else if (t < result_.shell_triangles + result_.strip_triangles) ++strip;
       kept.push_back(result_.triangles[t]);
     }
-    const std::size_t gap = kept.size() - shell - strip + rims.size();
-    kept.insert(kept.end(), rims.begin(), rims.end());
+    kept.insert(kept.end(), added.begin(), added.end());
+    result_.gap_triangles = kept.size() - shell - strip;
     result_.triangles = std::move(kept);
     result_.shell_triangles = shell;
     result_.strip_triangles = strip;
-    result_.gap_triangles = gap;
-    result_.flattened_tents = rims.size();
   }
 
   /// The result with its edge counts.
@@ -791,27 +779,34 @@ class Stitcher {
   /// Per triangle: whether it belongs to a fan of fill triangles only that touches a fan with a
   /// shell triangle at a vertex only (fans at a vertex: triangles joined when they share an edge
   /// at it).
-  /// Whether triangles a and b share an edge that ends at v.
-  static bool sharesEdgeAt(const Triangle& a, const Triangle& b, std::int32_t v) {
-    for (const std::int32_t x : a)
-      if (x != v && std::find(b.begin(), b.end(), x) != b.end()) return true;
-    return false;
-  }
-
-  std::vector<char> pinchedFillFans() const {
+  /// Per vertex, the triangles that use it.
+  std::unordered_map<std::int32_t, std::vector<std::size_t>> trianglesAround() const {
     std::unordered_map<std::int32_t, std::vector<std::size_t>> around;
     for (std::size_t t = 0; t < result_.triangles.size(); ++t)
       for (const std::int32_t v : result_.triangles[t]) around[v].push_back(t);
+    return around;
+  }
+
+  /// The fans around v: `list` (the triangles using v) joined where two share an edge ending at v.
+  mesh::DisjointSets fansAround(std::int32_t v, const std::vector<std::size_t>& list) const {
+    mesh::DisjointSets fans(list.size());
+    for (std::size_t i = 0; i < list.size(); ++i)
+      for (std::size_t j = i + 1; j < list.size(); ++j) {
+        const Triangle& a = result_.triangles[list[i]];
+        const Triangle& b = result_.triangles[list[j]];
+        for (const std::int32_t x : a)
+          if (x != v && std::find(b.begin(), b.end(), x) != b.end()) {
+            fans.unite(i, j);
+            break;
+          }
+      }
+    return fans;
+  }
+
+  std::vector<char> pinchedFillFans() const {
     std::vector<char> drop(result_.triangles.size(), 0);
-    for (const auto& [v, list] : around) {
-      mesh::DisjointSets fans(list.size());
-      for (std::size_t i = 0; i < list.size(); ++i)
-        for (std::size_t j = i + 1; j < list.size(); ++j) {
-          int shared = 0;
-          for (const std::int32_t x : result_.triangles[list[i]])
-            for (const std::int32_t y : result_.triangles[list[j]]) shared += (x == y && x != v) ? 1 : 0;
-          if (shared > 0) fans.unite(i, j);
-        }
+    for (const auto& [v, list] : trianglesAround()) {
+      mesh::DisjointSets fans = fansAround(v, list);
       std::map<std::size_t, bool> has_shell;
       for (std::size_t i = 0; i < list.size(); ++i) {
         bool& h = has_shell[fans.find(i)];
