@@ -117,9 +117,8 @@ std::vector<float> islandMass(const std::vector<std::pair<std::uint32_t, float>>
   std::vector<double> distance2(nodes.size(), (kRings * grid.cell) * (kRings * grid.cell));
   for (std::size_t i = 0; i < nodes.size(); ++i)
     if (isIsland(root[i])) distance2[root[i]] = distanceToOtherData(nodes, root, grid, i, kRings, distance2[root[i]]);
-  // 4. Islands nearer than four reaches are left to the support rule: the triangles around them
-  //    reach them (measured: at one reach the dragon scan's fragments, 5-10 spacings apart, pull
-  //    vertices into overhangs).
+  // 4. Islands nearer than four reaches are left to the support rule, as every point left out
+  //    (docs/design.md, "Islands").
   const double reach2 = reach * reach, far_enough = 16.0 * reach2;
   auto isFar = [&](std::size_t i) { return isIsland(root[i]) && distance2[root[i]] > far_enough; };
   bool any = false;

@@ -75,9 +75,10 @@ void SplineModel::setSupport(const SurfaceSupport* support, const Options& optio
 
 namespace {
 double supportShare(const SurfaceSupport& support, const Triangulation& tri, const std::vector<double>& heights,
-                    std::int32_t t, double near, double chord, double* island) {
+                    std::int32_t t, double near, double chord, double* island, double island_below) {
   const std::int32_t a = tri.origin(3 * t), b = tri.origin(3 * t + 1), c = tri.origin(3 * t + 2);
-  return support.share(tri.site(a), heights[a], tri.site(b), heights[b], tri.site(c), heights[c], near, chord, island);
+  return support.share(tri.site(a), heights[a], tri.site(b), heights[b], tri.site(c), heights[c], near, chord, island,
+                       island_below);
 }
 double surfaceArea(const Triangulation& tri, const std::vector<double>& heights, std::int32_t t) {
   const std::int32_t a = tri.origin(3 * t), b = tri.origin(3 * t + 1), c = tri.origin(3 * t + 2);
@@ -100,7 +101,9 @@ double SplineModel::evaluate(std::int32_t t, double sse, std::size_t points, boo
   surface = true;
   if (!support_) return sse;
   double island = 0.0;
-  const double share = supportShare(*support_, tri_, heights_, t, near_, chord_, islands_ ? &island : nullptr);
+  // The island mass only counts for a triangle that is not surface.
+  const double share =
+      supportShare(*support_, tri_, heights_, t, near_, chord_, islands_ ? &island : nullptr, support_share_);
   surface = share >= support_share_;
   if (surface) {
     // The uncovered part of a surface triangle costs like the points it would hold if it were data.

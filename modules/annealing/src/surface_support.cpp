@@ -156,7 +156,7 @@ bool SurfaceSupport::near(std::int64_t cell_index, double q, double reach) const
 
 double SurfaceSupport::share(const geometry::Point2& a, double ha, const geometry::Point2& b, double hb,
                              const geometry::Point2& c, double hc, double reach_spacings, double chord_share,
-                             double* island) const {
+                             double* island, double island_below) const {
   if (cells_.empty()) return 1.0;
   auto len = [](double ds, double dt, double dh) { return std::sqrt(ds * ds + dt * dt + dh * dh); };
   const double longest = std::max({len(b.x - a.x, b.y - a.y, hb - ha), len(c.x - b.x, c.y - b.y, hc - hb),
@@ -188,7 +188,8 @@ double SurfaceSupport::share(const geometry::Point2& a, double ha, const geometr
   }
   int inside = 0;
   for (std::size_t k = 0; k < count; ++k) inside += near(cell[k], height[k], reach) ? 1 : 0;
-  if (island) {
+  const double share = static_cast<double>(inside) / static_cast<double>(count);
+  if (island && share < island_below) {
     // Each sample stands for an equal share of the triangle's projected area.
     double mass = 0.0;
     if (!island_.empty())
@@ -196,7 +197,7 @@ double SurfaceSupport::share(const geometry::Point2& a, double ha, const geometr
         if (cell[k] >= 0) mass += island_[static_cast<std::size_t>(cell[k])];
     *island = mass * 0.5 * std::fabs(bs * ct - bt * cs) * cell_ * cell_ / static_cast<double>(count);
   }
-  return static_cast<double>(inside) / static_cast<double>(count);
+  return share;
 }
 
 }  // namespace olsa::annealing

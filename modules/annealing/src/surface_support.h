@@ -24,12 +24,13 @@ class SurfaceSupport {
 
   /// The share of the triangle's surface (corners in (s, t) and heights) within reach of the data:
   /// a lattice of samples over its surface, about two cells apart, each within `reach` of a height
-  /// range of its cell. `island`, if given, receives the island mass under the triangle (the sum, over
-  /// the islands' points under it, of their squared distance to the other data), estimated from the
-  /// samples' cells. The reach is `reach_spacings` point spacings plus `chord_share` times the
+  /// range of its cell. `island`, if given and the share is below `island_below`, receives the island
+  /// mass under the triangle (the sum, over the islands' points under it, of their squared distance
+  /// to the other data), estimated from the samples' cells. The reach is `reach_spacings` point spacings plus `chord_share` times the
   /// triangle's size, sqrt(2 * area) (a coarse triangle is a chord of a curved surface).
   double share(const geometry::Point2& a, double ha, const geometry::Point2& b, double hb, const geometry::Point2& c,
-               double hc, double reach_spacings = 2.0, double chord_share = 0.1, double* island = nullptr) const;
+               double hc, double reach_spacings = 2.0, double chord_share = 0.1, double* island = nullptr,
+               double island_below = 1.0) const;
 
   /// The spacing of the points in the plane: sqrt(occupied area / points).
   double spacing() const { return spacing_; }
