@@ -26,7 +26,7 @@ std::string number(double v) {
   return buffer;
 }
 
-/// "fast 0.25, default 1, best 4": each preset's factor on the automatic step count.
+/// "fast 0.25, default 1, best 8": each preset's factor on the automatic step count.
 std::string qualityFactors() {
   std::string text;
   for (const auto q : {annealing::Quality::Fast, annealing::Quality::Default, annealing::Quality::Best})

@@ -9,7 +9,7 @@ double qualityFactor(Quality quality) {
   switch (quality) {
     case Quality::Fast: return 0.25;
     case Quality::Default: return 1.0;
-    case Quality::Best: return 4.0;
+    case Quality::Best: return 8.0;
   }
   return 1.0;
 }
