@@ -161,7 +161,7 @@ TEST(Report, KeepsEveryKeyOfTheEarlierSchemas) {
       "final_error", "initial_rms", "final_rms", "final_max", "iterations", "accepted", "seconds",
       "iterations_per_second", "seed", "init", "heights", "height_prior", "requested_iterations", "cuts_source",
       "split", "split_trials", "max_error", "max_error_norm", "budget", "forced", "float64", "cutting_seconds",
-      "optimizing_seconds", "stitching_seconds", "strip_triangles", "gap_triangles", "skipped_fill_triangles", "flattened_tents",
+      "optimizing_seconds", "stitching_seconds", "strip_triangles", "gap_triangles", "skipped_fill_triangles", "flattened_tents", "fill_flips",
       "open_sheet", "boundary_edges", "non_manifold_edges", "non_manifold_vertices", "orientation_conflicts",
       "components", "load_ms", "save_ms", "cuts", "shells", "hierarchy_vertices", "hierarchy_final_errors",
       "hierarchy_boundary_edges"};

@@ -194,6 +194,7 @@ void addSplit(JsonObject& json, const ReconstructSettings& s, const surface::Rec
       .add("gap_triangles", count(st.gap_triangles))
       .add("skipped_fill_triangles", count(st.skipped_triangles))
       .add("flattened_tents", count(st.flattened_tents))
+      .add("fill_flips", count(st.fill_flips))
       .add("open_sheet", r.open_sheet)
       .add("boundary_edges", count(st.boundary_edges))
       .add("non_manifold_edges", count(st.non_manifold_edges))
@@ -243,7 +244,7 @@ const std::vector<std::string>& reportKeys() {
       "start_acceptance", "start_temperature_factor", "refit_every", "budget", "domain_used", "plane_source", "plane", "plane_origin", "float64", "load_ms",
       "project_ms", "optimize_ms", "save_ms", "cutting_seconds", "optimizing_seconds", "stitching_seconds",
       "hierarchy_vertices", "hierarchy_final_errors", "hierarchy_boundary_edges", "cuts_source", "split",
-      "split_trials", "strip_triangles", "gap_triangles", "skipped_fill_triangles", "flattened_tents", "open_sheet", "boundary_edges",
+      "split_trials", "strip_triangles", "gap_triangles", "skipped_fill_triangles", "flattened_tents", "fill_flips", "open_sheet", "boundary_edges",
       "non_manifold_edges", "non_manifold_vertices", "orientation_conflicts", "components", "cuts", "shells"};
   return keys;
 }

@@ -577,6 +577,12 @@ class Stitcher {
     }
   }
 
+  /// The fill's folds, flipped out where two fill triangles meet (the shells stay as annealed).
+  void unfoldFillTriangles() {
+    result_.fill_flips = unfoldFill(vertices_, result_.triangles, result_.shell_triangles, options_.squared_distance_to_data);
+    edges_ = EdgeTable(result_.triangles);
+  }
+
   /// Every connected component (over edges with two triangles) as a whole: a closed one outward
   /// by its signed volume, an open one as the larger part of its shells' area came in.
   void orientComponents() {
@@ -863,6 +869,7 @@ StitchResult stitchShells(const std::vector<Eigen::Vector3d>& vertices, const st
   stitcher.joinFacingPieces();
   stitcher.closeGaps();
   stitcher.removePinchedFans();
+  stitcher.unfoldFillTriangles();
   stitcher.orientComponents();
   stitcher.flattenPinchedTents();
   return stitcher.finish();

@@ -98,6 +98,13 @@ class CloudIndex {
     ready_ = spacing_ > 0.0;
   }
 
+  /// The squared distance from `world` to the nearest point (infinity before the index is ready).
+  double squaredDistance(const Eigen::Vector3d& world) const {
+    double squared = 0.0;
+    if (tree_.nearest(Eigen::Vector3d(world - pivot_), &squared) < 0) return std::numeric_limits<double>::infinity();
+    return squared;
+  }
+
   bool onSurface(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) const {
     if (!ready_) return true;
     const double longest = std::max({(a - b).norm(), (b - c).norm(), (c - a).norm()});
@@ -229,7 +236,7 @@ struct Prepared {
   bool patches = false;  ///< the sub-domains are surface patches (Split::Patches)
   bool trim = false, front_fill = false;  ///< what assemble() does (ReconstructOptions::trim, front_fill)
   std::vector<double> spacings;           ///< with trim: each sub-domain's median site spacing
-  std::shared_ptr<const CloudIndex> cloud;  ///< with front_fill: the cloud, for its surface test
+  std::shared_ptr<const CloudIndex> cloud;  ///< with several sub-domains: the cloud, for the front fill's surface test and the fill's unfolding
 };
 
 /// The re-centred finite points and, for the patches, their normals (zero where not finite).
@@ -418,7 +425,7 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& points, const ReconstructOp
   prepared.front_fill = options.front_fill == FrontFill::Always || (options.front_fill == FrontFill::Default && prepared.patches);
   if (prepared.trim)
     for (const auto& d : prepared.domains) prepared.spacings.push_back(stitching::medianSpacing(d.sites));
-  if (prepared.front_fill && prepared.domains.size() > 1 && !options.stitch.front.on_surface)
+  if (prepared.domains.size() > 1 && !options.stitch.front.on_surface)
     prepared.cloud = std::make_shared<const CloudIndex>(cloud.points, cloud.pivot);
   prepared.out.seconds_cutting = secondsSince(start);
   return prepared;
@@ -504,10 +511,12 @@ Model stitchModel(const Prepared& prepared, const std::vector<annealing::Result>
   // Patches face their points' oriented normals: the orientation is known, not voted.
   stitch.keep_orientation = stitch.keep_orientation || prepared.out.open_sheet || prepared.patches;
   stitch.front_fill = prepared.front_fill;
-  if (const CloudIndex* cloud = prepared.cloud.get())
+  if (const CloudIndex* cloud = prepared.cloud.get()) {
     stitch.front.on_surface = [cloud](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
       return cloud->onSurface(a, b, c);
     };
+    stitch.squared_distance_to_data = [cloud](const Eigen::Vector3d& p) { return cloud->squaredDistance(p); };
+  }
   out.stitch = stitching::stitchShells(
       out.vertices, shells, [&index](std::int32_t v, std::int32_t s) { return index.nearest(v, s); }, stitch);
   out.triangles = std::move(out.stitch.triangles);

@@ -6,7 +6,7 @@
 // triangles: every boundary vertex is matched to the closest boundary vertex of the other shell,
 // duplicate matches are merged, and the strip between the two boundaries is triangulated along
 // the matches. stitchShells keeps that construction and makes it safe for any number of shells,
-// in seven phases:
+// in eight phases:
 //
 //  1. orient the shells: along a common seam two shells must run opposite ways; every pair of
 //     shells votes with its rungs (below), and a maximum spanning tree of these votes
@@ -36,15 +36,19 @@
 //     `max_notch_edges` long), or is longer, is a hole of the data and stays open;
 //  5. remove pinched fans: fans of fill triangles that touch the rest only at a vertex are
 //     removed and their gap closed again (a few rounds);
-//  6. orient the components: each connected component is turned as a whole, a closed one
+//  6. unfold the fill: a diagonal shared by two fill triangles is flipped where that brings the
+//     pair closer to the data (stitching::unfoldFill, with a distance to the data), so a lid that
+//     folded over itself, away from the points, lies on them again;
+//  7. orient the components: each connected component is turned as a whole, a closed one
 //     outward (positive signed volume), an open one the way most of its shells' area came in;
-//  7. flatten pinched tents: a closed fan of three triangles that touches the rest only at its
+//  8. flatten pinched tents: a closed fan of three triangles that touches the rest only at its
 //     apex (data-domain shells can meet so) becomes the triangle of its rim; the apex stays in
 //     use through its other fans.
 //
 // The vertex positions are only read (distances, orientation); nothing moves: the optimized
-// shells stay as annealed, but for the tents of phase 7.
+// shells stay as annealed, but for the tents of phase 8.
 
+#include <olsa/stitching/fill_flips.h>
 #include <olsa/stitching/front_fill.h>
 
 #include <Eigen/Core>
@@ -81,6 +85,9 @@ struct StitchOptions {
   /// (stitching::fillFront: short, consistently oriented continuations of the surface).
   bool front_fill = false;
   FrontFillOptions front;
+  /// The squared distance of a point to the data: where given, phase 6 flips the fill's diagonals
+  /// toward the data (unfoldFill); empty: the fill stays as the gaps were closed.
+  SquaredDistanceToData squared_distance_to_data;
 };
 
 struct StitchResult {
@@ -90,6 +97,7 @@ struct StitchResult {
   std::size_t gap_triangles = 0;     ///< triangles closing gaps (phases 4 and 5: front fill, ear clipping)
   std::size_t skipped_triangles = 0; ///< fill triangles refused because an edge would get a third triangle
   std::size_t flattened_tents = 0;   ///< closed fans of three pinched at a vertex, replaced by their rim triangle
+  std::size_t fill_flips = 0;        ///< diagonals of fill triangles flipped to unfold the fill (phase 6)
   // Counts of the result by mesh::edgeStatistics:
   std::size_t boundary_edges = 0;    ///< left open (holes of the data)
   std::size_t non_manifold_edges = 0;
