@@ -34,7 +34,7 @@ std::size_t unfoldFill(const std::vector<Eigen::Vector3d>& vertices, std::vector
     std::replace(list.begin(), list.end(), from, to);
     std::sort(list.begin(), list.end());
   };
-  // No new triangle thinner than this (squared area): a tiny share of the fill's squared edges.
+  // No new triangle with less area than this: 1e-12 of the fill's mean squared edge.
   double squared_edges = 0.0;
   for (std::size_t t = first_fill; t < triangles.size(); ++t)
     for (int i = 0; i < 3; ++i) squared_edges += (vertices[triangles[t][(i + 1) % 3]] - vertices[triangles[t][i]]).squaredNorm();
