@@ -132,7 +132,11 @@ TEST(DataDomain, AnIslandAwayFromTheBodyIsCoveredNotLeftOut) {
       d.heights.push_back(surface(island.back().x, island.back().y));
     }
   const std::int32_t vertices = 40;
-  const Result r = approximate(d, dataDomain(vertices));
+  // The automatic count would be 150,000 steps; at 30,000 the island was left out on 2 of 5 seeds
+  // once far overhangs cost more (support_far_cap 4), at 100,000 on none.
+  Options options = dataDomain(vertices);
+  options.iterations = 100000;
+  const Result r = approximate(d, options);
   EXPECT_EQ(r.sites.size(), static_cast<std::size_t>(vertices));
   std::set<std::int32_t> used;
   for (const auto& tri : r.triangles) used.insert(tri.begin(), tri.end());

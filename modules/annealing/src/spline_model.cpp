@@ -67,6 +67,7 @@ void SplineModel::setSupport(const SurfaceSupport* support, const Options& optio
   support_share_ = options.support_share;
   near_ = options.support_near;
   chord_ = options.support_chord;
+  far_cap_ = options.support_far_cap;
   const double spacing = support ? support->spacing() : 0.0;
   reach2_ = (options.support_reach * spacing) * (options.support_reach * spacing);
   outside2_ = (options.outside_reach * spacing) * (options.outside_reach * spacing);
@@ -74,11 +75,12 @@ void SplineModel::setSupport(const SurfaceSupport* support, const Options& optio
 }
 
 namespace {
-double supportShare(const SurfaceSupport& support, const Triangulation& tri, const std::vector<double>& heights,
-                    std::int32_t t, double near, double chord, double* island, double island_below) {
+SurfaceSupport::Coverage coverageOf(const SurfaceSupport& support, const Triangulation& tri,
+                                    const std::vector<double>& heights, std::int32_t t, double near, double chord,
+                                    double far_cap, bool island, double island_below) {
   const std::int32_t a = tri.origin(3 * t), b = tri.origin(3 * t + 1), c = tri.origin(3 * t + 2);
-  return support.share(tri.site(a), heights[a], tri.site(b), heights[b], tri.site(c), heights[c], near, chord, island,
-                       island_below);
+  return support.coverage(tri.site(a), heights[a], tri.site(b), heights[b], tri.site(c), heights[c], near, chord,
+                          far_cap, island, island_below);
 }
 double surfaceArea(const Triangulation& tri, const std::vector<double>& heights, std::int32_t t) {
   const std::int32_t a = tri.origin(3 * t), b = tri.origin(3 * t + 1), c = tri.origin(3 * t + 2);
@@ -100,20 +102,20 @@ double SplineModel::triangleEnergy(std::int32_t t) const {
 double SplineModel::evaluate(std::int32_t t, double sse, std::size_t points, bool& surface) const {
   surface = true;
   if (!support_) return sse;
-  double island = 0.0;
   // The island mass only counts for a triangle that is not surface.
-  const double share =
-      supportShare(*support_, tri_, heights_, t, near_, chord_, islands_ ? &island : nullptr, support_share_);
-  surface = share >= support_share_;
+  const SurfaceSupport::Coverage cover =
+      coverageOf(*support_, tri_, heights_, t, near_, chord_, far_cap_, islands_, support_share_);
+  surface = cover.share >= support_share_;
   if (surface) {
-    // The uncovered part of a surface triangle costs like the points it would hold if it were data.
-    const double missing = (1.0 - share) * surfaceArea(tri_, heights_, t) / support_->areaPerPoint();
-    return sse + missing * reach2_;
+    // The uncovered part of a surface triangle costs like the points it would hold if it were data,
+    // each a reach away, or farther where the part lies farther from the data.
+    const double missing = (1.0 - cover.share) * surfaceArea(tri_, heights_, t) / support_->areaPerPoint();
+    return sse + missing * reach2_ * cover.far_factor;
   }
   // Points under a triangle that is not surface are left out: their residual still counts (leaving
   // a misfit out is never cheaper than fitting it), plus a reach each.
   // Points of an island that is left out lie as far from the mesh as the island from the other data.
-  return sse + weight_ * static_cast<double>(points) * outside2_ + island;
+  return sse + weight_ * static_cast<double>(points) * outside2_ + cover.island;
 }
 
 void SplineModel::recomputeAll() {

@@ -159,7 +159,7 @@ class SplineModel {
   std::int32_t locked_outline_ = 0;
   const SurfaceSupport* support_ = nullptr;
   bool islands_ = false;  // the support has islands: a triangle that is not surface costs their mass
-  double support_share_ = 0.5, near_ = 2.0, chord_ = 0.1, reach2_ = 0.0, outside2_ = 0.0;
+  double support_share_ = 0.5, near_ = 2.0, chord_ = 0.1, far_cap_ = 1.0, reach2_ = 0.0, outside2_ = 0.0;
   std::vector<double> fenwick_;  // prefix sums of tri_error_ (1-based)
 
   // The data domain's vertex use: per vertex, the surface triangles using it; per triangle slot,

@@ -154,10 +154,21 @@ bool SurfaceSupport::near(std::int64_t cell_index, double q, double reach) const
   return false;
 }
 
-double SurfaceSupport::share(const geometry::Point2& a, double ha, const geometry::Point2& b, double hb,
-                             const geometry::Point2& c, double hc, double reach_spacings, double chord_share,
-                             double* island, double island_below) const {
-  if (cells_.empty()) return 1.0;
+double SurfaceSupport::distance(std::int64_t cell_index, double q) const {
+  if (cell_index < 0) return HUGE_VAL;
+  const Cell& cell = cells_[static_cast<std::size_t>(cell_index)];
+  auto from = [&](const Range& r) { return q < r.lo ? r.lo - q : (q > r.hi ? q - r.hi : 0.0); };
+  double best = cell.first.lo <= cell.first.hi ? from(cell.first) : HUGE_VAL;
+  for (std::uint32_t k = cell.more; k < cell.end; ++k) best = std::min(best, from(ranges_[k]));
+  return best;
+}
+
+SurfaceSupport::Coverage SurfaceSupport::coverage(const geometry::Point2& a, double ha, const geometry::Point2& b,
+                                                  double hb, const geometry::Point2& c, double hc,
+                                                  double reach_spacings, double chord_share, double far_cap,
+                                                  bool island, double island_below) const {
+  Coverage result;
+  if (cells_.empty()) return result;
   auto len = [](double ds, double dt, double dh) { return std::sqrt(ds * ds + dt * dt + dh * dh); };
   const double longest = std::max({len(b.x - a.x, b.y - a.y, hb - ha), len(c.x - b.x, c.y - b.y, hc - hb),
                                    len(a.x - c.x, a.y - c.y, ha - hc)});
@@ -186,18 +197,30 @@ double SurfaceSupport::share(const geometry::Point2& a, double ha, const geometr
     height[k] = aq + u * bq + v * cq;
     if (cell[k] >= 0) __builtin_prefetch(&cells_[static_cast<std::size_t>(cell[k])]);
   }
+  // A sample out of reach costs by how far out it is, up to the cap: an overhang far from the data
+  // is worse than one that just misses it.
   int inside = 0;
-  for (std::size_t k = 0; k < count; ++k) inside += near(cell[k], height[k], reach) ? 1 : 0;
-  const double share = static_cast<double>(inside) / static_cast<double>(count);
-  if (island && share < island_below) {
+  double far_sum = 0.0;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (near(cell[k], height[k], reach)) {
+      ++inside;
+    } else if (far_cap > 1.0) {
+      const double ratio = distance(cell[k], height[k]) / reach;
+      far_sum += ratio < std::sqrt(far_cap) ? ratio * ratio : far_cap;
+    }
+  }
+  result.share = static_cast<double>(inside) / static_cast<double>(count);
+  if (far_cap > 1.0 && inside < static_cast<int>(count))
+    result.far_factor = far_sum / static_cast<double>(static_cast<int>(count) - inside);
+  if (island && result.share < island_below) {
     // Each sample stands for an equal share of the triangle's projected area.
     double mass = 0.0;
     if (!island_.empty())
       for (std::size_t k = 0; k < count; ++k)
         if (cell[k] >= 0) mass += island_[static_cast<std::size_t>(cell[k])];
-    *island = mass * 0.5 * std::fabs(bs * ct - bt * cs) * cell_ * cell_ / static_cast<double>(count);
+    result.island = mass * 0.5 * std::fabs(bs * ct - bt * cs) * cell_ * cell_ / static_cast<double>(count);
   }
-  return share;
+  return result;
 }
 
 }  // namespace olsa::annealing

@@ -22,15 +22,22 @@ class SurfaceSupport {
   /// cost their squared distance beyond `reach_spacings` (what any point left out costs already).
   explicit SurfaceSupport(const SubDomain& domain, double cell_spacings = 1.5, double reach_spacings = 3.0);
 
-  /// The share of the triangle's surface (corners in (s, t) and heights) within reach of the data:
-  /// a lattice of samples over its surface, about two cells apart, each within `reach` of a height
-  /// range of its cell. `island`, if given and the share is below `island_below`, receives the island
-  /// mass under the triangle (the sum, over the islands' points under it, of their squared distance
-  /// to the other data), estimated from the samples' cells. The reach is `reach_spacings` point spacings plus `chord_share` times the
-  /// triangle's size, sqrt(2 * area) (a coarse triangle is a chord of a curved surface).
-  double share(const geometry::Point2& a, double ha, const geometry::Point2& b, double hb, const geometry::Point2& c,
-               double hc, double reach_spacings = 2.0, double chord_share = 0.1, double* island = nullptr,
-               double island_below = 1.0) const;
+  /// How much of a triangle's surface lies near the data, from a lattice of samples over it (about
+  /// two cells apart), each tested against the height ranges of its cell.
+  struct Coverage {
+    double share = 1.0;       ///< of the samples within reach of a height range of their cell
+    double far_factor = 1.0;  ///< mean, over the samples out of reach, of (distance / reach)^2, each at
+                              ///< most the cap (a sample over no data: the cap); 1 when none is out
+    double island = 0.0;      ///< island mass under the triangle, when asked for and share < island_below
+  };
+  /// Corners in (s, t) and heights. The reach is `reach_spacings` point spacings plus `chord_share`
+  /// times the triangle's size, sqrt(2 * area) (a coarse triangle is a chord of a curved surface).
+  /// `far_cap` <= 1 leaves far_factor at 1 without measuring distances. `island`: also estimate the
+  /// island mass (the sum, over the islands' points under it, of their squared distance to the other
+  /// data) from the samples' cells.
+  Coverage coverage(const geometry::Point2& a, double ha, const geometry::Point2& b, double hb, const geometry::Point2& c,
+                    double hc, double reach_spacings = 2.0, double chord_share = 0.1, double far_cap = 1.0,
+                    bool island = false, double island_below = 1.0) const;
 
   /// The spacing of the points in the plane: sqrt(occupied area / points).
   double spacing() const { return spacing_; }
@@ -45,6 +52,9 @@ class SurfaceSupport {
   /// Whether height q (relative to h0_) lies within `reach` of a height range of cell
   /// `cell_index` (never for -1).
   bool near(std::int64_t cell_index, double q, double reach) const;
+  /// The distance of height q from the nearest height range of cell `cell_index` (infinite for an
+  /// empty cell or -1).
+  double distance(std::int64_t cell_index, double q) const;
 
   double spacing_ = 0.0, cell_ = 0.0;
   double s0_ = 0.0, t0_ = 0.0;

@@ -112,9 +112,12 @@ struct Options {
   double support_chord = 0.1;
   double support_cell = 1.5;
   /// The data domain's costs, in point spacings: a missing point of a surface triangle's uncovered
-  /// part costs `support_reach` squared, a point under a triangle that is not surface
-  /// `outside_reach` squared on top of its residual.
+  /// part costs `support_reach` squared, times (its sample's height distance from the data over the
+  /// near distance)^2 up to `support_far_cap` (a sample over no data: the cap; 1: the reach squared
+  /// whatever the distance), a point under a triangle that is not surface `outside_reach` squared on
+  /// top of its residual.
   double support_reach = 2.0;
+  double support_far_cap = 4.0;
   double outside_reach = 3.0;
   /// The cold tail, the levels after the first (1 - tail_share) of the automatic schedule's 100
   /// (the last tail_share of the steps), runs on all points and (the data domain) with exactly
