@@ -854,5 +854,73 @@ TEST(StitchShells, ATentWhoseRimTriangleExistsIsLeftAlone) {
   EXPECT_EQ(r.triangles.size(), 10u - 3u + 1u);
 }
 
+/// A bipyramid over the regular `sides`-gon around (0, 0, z) of radius 1, apexes as above.
+void addBipyramid(std::vector<Eigen::Vector3d>& v, std::vector<Triangle>& t, double z, std::int32_t low, std::int32_t high,
+                  int sides) {
+  const auto a = static_cast<std::int32_t>(v.size());
+  for (int k = 0; k < sides; ++k) v.emplace_back(std::cos(6.283185307 * k / sides), std::sin(6.283185307 * k / sides), z);
+  for (int k = 0; k < sides; ++k) {
+    const std::int32_t p = a + k, q = a + (k + 1) % sides;
+    t.push_back({p, q, high});
+    t.push_back({q, p, low});
+  }
+}
+
+TEST(StitchShells, APinchedFanOfFiveBecomesALidOverItsRimAndTheModelStaysClosedAndManifold) {
+  // Two closed pentagonal bipyramids touching at one apex (vertex 0): two fans of five there.
+  std::vector<Eigen::Vector3d> v{{0, 0, 0}, {0, 0, 2}, {0, 0, -2}};
+  std::vector<Triangle> shell;
+  addBipyramid(v, shell, 1.0, 0, 1, 5);
+  addBipyramid(v, shell, -1.0, 2, 0, 5);
+  auto none = [](std::int32_t, std::int32_t) { return std::int32_t{-1}; };
+  const StitchResult r = stitchShells(v, {shell}, none);
+  EXPECT_EQ(r.flattened_tents, 1u);
+  EXPECT_EQ(r.non_manifold_vertices, 0u);
+  EXPECT_EQ(r.boundary_edges, 0u);
+  EXPECT_EQ(r.non_manifold_edges, 0u);
+  EXPECT_EQ(r.orientation_conflicts, 0u);
+  EXPECT_EQ(r.triangles.size(), 20u - 5u + 3u) << "a lid of three over the pentagon";
+  std::set<std::int32_t> used;
+  for (const Triangle& t : r.triangles) used.insert(t.begin(), t.end());
+  EXPECT_EQ(used.size(), v.size()) << "the apex keeps its other fan";
+  double volume = 0.0;
+  for (const Triangle& t : r.triangles) volume += v[t[0]].dot(v[t[1]].cross(v[t[2]]));
+  EXPECT_GT(volume, 0.0) << "outward";
+}
+
+TEST(StitchShells, ThreeFansAtOneVertexLeaveOneAfterTwoRounds) {
+  // Three closed bipyramids (4, 6 and 8 sides) sharing one apex, far apart otherwise.
+  std::vector<Eigen::Vector3d> v{{0, 0, 0}, {0, 0, 2}, {0, 0, -2}, {0, 0, 0}};
+  std::vector<Triangle> shell;
+  addBipyramid(v, shell, 1.0, 0, 1, 4);
+  addBipyramid(v, shell, -1.0, 2, 0, 6);
+  // The third lies beside the first two, its low apex at vertex 0 as well.
+  const auto first = static_cast<std::int32_t>(v.size());
+  addBipyramid(v, shell, 0.0, 0, 3, 8);
+  for (std::size_t i = static_cast<std::size_t>(first); i < v.size(); ++i) v[i] += Eigen::Vector3d(3.0, 0.0, 0.0);
+  v[3] = {3.0, 0.0, 1.0};
+  auto none = [](std::int32_t, std::int32_t) { return std::int32_t{-1}; };
+  const StitchResult r = stitchShells(v, {shell}, none);
+  EXPECT_EQ(r.flattened_tents, 2u) << "the fans of 4 and 6 become lids, the one of 8 keeps the apex";
+  EXPECT_EQ(r.non_manifold_vertices, 0u);
+  EXPECT_EQ(r.non_manifold_edges, 0u);
+  EXPECT_EQ(r.boundary_edges, 0u);
+  EXPECT_EQ(r.triangles.size(), 36u - 4u + 2u - 6u + 4u);
+  std::set<std::int32_t> used;
+  for (const Triangle& t : r.triangles) used.insert(t.begin(), t.end());
+  EXPECT_EQ(used.size(), v.size());
+}
+
+TEST(StitchShells, AFanLargerThanTwelveTrianglesStaysPinched) {
+  std::vector<Eigen::Vector3d> v{{0, 0, 0}, {0, 0, 2}, {0, 0, -2}};
+  std::vector<Triangle> shell;
+  addBipyramid(v, shell, 1.0, 0, 1, 13);
+  addBipyramid(v, shell, -1.0, 2, 0, 14);
+  auto none = [](std::int32_t, std::int32_t) { return std::int32_t{-1}; };
+  const StitchResult r = stitchShells(v, {shell}, none);
+  EXPECT_EQ(r.flattened_tents, 0u);
+  EXPECT_EQ(r.non_manifold_vertices, 1u);
+}
+
 }  // namespace
 }  // namespace olsa::stitching

@@ -26,6 +26,10 @@ using mesh::directedKey;
 using mesh::EdgeTable;
 using mesh::edgeKey;
 
+/// Closed fans pinched at a vertex up to this size are flattened into lids over their rims
+/// (phase 8); a larger one is more surface than a pinch, and stays.
+constexpr std::size_t kMaxTentTriangles = 12;
+
 double length(const std::vector<Eigen::Vector3d>& v, std::int32_t a, std::int32_t b) { return (v[a] - v[b]).norm(); }
 
 /// A boundary loop of one shell and where its vertices are.
@@ -611,54 +615,120 @@ class Stitcher {
     result_.components = members.size();
   }
 
-  /// A vertex where a closed fan of three triangles (a tent over the triangle of its rim) touches
-  /// the rest: the tent becomes its rim triangle, oriented as the tent's rim edges run. The vertex
-  /// stays in use through its other fan, and every rim edge keeps its number of triangles.
+  /// A vertex where closed fans (tents over the polygons of their rims) touch: the smallest fan
+  /// (of at most kMaxTentTriangles) becomes a lid over its rim, oriented as the tent's rim edges
+  /// run. The vertex stays in use through its other fans, and every rim edge keeps its number of
+  /// triangles. A few rounds: a vertex where three fans touch needs two.
   void flattenPinchedTents() {
+    for (int round = 0; round < 3; ++round) {
+      const std::size_t flattened = flattenOneTentPerVertex();
+      result_.flattened_tents += flattened;
+      if (flattened == 0) break;
+    }
+  }
+
+  std::size_t flattenOneTentPerVertex() {
     const auto around = trianglesAround();
     std::set<Triangle> existing;  // corner sets, sorted
+    std::set<std::pair<std::int32_t, std::int32_t>> edges;  // undirected, (low, high)
+    const auto edge = [](std::int32_t a, std::int32_t b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
     for (Triangle t : result_.triangles) {
+      for (int k = 0; k < 3; ++k) edges.insert(edge(t[k], t[(k + 1) % 3]));
       std::sort(t.begin(), t.end());
       existing.insert(t);
     }
     std::vector<char> drop(result_.triangles.size(), 0);
-    std::vector<Triangle> rims;
+    std::vector<Triangle> lids;
+    std::size_t flattened = 0;
     std::vector<std::int32_t> apexes;  // in order of the vertices, for determinism
     for (const auto& [v, list] : around) apexes.push_back(v);
     std::sort(apexes.begin(), apexes.end());
     for (const std::int32_t v : apexes) {
       const std::vector<std::size_t>& list = around.at(v);
-      if (list.size() < 4) continue;
+      if (list.size() < 6) continue;  // two closed fans need three triangles each
       mesh::DisjointSets fans = fansAround(v, list);
       std::map<std::size_t, std::vector<std::size_t>> members;
       for (std::size_t i = 0; i < list.size(); ++i) members[fans.find(i)].push_back(list[i]);
       if (members.size() < 2) continue;
-      for (const auto& [root, tent] : members) {
-        if (tent.size() != 3 || std::any_of(tent.begin(), tent.end(), [&](std::size_t t) { return drop[t] != 0; })) continue;
-        // The rim edge of each tent triangle, in its direction: the edge opposite v.
-        std::map<std::int32_t, std::int32_t> next;
-        for (const std::size_t t : tent) {
-          const Triangle& tr = result_.triangles[t];
-          const int k = tr[0] == v ? 0 : tr[1] == v ? 1 : 2;
-          next[tr[(k + 1) % 3]] = tr[(k + 2) % 3];
+      // Smallest fan first (then the first in the vertex's order).
+      std::vector<const std::vector<std::size_t>*> order;
+      for (const auto& [root, tent] : members) order.push_back(&tent);
+      std::stable_sort(order.begin(), order.end(), [](const auto* a, const auto* b) { return a->size() < b->size(); });
+      for (const std::vector<std::size_t>* tent : order) {
+        if (tent->size() > kMaxTentTriangles ||
+            std::any_of(tent->begin(), tent->end(), [&](std::size_t t) { return drop[t] != 0; }))
+          continue;
+        const std::vector<std::int32_t> rim = tentRim(v, *tent);
+        if (rim.empty()) continue;
+        const std::vector<Triangle> lid = lidOver(rim, edges, existing);
+        if (lid.empty()) continue;
+        for (const Triangle& t : lid) {
+          for (int k = 0; k < 3; ++k) edges.insert(edge(t[k], t[(k + 1) % 3]));
+          Triangle key = t;
+          std::sort(key.begin(), key.end());
+          existing.insert(key);
         }
-        const auto follow = [&](std::int32_t x) { const auto it = next.find(x); return it == next.end() ? -1 : it->second; };
-        const std::int32_t first = next.begin()->first;
-        const Triangle rim{first, follow(first), follow(follow(first))};
-        if (next.size() != 3 || rim[2] < 0 || follow(rim[2]) != first) continue;  // not a loop of three
-        Triangle key = rim;
-        std::sort(key.begin(), key.end());
-        const Eigen::Vector3d area = (vertices_[rim[1]] - vertices_[rim[0]]).cross(vertices_[rim[2]] - vertices_[rim[0]]);
-        if (existing.count(key) || !(area.norm() > 0.0)) continue;
-        existing.insert(key);
-        for (const std::size_t t : tent) drop[t] = 1;
-        rims.push_back(rim);
-        break;  // one tent per vertex: its other fans keep it in use
+        for (const std::size_t t : *tent) drop[t] = 1;
+        lids.insert(lids.end(), lid.begin(), lid.end());
+        ++flattened;
+        break;  // one tent per vertex and round: its other fans keep it in use
       }
     }
-    if (rims.empty()) return;
-    replaceTriangles(drop, rims);
-    result_.flattened_tents = rims.size();
+    if (flattened > 0) replaceTriangles(drop, lids);
+    return flattened;
+  }
+
+  /// The rim of a closed fan around v, in the fan's direction (each triangle's edge opposite v);
+  /// empty unless the rim is one simple loop through every triangle.
+  std::vector<std::int32_t> tentRim(std::int32_t v, const std::vector<std::size_t>& tent) const {
+    std::map<std::int32_t, std::int32_t> next;
+    for (const std::size_t t : tent) {
+      const Triangle& tr = result_.triangles[t];
+      const int k = tr[0] == v ? 0 : tr[1] == v ? 1 : 2;
+      if (!next.emplace(tr[(k + 1) % 3], tr[(k + 2) % 3]).second) return {};
+    }
+    std::vector<std::int32_t> rim{next.begin()->first};
+    while (rim.size() < next.size()) {
+      const auto it = next.find(rim.back());
+      if (it == next.end() || it->second == rim.front()) return {};
+      rim.push_back(it->second);
+    }
+    const auto last = next.find(rim.back());
+    if (last == next.end() || last->second != rim.front()) return {};
+    return rim;
+  }
+
+  /// The rim polygon cut into triangles that run its way, each new diagonal the shortest left
+  /// (ear clipping); empty if a diagonal would repeat an edge, a triangle would repeat one in
+  /// `existing` or have no area.
+  std::vector<Triangle> lidOver(std::vector<std::int32_t> rim, const std::set<std::pair<std::int32_t, std::int32_t>>& edges,
+                                const std::set<Triangle>& existing) const {
+    const auto has_area = [&](std::int32_t a, std::int32_t b, std::int32_t c) {
+      return (vertices_[b] - vertices_[a]).cross(vertices_[c] - vertices_[a]).norm() > 0.0;
+    };
+    std::vector<Triangle> lid;
+    while (rim.size() > 3) {
+      const std::size_t n = rim.size();
+      std::size_t best = n;
+      double best_length = HUGE_VAL;
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::int32_t a = rim[(i + n - 1) % n], b = rim[i], c = rim[(i + 1) % n];
+        if (edges.count({std::min(a, c), std::max(a, c)}) || !has_area(a, b, c)) continue;
+        const double length = (vertices_[c] - vertices_[a]).squaredNorm();
+        if (length < best_length) {
+          best_length = length;
+          best = i;
+        }
+      }
+      if (best == n) return {};
+      lid.push_back({rim[(best + n - 1) % n], rim[best], rim[(best + 1) % n]});
+      rim.erase(rim.begin() + static_cast<std::ptrdiff_t>(best));
+    }
+    Triangle key{rim[0], rim[1], rim[2]};
+    std::sort(key.begin(), key.end());
+    if (existing.count(key) || !has_area(rim[0], rim[1], rim[2])) return {};
+    lid.push_back({rim[0], rim[1], rim[2]});
+    return lid;
   }
 
   /// Removes the triangles marked in `drop` and appends `added` as gap triangles; the shell, strip

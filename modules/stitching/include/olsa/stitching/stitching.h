@@ -41,9 +41,10 @@
 //     folded over itself, away from the points, lies on them again;
 //  7. orient the components: each connected component is turned as a whole, a closed one
 //     outward (positive signed volume), an open one the way most of its shells' area came in;
-//  8. flatten pinched tents: a closed fan of three triangles that touches the rest only at its
-//     apex (data-domain shells can meet so) becomes the triangle of its rim; the apex stays in
-//     use through its other fans.
+//  8. flatten pinched tents: where closed fans of triangles touch only at their apex (data-domain
+//     shells can meet so), the smallest (at most 12 triangles) becomes a lid over its rim, cut by
+//     ear clipping (shortest diagonal first, no edge repeated); the apex stays in use through its
+//     other fans (a few rounds, one fan per vertex each).
 //
 // The vertex positions are only read (distances, orientation); nothing moves: the optimized
 // shells stay as annealed, but for the tents of phase 8.
@@ -96,7 +97,7 @@ struct StitchResult {
   std::size_t strip_triangles = 0;   ///< fill-the-gap triangles along matched boundaries
   std::size_t gap_triangles = 0;     ///< triangles closing gaps (phases 4 and 5: front fill, ear clipping)
   std::size_t skipped_triangles = 0; ///< fill triangles refused because an edge would get a third triangle
-  std::size_t flattened_tents = 0;   ///< closed fans of three pinched at a vertex, replaced by their rim triangle
+  std::size_t flattened_tents = 0;   ///< closed fans pinched at a vertex, replaced by lids over their rims
   std::size_t fill_flips = 0;        ///< diagonals of fill triangles flipped to unfold the fill (phase 6)
   // Counts of the result by mesh::edgeStatistics:
   std::size_t boundary_edges = 0;    ///< left open (holes of the data)
