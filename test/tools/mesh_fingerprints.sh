@@ -36,7 +36,7 @@ run "$r" "$data/sphere_3000.xyz" "$out/fp_sphere_auto_levels.ply" -cuts auto -le
 run "$r" "$data/sphere_3000.xyz" "$out/fp_sphere_auto_max_error.ply" -cuts auto -max_error 0.002 -iterations 30000 -domain hull
 printf '0 0 1 -260\n' >"$out/fp_cut.txt"
 run "$r" "$share/samp54.txt" "$out/fp_samp54_given_cut.ply" -cuts "$out/fp_cut.txt" -vertices 300 -iterations 40000 -domain hull
-# The defaults (the automatic plane, the data domain for one field, the hull for stitched models).
+# The defaults (the automatic plane, the data domain for one field and for surface patches, the hull for half-space cuts).
 run "$r" "$share/bun0.pcd" "$out/fp_bun0_default.ply" -vertices 100 -iterations 40000
 run "$r" "$share/samp54.txt" "$out/fp_samp54_default_levels.ply" -levels 60,120,250 -iterations 60000
 run "$r" "$share/samp54.txt" "$out/fp_samp54_default_max_error.ply" -max_error 1.5 -iterations 40000

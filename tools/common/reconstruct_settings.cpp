@@ -80,8 +80,8 @@ void declareAnnealingOptions(Options& options) {
   options.value("-domain", "auto|hull|data",
                 "which triangles are surface: hull, the convex hull of the projected points (the paper); data, only "
                 "those whose surface lies near the data, with the vertices spent on them: gaps, holes, concave "
-                "outlines and occlusion jumps stay open; auto, data for one height field and hull for the "
-                "sub-domains of a stitched model (-cuts) (default " +
+                "outlines and occlusion jumps stay open; auto, data for one height field and for surface "
+                "patches (-cuts patches, and auto where it keeps them), hull for half-space cuts (default " +
                     std::string(annealing::toString(defaults.domain)) + ")");
 }
 

@@ -82,9 +82,10 @@ std::string cutsJson(const std::vector<segmentation::HalfSpace>& cuts) {
 
 /// The domain the sub-domains were optimized in: "hull", "data" or "mixed" (a data-domain
 /// sub-domain that fell back to the hull beside others that did not).
-std::string domainUsed(annealing::DomainMode asked, const surface::Model& model) {
+std::string domainUsed(annealing::DomainMode asked, surface::Split split, const surface::Model& model) {
   using annealing::DomainMode;
-  if (asked == DomainMode::Hull || (asked == DomainMode::Automatic && model.shells.size() > 1)) return "hull";
+  const bool hull_shells = model.shells.size() > 1 && split != surface::Split::Patches;  // what auto gives
+  if (asked == DomainMode::Hull || (asked == DomainMode::Automatic && hull_shells)) return "hull";
   std::size_t fallbacks = 0;
   for (const auto& sh : model.shells) fallbacks += sh.stats.hull_fallback ? 1 : 0;
   return fallbacks == 0 ? "data" : (fallbacks == model.shells.size() ? "hull" : "mixed");
@@ -163,7 +164,7 @@ void addParameters(JsonObject& json, const ReconstructSettings& s) {
 void addStages(JsonObject& json, const ReconstructSettings& s, const surface::Reconstruction& r, const ReportRun& run) {
   const surface::Model& m = r.finest();
   const bool one = m.shells.size() == 1;
-  json.add("domain_used", domainUsed(s.options.annealing.domain, m))
+  json.add("domain_used", domainUsed(s.options.annealing.domain, r.split, m))
       .add("plane_source", one && r.split == surface::Split::None ? m.shells[0].plane_name : planeSource(s))
       .add("plane", one ? vec(m.shells[0].plane) : std::vector<double>{})
       .add("plane_origin", one ? vec(m.shells[0].frame.origin) : std::vector<double>{})

@@ -535,8 +535,11 @@ Model assemble(const Prepared& prepared, std::vector<annealing::Result>& results
 annealing::Options subDomainAnnealing(const Prepared& prepared, const ReconstructOptions& options) {
   annealing::Options a = options.annealing;
   if (prepared.domains.size() > 1) a.min_iterations = options.sub_domain_min_iterations;
+  // Automatic: the data domain for one field and for surface patches; half-space cuts keep hull
+  // shells, whose seams meet along the cuts (data-domain shells leave them open).
   if (a.domain == annealing::DomainMode::Automatic)
-    a.domain = prepared.domains.size() > 1 ? annealing::DomainMode::Hull : annealing::DomainMode::Data;
+    a.domain = prepared.domains.size() > 1 && !prepared.patches ? annealing::DomainMode::Hull
+                                                                : annealing::DomainMode::Data;
   return a;
 }
 

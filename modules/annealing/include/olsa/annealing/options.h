@@ -40,8 +40,8 @@ using geometry::SubDomain;  ///< a sub-domain's points in its projection frame
 /// vertex budget is spent on vertices that surface triangles use. Where the data domain finds no
 /// place on the data for the budget (a few points per vertex, a fold forced through), the hull
 /// domain's result is returned instead (Statistics::hull_fallback). Automatic is the data domain
-/// for one height field and the hull for the sub-domains of a stitched model (the seams of closed
-/// models are built on hull shells; surface::reconstruct decides).
+/// for one height field and for surface patches, and the hull for the sub-domains of half-space
+/// cuts (their seams along the cuts are built on hull shells; surface::reconstruct decides).
 enum class DomainMode : std::uint8_t { Hull, Data, Automatic };
 
 /// The vertical error a bound applies to (approximateToError): RMS or the largest |residual|.
