@@ -77,10 +77,10 @@ if(TARGET olsa_reconstruct)
   # CUTS: a -cuts run (run_reconstruct.cmake checks the cut pipeline's report and the mesh with
   # check_mesh; CLOSED: a closed outward surface); MESSAGE: text the tool must print.
   function(olsa_reconstruct_case name mode output report)
-    cmake_parse_arguments(ARG "CUTS;CLOSED" "VERTICES;FLOAT64;MESSAGE;MIN_CUTS;MAX_CUTS;COMPONENTS;EULER;VOLUME_MIN;VOLUME_MAX;SPLIT;TRIALS"
+    cmake_parse_arguments(ARG "CUTS;CLOSED" "VERTICES;FLOAT64;MESSAGE;MIN_CUTS;MAX_CUTS;COMPONENTS;EULER;VOLUME_MIN;VOLUME_MAX;SPLIT;TRIALS;DOMAIN"
       "ARGS" ${ARGN})
     set(extra "")
-    foreach(key IN ITEMS VERTICES FLOAT64 MESSAGE MIN_CUTS MAX_CUTS COMPONENTS EULER VOLUME_MIN VOLUME_MAX SPLIT TRIALS)
+    foreach(key IN ITEMS VERTICES FLOAT64 MESSAGE MIN_CUTS MAX_CUTS COMPONENTS EULER VOLUME_MIN VOLUME_MAX SPLIT TRIALS DOMAIN)
       if(DEFINED ARG_${key})
         list(APPEND extra "-D${key}=${ARG_${key}}")
       endif()
@@ -611,13 +611,13 @@ if(TARGET olsa_reconstruct)
   # -cuts halfspaces on the closed sphere: exactly -vertices vertices, every report key, at least
   # one cut, no split trials.
   olsa_reconstruct_case(cuts_halfspaces_sphere ok "${c}/sphere_halfspaces.ply" "${c}/sphere_halfspaces.json" CUTS
-    VERTICES 2000 MIN_CUTS 1 SPLIT halfspaces TRIALS 0
+    VERTICES 2000 MIN_CUTS 1 SPLIT halfspaces TRIALS 0 DOMAIN hull
     ARGS "${sphere}" "${c}/sphere_halfspaces.ply" -cuts halfspaces -vertices 2000 -iterations 100000 -threads 2)
   # -cuts auto tries the surface patches first and keeps them when they are one closed component
   # (the trials' counts are checked against the model): the sphere's result is one closed,
   # outward surface enclosing its volume (4/3 pi = 4.19; overlapping shells would count twice).
   olsa_reconstruct_case(cuts_auto_sphere_is_closed ok "${c}/sphere_auto_closed.ply" "${c}/sphere_auto_closed.json"
-    CUTS CLOSED COMPONENTS 1 VERTICES 600 VOLUME_MIN 3.9 VOLUME_MAX 4.3 SPLIT patches TRIALS 1 MESSAGE "Trying patches"
+    CUTS CLOSED COMPONENTS 1 VERTICES 600 VOLUME_MIN 3.9 VOLUME_MAX 4.3 SPLIT patches TRIALS 1 DOMAIN data MESSAGE "Trying patches"
     ARGS "${sphere}" "${c}/sphere_auto_closed.ply" -cuts auto -vertices 600 -iterations 20000 -threads 2)
   # A cut file: two hemispheres, closed after stitching; the same with CRLF and scaled planes.
   olsa_reconstruct_case(cuts_file_sphere ok "${c}/sphere_file.ply" "${c}/sphere_file.json"

@@ -1,6 +1,6 @@
 # olsa_check_cut_report(): the checks of run_reconstruct.cmake for a -cuts run (CUTS=ON), on the
 # report text in `json` and the mesh OUTPUT. Reads REPORT, OUTPUT, VERTICES, CHECK_MESH, CLOSED,
-# MIN_CUTS, MAX_CUTS, COMPONENTS, EULER, VOLUME_MIN, VOLUME_MAX, SPLIT, TRIALS from the caller.
+# MIN_CUTS, MAX_CUTS, COMPONENTS, EULER, VOLUME_MIN, VOLUME_MAX, SPLIT, TRIALS, DOMAIN from the caller.
 function(olsa_check_cut_report)
   set(numbers points vertices triangles boundary_edges non_manifold_edges components initial_error final_error
       iterations accepted seed skipped_points strip_triangles gap_triangles orientation_conflicts)
@@ -36,6 +36,11 @@ function(olsa_check_cut_report)
   string(JSON split GET "${json}" split)
   if(DEFINED SPLIT AND NOT split STREQUAL SPLIT)
     message(FATAL_ERROR "report: split '${split}', expected '${SPLIT}'")
+  endif()
+  # The domain the shells were annealed in (-domain auto: data for patches, hull for cuts).
+  string(JSON domain_used GET "${json}" domain_used)
+  if(DEFINED DOMAIN AND NOT domain_used STREQUAL DOMAIN)
+    message(FATAL_ERROR "report: domain_used '${domain_used}', expected '${DOMAIN}'")
   endif()
   string(JSON n_trials LENGTH "${json}" split_trials)
   if(DEFINED TRIALS AND NOT n_trials EQUAL TRIALS)

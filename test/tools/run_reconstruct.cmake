@@ -1,7 +1,7 @@
 # Runs one olsa_reconstruct invocation through expect.sh and checks its -report file.
 #   cmake -DEXPECT=expect.sh -DMODE=ok|fail -DOUTPUT=mesh -DREPORT=report.json|"" -DARGS="tool|arg|..."
 #         [-DVERTICES=N] [-DFLOAT64=ON|OFF] [-DMESSAGE=text] [-DCUTS=ON -DCHECK_MESH=check_mesh
-#         [-DCLOSED=ON] [-DMIN_CUTS=N] [-DMAX_CUTS=N] [-DCOMPONENTS=N] [-DEULER=N] [-DSPLIT=name] [-DTRIALS=N] [-DVOLUME_MIN=v]
+#         [-DCLOSED=ON] [-DMIN_CUTS=N] [-DMAX_CUTS=N] [-DCOMPONENTS=N] [-DEULER=N] [-DSPLIT=name] [-DTRIALS=N] [-DDOMAIN=hull|data] [-DVOLUME_MIN=v]
 #         [-DVOLUME_MAX=v]]
 #         -P run_reconstruct.cmake
 # ok:   expect.sh ok, then the report exists and holds every required key (numbers where numbers
