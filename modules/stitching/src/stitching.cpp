@@ -645,7 +645,7 @@ class Stitcher {
     std::sort(apexes.begin(), apexes.end());
     for (const std::int32_t v : apexes) {
       const std::vector<std::size_t>& list = around.at(v);
-      if (list.size() < 6) continue;  // two closed fans need three triangles each
+      if (list.size() < 4) continue;  // a closed fan of three and another fan
       mesh::DisjointSets fans = fansAround(v, list);
       std::map<std::size_t, std::vector<std::size_t>> members;
       for (std::size_t i = 0; i < list.size(); ++i) members[fans.find(i)].push_back(list[i]);
