@@ -911,6 +911,22 @@ TEST(StitchShells, ThreeFansAtOneVertexLeaveOneAfterTwoRounds) {
   EXPECT_EQ(used.size(), v.size());
 }
 
+TEST(StitchShells, AClosedFanOfThreeBesideALoneTriangleIsFlattened) {
+  // A closed bipyramid whose top apex (vertex 0) is also a corner of one far triangle of its own.
+  std::vector<Eigen::Vector3d> v{{0, 0, 2}, {0, 0, -2}, {5, 0, 2}, {5, 1, 2}};
+  std::vector<Triangle> shell;
+  addBipyramid(v, shell, 0.0, 1, 0);
+  shell.push_back({0, 2, 3});
+  auto none = [](std::int32_t, std::int32_t) { return std::int32_t{-1}; };
+  const StitchResult r = stitchShells(v, {shell}, none);
+  EXPECT_EQ(r.flattened_tents, 1u);
+  EXPECT_EQ(r.non_manifold_vertices, 0u);
+  EXPECT_EQ(r.non_manifold_edges, 0u);
+  std::set<std::int32_t> used;
+  for (const Triangle& t : r.triangles) used.insert(t.begin(), t.end());
+  EXPECT_EQ(used.size(), v.size()) << "the apex keeps its lone triangle";
+}
+
 TEST(StitchShells, AFanLargerThanTwelveTrianglesStaysPinched) {
   std::vector<Eigen::Vector3d> v{{0, 0, 0}, {0, 0, 2}, {0, 0, -2}};
   std::vector<Triangle> shell;
