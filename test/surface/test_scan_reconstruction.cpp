@@ -410,6 +410,16 @@ TEST(ScanReconstruction, KeptSplitPrefersFewerComponentsThenFewerBoundaryEdgesTh
   EXPECT_EQ(keptSplit({trial(Split::Patches, 0, 0, true), trial(Split::HalfSpaces, 9, 9)}), 1u);
   EXPECT_EQ(keptSplit({trial(Split::Patches, 2, 0), trial(Split::HalfSpaces, 0, 0, true)}), 0u);
   EXPECT_EQ(keptSplit({trial(Split::Patches, 0, 0, true), trial(Split::HalfSpaces, 0, 0, true)}), 2u);
+  // Specks do not count: three components of which one is a speck tie with two, and the patches
+  // win the tie; two specks more are still a tie.
+  SplitTrial specks = trial(Split::Patches, 3, 0);
+  specks.small_components = 1;
+  EXPECT_EQ(keptSplit({specks, trial(Split::HalfSpaces, 2, 0)}), 0u);
+  specks.components = 4;
+  specks.small_components = 2;
+  EXPECT_EQ(keptSplit({trial(Split::HalfSpaces, 2, 0), specks}), 1u);
+  specks.small_components = 1;
+  EXPECT_EQ(keptSplit({specks, trial(Split::HalfSpaces, 2, 0)}), 1u) << "three components that are not specks against two";
   EXPECT_EQ(keptSplit({}), 0u);
 }
 

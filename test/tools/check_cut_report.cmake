@@ -32,7 +32,7 @@ function(olsa_check_cut_report)
   endif()
 
   # -cuts auto: the split kept is the one named, it is the report's, and no other trial is
-  # cleaner (fewer components, then fewer boundary edges).
+  # cleaner (fewer components not counting specks, then fewer boundary edges).
   string(JSON split GET "${json}" split)
   if(DEFINED SPLIT AND NOT split STREQUAL SPLIT)
     message(FATAL_ERROR "report: split '${split}', expected '${SPLIT}'")
@@ -53,7 +53,9 @@ function(olsa_check_cut_report)
       string(JSON t_split GET "${json}" split_trials ${i} split)
       string(JSON t_failed GET "${json}" split_trials ${i} failed)
       string(JSON t_kept GET "${json}" split_trials ${i} kept)
-      string(JSON t_c${i} GET "${json}" split_trials ${i} components)
+      string(JSON t_all${i} GET "${json}" split_trials ${i} components)
+      string(JSON t_small${i} GET "${json}" split_trials ${i} small_components)
+      math(EXPR t_c${i} "${t_all${i}} - ${t_small${i}}")  # specks (under 1 % of the triangles) aside
       string(JSON t_b${i} GET "${json}" split_trials ${i} boundary_edges)
       set(t_ok${i} ${t_failed})
       if(t_kept)
@@ -66,7 +68,7 @@ function(olsa_check_cut_report)
     if(kept STREQUAL "")
       message(FATAL_ERROR "report: no split trial kept")
     endif()
-    if(NOT t_c${kept} EQUAL components OR NOT t_b${kept} EQUAL boundary_edges)
+    if(NOT t_all${kept} EQUAL components OR NOT t_b${kept} EQUAL boundary_edges)
       message(FATAL_ERROR "report: the kept trial's counts differ from the model's")
     endif()
     foreach(i RANGE ${last})

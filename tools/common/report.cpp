@@ -61,6 +61,7 @@ std::string trialsJson(const std::vector<surface::SplitTrial>& trials) {
         .add("failed", t.failed)
         .add("message", t.message)
         .add("components", count(t.components))
+        .add("small_components", count(t.small_components))
         .add("boundary_edges", count(t.boundary_edges))
         .add("kept", t.kept);
     out += (i ? ", " : "") + o.str();

@@ -613,6 +613,8 @@ class Stitcher {
       }
     }
     result_.components = members.size();
+    for (const auto& [root, list] : members)
+      if (100 * list.size() < n) ++result_.small_components;
   }
 
   /// A vertex where closed fans (tents over the polygons of their rims) touch: the smallest fan

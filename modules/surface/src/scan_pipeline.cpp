@@ -683,6 +683,7 @@ Reconstruction bestSplit(const std::vector<Eigen::Vector3d>& points, const Recon
     }
     for (const Model& m : r.levels) {
       trial.components += m.stitch.components;
+      trial.small_components += m.stitch.small_components;
       trial.boundary_edges += m.stitch.boundary_edges;
     }
     trials.push_back(trial);
@@ -723,8 +724,9 @@ std::size_t keptSplit(const std::vector<SplitTrial>& trials) {
       keep = i;
       continue;
     }
-    const auto a = std::make_pair(trials[i].components, trials[i].boundary_edges);
-    const auto b = std::make_pair(trials[keep].components, trials[keep].boundary_edges);
+    // Specks (closed pieces of a few triangles beside the body) do not outweigh a webbed model.
+    const auto a = std::make_pair(trials[i].components - trials[i].small_components, trials[i].boundary_edges);
+    const auto b = std::make_pair(trials[keep].components - trials[keep].small_components, trials[keep].boundary_edges);
     if (a < b || (a == b && trials[i].split == Split::Patches)) keep = i;
   }
   return keep;

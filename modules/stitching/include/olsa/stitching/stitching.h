@@ -105,7 +105,8 @@ struct StitchResult {
   std::size_t non_manifold_vertices = 0;  ///< vertices where two fans of triangles touch
   std::size_t flipped_triangles = 0; ///< triangles whose orientation was reversed
   std::size_t orientation_conflicts = 0;  ///< edges used twice in one direction (0: consistently oriented)
-  std::size_t components = 0;        ///< connected components over edges in two triangles (phase 6)
+  std::size_t components = 0;        ///< connected components over edges in two triangles (phase 7)
+  std::size_t small_components = 0;  ///< of those, the ones with fewer than 1 % of the triangles
 };
 
 /// Stitches the shells (triangles over indices into `vertices`; the shells share no vertex).

@@ -50,8 +50,9 @@ namespace olsa::surface {
 ///   - a cloud that is one height field (chooseCuts makes no cut) stays one field;
 ///   - otherwise the surface patches run first; if their model is one closed component (at
 ///     every level of a hierarchy) it is kept: nothing can be cleaner, and a tie keeps them;
-///   - otherwise the half-space cuts run too, and the model with fewer connected components,
-///     then fewer boundary edges (summed over the levels), is kept (keptSplit). At a tie, or if
+///   - otherwise the half-space cuts run too, and the model with fewer connected components
+///     (not counting specks, components with fewer than 1 % of the triangles), then fewer
+///     boundary edges (summed over the levels), is kept (keptSplit). At a tie, or if
 ///     the half-space cutting gives up, the patches: they were closer to the data on every
 ///     closed object measured (docs/benchmarks.md). The caps win where a few small patches close
 ///     on their own. If both refuse the cloud, the error gives both reasons (one if they are the
@@ -83,6 +84,7 @@ struct SplitTrial {
   bool failed = false;              ///< it refused the cloud (message says why)
   std::string message;
   std::size_t components = 0, boundary_edges = 0;  ///< summed over the levels
+  std::size_t small_components = 0;  ///< components with fewer than 1 % of their level's triangles
   bool kept = false;
 };
 
@@ -188,8 +190,8 @@ struct Reconstruction {
   double seconds_cutting = 0.0, seconds_optimizing = 0.0, seconds_stitching = 0.0;
 };
 
-/// The trial Split::Auto keeps: of those that did not fail, the fewest components, then the
-/// fewest boundary edges, Patches at a tie; trials.size() if all failed.
+/// The trial Split::Auto keeps: of those that did not fail, the fewest components (specks not
+/// counted), then the fewest boundary edges, Patches at a tie; trials.size() if all failed.
 std::size_t keptSplit(const std::vector<SplitTrial>& trials);
 
 /// Runs the pipeline. Throws std::invalid_argument ("olsa: ...") on bad input, a sub-domain that
