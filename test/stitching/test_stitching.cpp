@@ -802,39 +802,53 @@ TEST(StitchShells, NeverClosesALoneTriangleWithItsOwnTwin) {
 namespace olsa::stitching {
 namespace {
 
-/// A bipyramid over the triangle around (0, 0, z): apex `low` below it, `high` above, outward.
-void addBipyramid(std::vector<Eigen::Vector3d>& v, std::vector<Triangle>& t, double z, std::int32_t low, std::int32_t high) {
+/// A bipyramid over the regular `sides`-gon of radius 1 around (0, 0, z): apex `low` below it,
+/// `high` above, outward.
+void addBipyramid(std::vector<Eigen::Vector3d>& v, std::vector<Triangle>& t, double z, std::int32_t low, std::int32_t high,
+                  int sides = 3) {
   const auto a = static_cast<std::int32_t>(v.size());
-  for (int k = 0; k < 3; ++k) v.emplace_back(std::cos(2.0943951 * k), std::sin(2.0943951 * k), z);
-  for (int k = 0; k < 3; ++k) {
-    const std::int32_t p = a + k, q = a + (k + 1) % 3;
+  for (int k = 0; k < sides; ++k) v.emplace_back(std::cos(6.283185307 * k / sides), std::sin(6.283185307 * k / sides), z);
+  for (int k = 0; k < sides; ++k) {
+    const std::int32_t p = a + k, q = a + (k + 1) % sides;
     t.push_back({p, q, high});
     t.push_back({q, p, low});
   }
 }
 
-TEST(StitchShells, APinchedTentOfThreeBecomesItsRimTriangleAndEveryVertexStaysInUse) {
-  // Two closed bipyramids touching at one apex (vertex 0): vertex 0 has two fans of three.
+/// Two closed bipyramids of `upper` and `lower` sides touching at one apex (vertex 0), stitched
+/// as one shell: vertex 0 has a fan of `upper` and one of `lower` triangles.
+struct TouchingBipyramids {
   std::vector<Eigen::Vector3d> v{{0, 0, 0}, {0, 0, 2}, {0, 0, -2}};
-  std::vector<Triangle> shell;
-  addBipyramid(v, shell, 1.0, 0, 1);
-  addBipyramid(v, shell, -1.0, 2, 0);
-  auto none = [](std::int32_t, std::int32_t) { return std::int32_t{-1}; };
-  const StitchResult r = stitchShells(v, {shell}, none);
-  EXPECT_EQ(r.flattened_tents, 1u);
-  EXPECT_EQ(r.non_manifold_vertices, 0u);
-  EXPECT_EQ(r.boundary_edges, 0u);
-  EXPECT_EQ(r.non_manifold_edges, 0u);
-  EXPECT_EQ(r.orientation_conflicts, 0u);
-  EXPECT_EQ(r.triangles.size(), 12u - 3u + 1u);
-  std::set<std::int32_t> used;
-  for (const Triangle& t : r.triangles) used.insert(t.begin(), t.end());
-  EXPECT_EQ(used.size(), v.size()) << "the apex keeps its other fan";
-  EXPECT_EQ(r.shell_triangles + r.strip_triangles + r.gap_triangles, r.triangles.size());
-  // Both closed pieces stay outward: positive signed volume about the origin.
-  double volume = 0.0;
-  for (const Triangle& t : r.triangles) volume += v[t[0]].dot(v[t[1]].cross(v[t[2]]));
-  EXPECT_GT(volume, 0.0);
+  StitchResult r;
+  TouchingBipyramids(int upper, int lower) {
+    std::vector<Triangle> shell;
+    addBipyramid(v, shell, 1.0, 0, 1, upper);
+    addBipyramid(v, shell, -1.0, 2, 0, lower);
+    r = stitchShells(v, {shell}, [](std::int32_t, std::int32_t) { return std::int32_t{-1}; });
+  }
+};
+
+TEST(StitchShells, APinchedClosedFanBecomesALidOverItsRimAndEveryVertexStaysInUse) {
+  for (const int sides : {3, 5, 8, 12}) {
+    const TouchingBipyramids touching(sides, sides);
+    const std::vector<Eigen::Vector3d>& v = touching.v;
+    const StitchResult& r = touching.r;
+    EXPECT_EQ(r.flattened_tents, 1u) << sides;
+    EXPECT_EQ(r.non_manifold_vertices, 0u) << sides;
+    EXPECT_EQ(r.boundary_edges, 0u) << sides;
+    EXPECT_EQ(r.non_manifold_edges, 0u) << sides;
+    EXPECT_EQ(r.orientation_conflicts, 0u) << sides;
+    // One fan of `sides` goes, a lid of sides - 2 triangles over its rim comes.
+    EXPECT_EQ(r.triangles.size(), static_cast<std::size_t>(4 * sides - sides + (sides - 2))) << sides;
+    EXPECT_EQ(r.shell_triangles + r.strip_triangles + r.gap_triangles, r.triangles.size()) << sides;
+    std::set<std::int32_t> used;
+    for (const Triangle& t : r.triangles) used.insert(t.begin(), t.end());
+    EXPECT_EQ(used.size(), v.size()) << "the apex keeps its other fan, " << sides;
+    // Both closed pieces stay outward: positive signed volume about the origin.
+    double volume = 0.0;
+    for (const Triangle& t : r.triangles) volume += v[t[0]].dot(v[t[1]].cross(v[t[2]]));
+    EXPECT_GT(volume, 0.0) << sides;
+  }
 }
 
 TEST(StitchShells, ATentWhoseRimTriangleExistsIsLeftAlone) {
@@ -852,40 +866,6 @@ TEST(StitchShells, ATentWhoseRimTriangleExistsIsLeftAlone) {
   EXPECT_EQ(r.non_manifold_vertices, 0u);
   EXPECT_EQ(r.non_manifold_edges, 0u);
   EXPECT_EQ(r.triangles.size(), 10u - 3u + 1u);
-}
-
-/// A bipyramid over the regular `sides`-gon around (0, 0, z) of radius 1, apexes as above.
-void addBipyramid(std::vector<Eigen::Vector3d>& v, std::vector<Triangle>& t, double z, std::int32_t low, std::int32_t high,
-                  int sides) {
-  const auto a = static_cast<std::int32_t>(v.size());
-  for (int k = 0; k < sides; ++k) v.emplace_back(std::cos(6.283185307 * k / sides), std::sin(6.283185307 * k / sides), z);
-  for (int k = 0; k < sides; ++k) {
-    const std::int32_t p = a + k, q = a + (k + 1) % sides;
-    t.push_back({p, q, high});
-    t.push_back({q, p, low});
-  }
-}
-
-TEST(StitchShells, APinchedFanOfFiveBecomesALidOverItsRimAndTheModelStaysClosedAndManifold) {
-  // Two closed pentagonal bipyramids touching at one apex (vertex 0): two fans of five there.
-  std::vector<Eigen::Vector3d> v{{0, 0, 0}, {0, 0, 2}, {0, 0, -2}};
-  std::vector<Triangle> shell;
-  addBipyramid(v, shell, 1.0, 0, 1, 5);
-  addBipyramid(v, shell, -1.0, 2, 0, 5);
-  auto none = [](std::int32_t, std::int32_t) { return std::int32_t{-1}; };
-  const StitchResult r = stitchShells(v, {shell}, none);
-  EXPECT_EQ(r.flattened_tents, 1u);
-  EXPECT_EQ(r.non_manifold_vertices, 0u);
-  EXPECT_EQ(r.boundary_edges, 0u);
-  EXPECT_EQ(r.non_manifold_edges, 0u);
-  EXPECT_EQ(r.orientation_conflicts, 0u);
-  EXPECT_EQ(r.triangles.size(), 20u - 5u + 3u) << "a lid of three over the pentagon";
-  std::set<std::int32_t> used;
-  for (const Triangle& t : r.triangles) used.insert(t.begin(), t.end());
-  EXPECT_EQ(used.size(), v.size()) << "the apex keeps its other fan";
-  double volume = 0.0;
-  for (const Triangle& t : r.triangles) volume += v[t[0]].dot(v[t[1]].cross(v[t[2]]));
-  EXPECT_GT(volume, 0.0) << "outward";
 }
 
 TEST(StitchShells, ThreeFansAtOneVertexLeaveOneAfterTwoRounds) {
@@ -928,12 +908,7 @@ TEST(StitchShells, AClosedFanOfThreeBesideALoneTriangleIsFlattened) {
 }
 
 TEST(StitchShells, AFanLargerThanTwelveTrianglesStaysPinched) {
-  std::vector<Eigen::Vector3d> v{{0, 0, 0}, {0, 0, 2}, {0, 0, -2}};
-  std::vector<Triangle> shell;
-  addBipyramid(v, shell, 1.0, 0, 1, 13);
-  addBipyramid(v, shell, -1.0, 2, 0, 14);
-  auto none = [](std::int32_t, std::int32_t) { return std::int32_t{-1}; };
-  const StitchResult r = stitchShells(v, {shell}, none);
+  const StitchResult r = TouchingBipyramids(13, 14).r;
   EXPECT_EQ(r.flattened_tents, 0u);
   EXPECT_EQ(r.non_manifold_vertices, 1u);
 }
