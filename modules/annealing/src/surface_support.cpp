@@ -140,20 +140,6 @@ std::int64_t SurfaceSupport::cellAt(double fa, double fb) const {
   return a * nt_ + b;
 }
 
-bool SurfaceSupport::near(std::int64_t cell_index, double q, double reach) const {
-  if (cell_index < 0) return false;
-  const Cell& cell = cells_[static_cast<std::size_t>(cell_index)];
-  auto within = [&](const Range& r) {
-    const double lo = r.lo, hi = r.hi;
-    return (q < lo ? lo - q : (q > hi ? q - hi : 0.0)) <= reach;
-  };
-  // Most cells hold one range; an empty cell's (lo > hi) is never within reach of a finite q.
-  if (cell.first.lo <= cell.first.hi && within(cell.first)) return true;
-  for (std::uint32_t k = cell.more; k < cell.end; ++k)
-    if (within(ranges_[k])) return true;
-  return false;
-}
-
 double SurfaceSupport::distance(std::int64_t cell_index, double q) const {
   if (cell_index < 0) return HUGE_VAL;
   const Cell& cell = cells_[static_cast<std::size_t>(cell_index)];
@@ -201,12 +187,14 @@ SurfaceSupport::Coverage SurfaceSupport::coverage(const geometry::Point2& a, dou
   // is worse than one that just misses it.
   int inside = 0;
   double far_sum = 0.0;
+  const double root_cap = std::sqrt(far_cap);
   for (std::size_t k = 0; k < count; ++k) {
-    if (near(cell[k], height[k], reach)) {
+    const double d = distance(cell[k], height[k]);
+    if (d <= reach) {
       ++inside;
     } else if (far_cap > 1.0) {
-      const double ratio = distance(cell[k], height[k]) / reach;
-      far_sum += ratio < std::sqrt(far_cap) ? ratio * ratio : far_cap;
+      const double ratio = d / reach;
+      far_sum += ratio < root_cap ? ratio * ratio : far_cap;
     }
   }
   result.share = static_cast<double>(inside) / static_cast<double>(count);

@@ -49,11 +49,8 @@ class SurfaceSupport {
  private:
   /// The index of the cell at grid coordinates (fa, fb), or -1 outside the grid.
   std::int64_t cellAt(double fa, double fb) const;
-  /// Whether height q (relative to h0_) lies within `reach` of a height range of cell
-  /// `cell_index` (never for -1).
-  bool near(std::int64_t cell_index, double q, double reach) const;
-  /// The distance of height q from the nearest height range of cell `cell_index` (infinite for an
-  /// empty cell or -1).
+  /// The distance of height q (relative to h0_) from the nearest height range of cell
+  /// `cell_index` (infinite for an empty cell or -1).
   double distance(std::int64_t cell_index, double q) const;
 
   double spacing_ = 0.0, cell_ = 0.0;
