@@ -32,6 +32,19 @@ constexpr std::size_t kMaxTentTriangles = 12;
 
 double length(const std::vector<Eigen::Vector3d>& v, std::int32_t a, std::int32_t b) { return (v[a] - v[b]).norm(); }
 
+/// A triangle's corners in increasing order: the same key for every orientation and rotation.
+Triangle sortedCorners(Triangle t) {
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+/// The corner sets of the triangles (sortedCorners), to refuse a triangle repeating one.
+std::set<Triangle> cornerSets(const std::vector<Triangle>& triangles) {
+  std::set<Triangle> sets;
+  for (const Triangle& t : triangles) sets.insert(sortedCorners(t));
+  return sets;
+}
+
 /// A boundary loop of one shell and where its vertices are.
 struct Loop {
   std::vector<std::int32_t> vertices;
@@ -240,10 +253,7 @@ std::vector<Triangle> clipEars(const std::vector<Eigen::Vector3d>& vertices, std
                                EdgeTable& edges, const std::set<Triangle>& existing) {
   // A loop of three edges around a lone triangle would get that triangle's twin, turned round:
   // a closed "pillow" of no volume. No ear may repeat an existing triangle's corners.
-  auto repeats = [&existing](Triangle t) {
-    std::sort(t.begin(), t.end());
-    return existing.count(t) != 0;
-  };
+  auto repeats = [&existing](const Triangle& t) { return existing.count(sortedCorners(t)) != 0; };
   std::vector<Triangle> added;
   // Only a closed loop of boundary edges (each in one triangle) can be filled without giving an
   // edge a third triangle; an open chain (orientation inconsistent around it) is left alone.
@@ -631,14 +641,8 @@ class Stitcher {
 
   std::size_t flattenOneTentPerVertex() {
     const auto around = trianglesAround();
-    std::set<Triangle> existing;  // corner sets, sorted
-    std::set<std::pair<std::int32_t, std::int32_t>> edges;  // undirected, (low, high)
-    const auto edge = [](std::int32_t a, std::int32_t b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
-    for (Triangle t : result_.triangles) {
-      for (int k = 0; k < 3; ++k) edges.insert(edge(t[k], t[(k + 1) % 3]));
-      std::sort(t.begin(), t.end());
-      existing.insert(t);
-    }
+    std::set<Triangle> existing = cornerSets(result_.triangles);
+    EdgeTable edges(result_.triangles);
     std::vector<char> drop(result_.triangles.size(), 0);
     std::vector<Triangle> lids;
     std::size_t flattened = 0;
@@ -665,10 +669,8 @@ class Stitcher {
         const std::vector<Triangle> lid = lidOver(rim, edges, existing);
         if (lid.empty()) continue;
         for (const Triangle& t : lid) {
-          for (int k = 0; k < 3; ++k) edges.insert(edge(t[k], t[(k + 1) % 3]));
-          Triangle key = t;
-          std::sort(key.begin(), key.end());
-          existing.insert(key);
+          edges.add(t);
+          existing.insert(sortedCorners(t));
         }
         for (const std::size_t t : *tent) drop[t] = 1;
         lids.insert(lids.end(), lid.begin(), lid.end());
@@ -703,7 +705,7 @@ class Stitcher {
   /// The rim polygon cut into triangles that run its way, each new diagonal the shortest left
   /// (ear clipping); empty if a diagonal would repeat an edge, a triangle would repeat one in
   /// `existing` or have no area.
-  std::vector<Triangle> lidOver(std::vector<std::int32_t> rim, const std::set<std::pair<std::int32_t, std::int32_t>>& edges,
+  std::vector<Triangle> lidOver(std::vector<std::int32_t> rim, const EdgeTable& edges,
                                 const std::set<Triangle>& existing) const {
     const auto has_area = [&](std::int32_t a, std::int32_t b, std::int32_t c) {
       return (vertices_[b] - vertices_[a]).cross(vertices_[c] - vertices_[a]).norm() > 0.0;
@@ -715,7 +717,7 @@ class Stitcher {
       double best_length = HUGE_VAL;
       for (std::size_t i = 0; i < n; ++i) {
         const std::int32_t a = rim[(i + n - 1) % n], b = rim[i], c = rim[(i + 1) % n];
-        if (edges.count({std::min(a, c), std::max(a, c)}) || !has_area(a, b, c)) continue;
+        if (edges.count(a, c) > 0 || !has_area(a, b, c)) continue;
         const double length = (vertices_[c] - vertices_[a]).squaredNorm();
         if (length < best_length) {
           best_length = length;
@@ -726,9 +728,7 @@ class Stitcher {
       lid.push_back({rim[(best + n - 1) % n], rim[best], rim[(best + 1) % n]});
       rim.erase(rim.begin() + static_cast<std::ptrdiff_t>(best));
     }
-    Triangle key{rim[0], rim[1], rim[2]};
-    std::sort(key.begin(), key.end());
-    if (existing.count(key) || !has_area(rim[0], rim[1], rim[2])) return {};
+    if (existing.count(sortedCorners({rim[0], rim[1], rim[2]})) || !has_area(rim[0], rim[1], rim[2])) return {};
     lid.push_back({rim[0], rim[1], rim[2]});
     return lid;
   }
@@ -829,11 +829,7 @@ class Stitcher {
   /// loops follow the oriented boundary, so the new triangles agree with their neighbours (and
   /// an ear shares an edge with its neighbours at each of its corners: it never pinches).
   void closeGapLoops() {
-    std::set<Triangle> existing;  // corner sets, sorted
-    for (Triangle t : result_.triangles) {
-      std::sort(t.begin(), t.end());
-      existing.insert(t);
-    }
+    std::set<Triangle> existing = cornerSets(result_.triangles);
     for (const auto& loop : mesh::boundaryLoops(result_.triangles)) {
       if (loop.size() < 3 || loop.size() > static_cast<std::size_t>(options_.max_hole_edges)) continue;
       if (!smallEnoughToClose(loop)) continue;
@@ -844,10 +840,7 @@ class Stitcher {
       for (const auto& part : simpleLoops(loop)) {
         if (part.size() < 3) continue;
         const auto added = clipEars(vertices_, part, edges_, existing);
-        for (Triangle t : added) {
-          std::sort(t.begin(), t.end());
-          existing.insert(t);
-        }
+        for (const Triangle& t : added) existing.insert(sortedCorners(t));
         result_.gap_triangles += added.size();
         result_.triangles.insert(result_.triangles.end(), added.begin(), added.end());
       }
