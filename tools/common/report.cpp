@@ -85,8 +85,7 @@ std::string cutsJson(const std::vector<segmentation::HalfSpace>& cuts) {
 /// sub-domain that fell back to the hull beside others that did not).
 std::string domainUsed(annealing::DomainMode asked, surface::Split split, const surface::Model& model) {
   using annealing::DomainMode;
-  const bool hull_shells = model.shells.size() > 1 && split != surface::Split::Patches;  // what auto gives
-  if (asked == DomainMode::Hull || (asked == DomainMode::Automatic && hull_shells)) return "hull";
+  if (surface::shellDomain(asked, model.shells.size(), split == surface::Split::Patches) == DomainMode::Hull) return "hull";
   std::size_t fallbacks = 0;
   for (const auto& sh : model.shells) fallbacks += sh.stats.hull_fallback ? 1 : 0;
   return fallbacks == 0 ? "data" : (fallbacks == model.shells.size() ? "hull" : "mixed");

@@ -535,11 +535,7 @@ Model assemble(const Prepared& prepared, std::vector<annealing::Result>& results
 annealing::Options subDomainAnnealing(const Prepared& prepared, const ReconstructOptions& options) {
   annealing::Options a = options.annealing;
   if (prepared.domains.size() > 1) a.min_iterations = options.sub_domain_min_iterations;
-  // Automatic: the data domain for one field and for surface patches; half-space cuts keep hull
-  // shells, whose seams meet along the cuts (data-domain shells leave them open).
-  if (a.domain == annealing::DomainMode::Automatic)
-    a.domain = prepared.domains.size() > 1 && !prepared.patches ? annealing::DomainMode::Hull
-                                                                : annealing::DomainMode::Data;
+  a.domain = shellDomain(a.domain, prepared.domains.size(), prepared.patches);
   return a;
 }
 
@@ -730,6 +726,12 @@ std::size_t keptSplit(const std::vector<SplitTrial>& trials) {
     if (a < b || (a == b && trials[i].split == Split::Patches)) keep = i;
   }
   return keep;
+}
+
+annealing::DomainMode shellDomain(annealing::DomainMode asked, std::size_t sub_domains, bool patches) {
+  if (asked != annealing::DomainMode::Automatic) return asked;
+  // Data-domain shells of half-space cuts leave the seams along the cuts open.
+  return sub_domains > 1 && !patches ? annealing::DomainMode::Hull : annealing::DomainMode::Data;
 }
 
 Reconstruction reconstruct(const std::vector<Eigen::Vector3d>& points, const ReconstructOptions& options) {

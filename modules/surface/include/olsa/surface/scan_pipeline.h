@@ -194,6 +194,11 @@ struct Reconstruction {
 /// counted), then the fewest boundary edges, Patches at a tie; trials.size() if all failed.
 std::size_t keptSplit(const std::vector<SplitTrial>& trials);
 
+/// The domain the shells anneal in: `asked`, or for DomainMode::Automatic the data domain for one
+/// field and for surface patches, the hull for the sub-domains of half-space or given cuts (their
+/// seams along the cuts are built on hull shells).
+annealing::DomainMode shellDomain(annealing::DomainMode asked, std::size_t sub_domains, bool patches);
+
 /// Runs the pipeline. Throws std::invalid_argument ("olsa: ...") on bad input, a sub-domain that
 /// is not a height field (unless force), automatic cutting that gives up, a budget below the
 /// sub-domains' hull corners, levels that are not strictly increasing counts >= 3, or an error
